@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(arclmi VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ARCLMI_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ARCLMI_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+set(ARCLMI_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address;undefined")
+
+# Warnings for our own targets only (applied through arclmi_warnings).
+add_library(arclmi_warnings INTERFACE)
+target_compile_options(arclmi_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(ARCLMI_SANITIZE)
+  string(REPLACE ";" "," _san "${ARCLMI_SANITIZE}")
+  add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${_san})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CSDP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)   # header-only: Boost.Odeint
+
+add_subdirectory(src)
+add_subdirectory(apps/arclmi)
+
+if(ARCLMI_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(ARCLMI_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,12 @@
+# Benchmarks (Google Benchmark). Run them with build/bench/<name>; never timed assertions in tests.
+function(arclmi_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark_main arclmi_warnings)
+endfunction()
+
+foreach(part lmi control vehicle sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
+  endif()
+endforeach()

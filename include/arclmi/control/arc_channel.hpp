@@ -1,0 +1,102 @@
+#pragma once
+/// @file
+/// The ARC-LMI law for one uncertain second-order channel (thesis Section 2.2):
+///   z1_dot = z2,  z2_dot = f_known + phi^T theta + Delta - xdd_d + g_u theta_u u,
+///   u   = (g_u theta_u_hat)^-1 (u_m + u_s + u_r)                           (2.34), Remark 2.2.1
+///   u_m = xdd_d - f_known - phi_model^T theta_hat                          (2.23)
+///   u_s = K z, K = L S^-1 from Lemma 2.1.1 (thesis sign, errata item 3)    (2.24)
+///   u_r = -rho tanh(kappa rho eta / eps), eta = p12 z1 + p22 z2           (2.29)-(2.32)
+///   theta_hat_dot = Proj(Gamma phi_adapt eta)                              (2.35), (2.20)
+/// The same law, with two switches, is the thesis's "direct adaptive" (no u_r) and
+/// "deterministic robust" (estimates frozen) comparison controllers.
+/// Pure functions of (config, state, input): no I/O, no hidden state; never throws on the
+/// flight path (Validate() is the one place that throws).
+
+#include <Eigen/Core>
+
+namespace arclmi::control {
+
+/// kappa of (2.32): the smallest 4-digit value with max_y y (1 - tanh y) <= kappa.
+inline constexpr double kKappa = 0.2785;
+
+struct ArcChannelConfig {
+  Eigen::RowVector2d K = Eigen::RowVector2d::Zero();  ///< u_s = K z
+  Eigen::Matrix2d P = Eigen::Matrix2d::Identity();    ///< Lyapunov matrix P = S^-1
+  double alpha = 1.0;         ///< [1/s] decay rate K was designed for
+  double lambda_min_P = 1.0;  ///< smallest eigenvalue of P, for the bound (2.40)
+  double epsilon = 1.0;       ///< eps of (2.33): bound on eta (rho sgn - S(rho sgn))
+  double kappa = kKappa;
+
+  Eigen::VectorXd theta_min;  ///< lower bounds of theta (size p)
+  Eigen::VectorXd theta_max;  ///< upper bounds of theta (size p)
+  Eigen::VectorXd gamma;      ///< diagonal of Gamma (size p), > 0
+
+  /// Remark 2.2.1: g = g_u theta_u with theta_u uncertain in [theta_u_min, theta_u_max].
+  bool input_gain_uncertain = false;
+  double theta_u_min = 1.0;
+  double theta_u_max = 1.0;
+  double gamma_u = 0.0;
+  /// Cap on r = (theta_u_max - theta_u_min) / theta_u_hat in the closed form of rho that
+  /// breaks its dependence on u (errata item 9): rho = (rho0 + r |u_m + u_s|) / (1 - r).
+  double max_input_gain_ratio = 0.9;
+
+  bool robust_term = true;  ///< false: u_r = 0 ("direct adaptive")
+  bool adaptation = true;   ///< false: estimates frozen ("deterministic robust")
+
+  /// Throws std::invalid_argument naming the field and its allowed range.
+  void Validate() const;
+};
+
+/// What the channel carries from step to step: its parameter estimates.
+struct ArcChannelState {
+  Eigen::VectorXd theta_hat;  ///< size p, inside [theta_min, theta_max]
+  double theta_u_hat = 1.0;   ///< estimate of the input gain (1 if known)
+};
+
+/// The signals of one evaluation, supplied by the plant-specific wrapper.
+struct ArcChannelInput {
+  double z1 = 0.0;       ///< x1 - x_d
+  double z2 = 0.0;       ///< x2 - xdot_d
+  double xdd_d = 0.0;    ///< desired acceleration
+  double f_known = 0.0;  ///< known part of the drift
+  Eigen::VectorXd phi_model;  ///< regressor used in u_m (size p)
+  Eigen::VectorXd phi_adapt;  ///< regressor of the non-polytopic remainder, used in rho and adaptation (size p)
+  double delta = 0.0;    ///< bound on |Delta| (2.7)
+  double g_u = 1.0;      ///< known input function, nonzero
+};
+
+struct ArcChannelOutput {
+  double u = 0.0;      ///< control input
+  double u_bar = 0.0;  ///< u_m + u_s + u_r
+  double u_m = 0.0;
+  double u_s = 0.0;
+  double u_r = 0.0;
+  double rho = 0.0;
+  double eta = 0.0;
+  Eigen::VectorXd theta_hat_dot;  ///< projected rates (zero when adaptation is off)
+  double theta_u_hat_dot = 0.0;
+};
+
+/// Evaluates the law at one instant.
+[[nodiscard]] ArcChannelOutput EvaluateArcChannel(const ArcChannelConfig& config,
+                                                  const ArcChannelState& state,
+                                                  const ArcChannelInput& input);
+
+/// One forward-Euler step of the estimates over dt, then a clamp into [theta_min, theta_max]
+/// (errata item 8: a fixed step can overshoot a bound by one step).
+[[nodiscard]] ArcChannelState AdvanceEstimates(const ArcChannelConfig& config,
+                                               const ArcChannelState& state,
+                                               const ArcChannelOutput& output, double dt_s);
+
+/// Discontinuous projection (2.20) with the bounds theta_min/theta_max (errata item 6) and
+/// >= / <= switching (errata item 8).
+[[nodiscard]] double ProjectRate(double theta_hat, double rate, double theta_min, double theta_max);
+
+/// u_r = -rho tanh(kappa rho eta / eps) (2.32).
+[[nodiscard]] double SmoothedRobustTerm(double rho, double eta, double epsilon, double kappa = kKappa);
+
+/// The prescribed bound (2.40), errata item 4:
+/// ||z(t)|| <= sqrt(eps / (lambda_min(P) alpha) (1 - exp(-2 alpha t))), valid for z(0) = 0.
+[[nodiscard]] double ErrorBound(const ArcChannelConfig& config, double t_s);
+
+}  // namespace arclmi::control

@@ -1,0 +1,90 @@
+#pragma once
+/// @file
+/// Polytopic state-feedback synthesis, Lemma 2.1.1 of the thesis (with the Schur block of
+/// errata item 1): minimise beta over S, L subject to, at every vertex (A_j, B_j),
+///   A_j S + B_j L + S A_j^T + L^T B_j^T + 2 alpha S <= 0,   S >= I,   [[beta I_m, L], [L^T, S]] >= 0,
+/// then K = L S^-1 and P = S^-1, so that u = K x gives V = x^T P x decay rate alpha.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace arclmi::lmi {
+
+/// One uncertain direction psi_i of A = A0 + sum psi_i dA_i, B = B0 + sum psi_i dB_i.
+struct UncertainDirection {
+  Eigen::MatrixXd dA;  ///< n x n (zeros if the direction does not enter A)
+  Eigen::MatrixXd dB;  ///< n x m (zeros if the direction does not enter B)
+  double min = 0.0;    ///< a_i <= psi_i
+  double max = 0.0;    ///< psi_i <= b_i
+};
+
+/// x_dot = A(psi) x + B(psi) u with psi in a box: the system (2.8)-(2.10).
+struct PolytopicSystem {
+  Eigen::MatrixXd A0;  ///< n x n
+  Eigen::MatrixXd B0;  ///< n x m
+  std::vector<UncertainDirection> uncertain;
+
+  /// Throws std::invalid_argument naming the field (dimension mismatch, min > max,
+  /// non-finite entry, empty matrices).
+  void Validate() const;
+  /// The 2^l vertex pairs (A_j, B_j); vertex j takes psi_i = max if bit i of j is set.
+  [[nodiscard]] std::vector<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> Vertices() const;
+  [[nodiscard]] int n() const { return static_cast<int>(A0.rows()); }
+  [[nodiscard]] int m() const { return static_cast<int>(B0.cols()); }
+};
+
+struct SynthesisOptions {
+  double alpha = 1.0;  ///< [1/s] required decay rate, > 0
+  /// Tolerance of the independent eigenvalue verification (SDP interior-point accuracy).
+  double verify_tolerance = 1e-6;
+};
+
+enum class SynthesisStatus {
+  kOptimal,           ///< solved and verified
+  kInfeasible,        ///< no (S, L) satisfies the LMIs; reason says which certificate
+  kNumericalTrouble,  ///< the solver stopped without a trustworthy answer
+  kVerificationFailed ///< the solver claimed success but the eigenvalue check failed
+};
+
+/// Independent check of a result with Eigen; every number is the worst case over vertices.
+struct Verification {
+  bool passed = false;
+  double max_vertex_lmi_eigenvalue = 0.0;  ///< of A_j S + B_j L + (.)^T + 2 alpha S; must be <= tol
+  double min_s_minus_identity_eigenvalue = 0.0;  ///< of S - I; must be >= -tol
+  double min_schur_block_eigenvalue = 0.0;       ///< of [[beta I, L], [L^T, S]]; must be >= -tol
+  double max_closed_loop_real_part = 0.0;        ///< of eig(A_j + B_j K); must be <= -alpha + tol
+  double max_lyapunov_decay_eigenvalue = 0.0;    ///< of P Acl_j + Acl_j^T P + 2 alpha P; <= tol*scale
+  double k_s_kt_over_beta = 0.0;                 ///< lambda_max(K S K^T) / beta; must be <= 1 + tol
+  std::string failure;                           ///< which check failed, empty if passed
+};
+
+struct SynthesisResult {
+  SynthesisStatus status = SynthesisStatus::kNumericalTrouble;
+  std::string reason;  ///< human-readable; set for every status other than kOptimal
+  double alpha = 0.0;  ///< [1/s]
+  Eigen::MatrixXd S, L, K, P;  ///< K = L S^-1 (m x n), P = S^-1 (n x n)
+  double beta = 0.0;           ///< minimal bound on K S K^T (not ||K||^2; errata item 2)
+  double lambda_min_P = 0.0;   ///< smallest eigenvalue of P, for the bound (2.40)
+  Verification verification;
+  double solve_time_s = 0.0;   ///< wall time of the SDP solve
+  [[nodiscard]] bool ok() const { return status == SynthesisStatus::kOptimal; }
+};
+
+[[nodiscard]] const char* ToString(SynthesisStatus status);
+
+/// Solves Lemma 2.1.1 with CSDP. Never prints and never reads files. CSDP keeps static
+/// work arrays, so solves are serialised behind one process-wide mutex: safe to call from
+/// several threads, but they do not run in parallel.
+/// Throws std::invalid_argument for a malformed problem (see PolytopicSystem::Validate,
+/// alpha <= 0 or not finite); an infeasible problem is a result, not an exception.
+[[nodiscard]] SynthesisResult SynthesizeStateFeedback(const PolytopicSystem& system,
+                                                      const SynthesisOptions& options);
+
+/// Runs the eigenvalue checks of Verification on any (S, L, beta) for `system`.
+[[nodiscard]] Verification VerifySynthesis(const PolytopicSystem& system, double alpha,
+                                           const Eigen::MatrixXd& S, const Eigen::MatrixXd& L,
+                                           double beta, double tolerance);
+
+}  // namespace arclmi::lmi

@@ -1,0 +1,4 @@
+add_library(arclmi_config
+  yaml_view.cpp)
+target_include_directories(arclmi_config PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(arclmi_config PUBLIC yaml-cpp Eigen3::Eigen PRIVATE arclmi_warnings)

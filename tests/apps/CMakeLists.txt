@@ -1,0 +1,1 @@
+# Tests of the report and config domains and the CLI.

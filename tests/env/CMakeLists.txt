@@ -1,0 +1,1 @@
+# Tests of the env domain are added here.

@@ -1,0 +1,1 @@
+# Tests of the guidance domain are added here.

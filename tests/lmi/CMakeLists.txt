@@ -1,0 +1,1 @@
+# Tests of the lmi domain are added here.

@@ -1,0 +1,1 @@
+# Tests of the scenario domain are added here.

@@ -1,0 +1,1 @@
+# Tests of the vehicle domain are added here.
