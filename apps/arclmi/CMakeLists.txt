@@ -5,6 +5,6 @@ add_executable(arclmi
   cmd_wind.cpp)
 target_link_libraries(arclmi PRIVATE
   CLI11::CLI11
-  arclmi_scenario arclmi_sim arclmi_control arclmi_lmi arclmi_vehicle arclmi_env arclmi_guidance
+  arclmi_scenario arclmi_sim arclmi_autopilot arclmi_control arclmi_lmi arclmi_vehicle arclmi_env arclmi_guidance
   arclmi_config arclmi_report
   arclmi_warnings)

@@ -1,0 +1,1 @@
+# Tests of the autopilot domain are added here.
