@@ -29,6 +29,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)   # header-only: Boost.Odeint
+# matio (MAT-file export) ships no CMake config: find it by hand.
+find_path(MATIO_INCLUDE_DIR matio.h REQUIRED)
+find_library(MATIO_LIBRARY matio REQUIRED)
+add_library(matio::matio UNKNOWN IMPORTED)
+set_target_properties(matio::matio PROPERTIES IMPORTED_LOCATION "${MATIO_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${MATIO_INCLUDE_DIR}")
 
 add_subdirectory(src)
 add_subdirectory(apps/arclmi)

@@ -1,0 +1,126 @@
+#include <gtest/gtest.h>
+#include <matio.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "arclmi/report/mat_file.hpp"
+#include "arclmi/report/output_directory.hpp"
+#include "arclmi/report/time_series_log.hpp"
+
+namespace fs = std::filesystem;
+using arclmi::report::StagedDirectory;
+using arclmi::report::TimeSeriesLog;
+
+namespace {
+
+fs::path FreshTempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("arclmi_report_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TimeSeriesLog SampleLog() {
+  TimeSeriesLog log({"t_s", "x_m", "v_mps"});
+  for (int i = 0; i < 5; ++i) {
+    const double t = 0.1 * i;
+    log.Append({t, std::sin(t) / 3.0, 1e-300 * i});
+  }
+  return log;
+}
+
+}  // namespace
+
+TEST(TimeSeriesLog, RejectsRowsOfTheWrongLength) {
+  TimeSeriesLog log({"t_s", "x_m"});
+  EXPECT_THROW(log.Append({1.0}), std::invalid_argument);
+  EXPECT_THROW(log.Append({1.0, 2.0, 3.0}), std::invalid_argument);
+  log.Append({1.0, 2.0});
+  EXPECT_EQ(log.rows(), 1u);
+  EXPECT_THROW((void)log.Column("y_m"), std::out_of_range);
+}
+
+TEST(TimeSeriesLog, CsvRoundTripIsExact) {
+  const fs::path dir = FreshTempDir("csv");
+  const TimeSeriesLog log = SampleLog();
+  log.WriteCsv(dir / "log.csv");
+  std::ifstream in(dir / "log.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t_s,x_m,v_mps");
+  const TimeSeriesLog back = TimeSeriesLog::ReadCsv(dir / "log.csv");
+  ASSERT_EQ(back.rows(), log.rows());
+  ASSERT_EQ(back.columns(), log.columns());
+  for (std::size_t i = 0; i < log.rows(); ++i) {
+    for (std::size_t j = 0; j < log.columns().size(); ++j) {
+      EXPECT_EQ(back.Row(i)[j], log.Row(i)[j]) << "row " << i << " column " << j;  // 17 digits round-trip
+    }
+  }
+}
+
+TEST(TimeSeriesLog, ReadCsvNamesTheBadLine) {
+  const fs::path dir = FreshTempDir("badcsv");
+  std::ofstream(dir / "bad.csv") << "t_s,x_m\n0,1\n0.1,abc\n";
+  try {
+    (void)TimeSeriesLog::ReadCsv(dir / "bad.csv");
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StagedDirectory, TargetAppearsOnlyOnCommit) {
+  const fs::path root = FreshTempDir("staged");
+  const fs::path target = root / "run";
+  {
+    StagedDirectory staged(target);
+    arclmi::report::WriteJsonFile(staged.path() / "summary.json", nlohmann::json{{"a", 1}});
+    EXPECT_FALSE(fs::exists(target));
+    EXPECT_TRUE(fs::exists(staged.path() / "summary.json"));
+    // Destroyed without Commit(): an interrupted run.
+  }
+  EXPECT_FALSE(fs::exists(target)) << "an uncommitted run must not look complete";
+  StagedDirectory staged(target);
+  arclmi::report::WriteTextFile(staged.path() / "note.txt", "done");
+  EXPECT_EQ(staged.Commit(), fs::absolute(target).lexically_normal());
+  EXPECT_TRUE(fs::exists(target / "note.txt"));
+  EXPECT_FALSE(fs::exists(target / "summary.json")) << "the stale staging content was cleared";
+}
+
+TEST(StagedDirectory, CommitReplacesAPreviousResult) {
+  const fs::path root = FreshTempDir("replace");
+  const fs::path target = root / "run";
+  fs::create_directories(target);
+  std::ofstream(target / "old.csv") << "stale";
+  StagedDirectory staged(target);
+  arclmi::report::WriteTextFile(staged.path() / "new.csv", "fresh");
+  staged.Commit();
+  EXPECT_TRUE(fs::exists(target / "new.csv"));
+  EXPECT_FALSE(fs::exists(target / "old.csv"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(root), fs::directory_iterator()), 1)
+      << "no staging or backup directory is left behind";
+}
+
+TEST(MatFile, ColumnsReadBackWithMatio) {
+  const fs::path dir = FreshTempDir("mat");
+  const TimeSeriesLog log = SampleLog();
+  arclmi::report::WriteMatFile(dir / "log.mat", log);
+  mat_t* mat = Mat_Open((dir / "log.mat").c_str(), MAT_ACC_RDONLY);
+  ASSERT_NE(mat, nullptr);
+  for (const auto& name : log.columns()) {
+    matvar_t* var = Mat_VarRead(mat, name.c_str());
+    ASSERT_NE(var, nullptr) << name;
+    ASSERT_EQ(var->class_type, MAT_C_DOUBLE);
+    ASSERT_EQ(var->dims[0], log.rows());
+    const auto* data = static_cast<const double*>(var->data);
+    const std::vector<double> expected = log.Column(name);
+    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(data[i], expected[i]) << name << i;
+    Mat_VarFree(var);
+  }
+  Mat_Close(mat);
+}
