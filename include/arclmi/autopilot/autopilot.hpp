@@ -1,0 +1,285 @@
+#pragma once
+/// @file
+/// The cascaded ARC-LMI quadrotor autopilot of thesis Section 3.2 with the errata of
+/// shared/docs/thesis-errata.md (items 9-11, 15-19) applied; equations as implemented are in
+/// docs/autopilot.md.
+///
+///   outer loop (3.62)-(3.79): N, E position channels (ARC backstepping, regressor
+///     [-T u2, -Ndot|Ndot|], errata 18) -> u2, u4 -> phi_d, theta_d (errata 19), sat at pi/4
+///   inner loop (3.38)-(3.61): ARC-LMI altitude (adapts c_h and c_m = 1/m, errata 17) -> T;
+///     ARC-LMI roll, pitch, yaw (errata 15, 16) -> tau_phi, tau_theta, tau_psi
+///   motor mixing (3.19) with clamping to the rotor limits (errata 14).
+///
+/// Every channel is the one law of include/arclmi/control/arc_channel.hpp; the three
+/// controllers of the comparison are that law with the robust term off ("direct-adaptive")
+/// or the adaptation frozen ("drc"). Every LMI gain is synthesised from the channel's polytope
+/// in Build(), never pasted in.
+///
+/// Frames: N = local NED, B = FRD. Altitude h = -D. Euler angles ZYX (phi, theta, psi).
+
+#include <array>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include "arclmi/control/arc_channel.hpp"
+#include "arclmi/lmi/synthesis.hpp"
+#include "arclmi/vehicle/quadrotor_params.hpp"
+
+namespace arclmi::autopilot {
+
+/// The three controllers of the comparison (thesis Section 3.3.1, Figures 3.16-3.17).
+enum class ControllerType {
+  kArcLmi,              ///< "arc-lmi": robust term and adaptation on
+  kDirectAdaptive,      ///< "direct-adaptive": u_r = 0 in every channel
+  kDeterministicRobust  ///< "drc": estimates frozen at their initial values
+};
+
+/// "arc-lmi", "direct-adaptive" or "drc".
+[[nodiscard]] const char* ToString(ControllerType type);
+/// Inverse of ToString(); throws std::invalid_argument naming the allowed names.
+[[nodiscard]] ControllerType ParseControllerType(std::string_view name);
+/// The two switches of the channel law for a controller type: {robust_term, adaptation}.
+struct ChannelSwitches {
+  bool robust_term = true;
+  bool adaptation = true;
+};
+[[nodiscard]] ChannelSwitches SwitchesFor(ControllerType type);
+
+/// Design values of an ARC-LMI attitude channel (roll, pitch or yaw), (3.38)-(3.55).
+/// The uncertain coefficients c1..c3 lie in nominal * [1 - spread, 1 + spread] (sign-aware);
+/// the input gain c4 in nominal * [input_gain_min_ratio, input_gain_max_ratio].
+struct AttitudeChannelConfig {
+  double alpha_per_s = 8.0;           ///< [1/s] LMI decay rate alpha
+  double epsilon = 0.1;               ///< [rad^2/s^3] eps of (3.50) (bound on eta * smoothing loss)
+  double delta_radps2 = 2.0;          ///< [rad/s^2] bound on |Delta| (residuals, cross terms)
+  double coefficient_spread = 0.3;    ///< [-] relative half-width of the c1..c3 bounds
+  double input_gain_min_ratio = 0.85;  ///< [-] c4_min / c4_nominal
+  double input_gain_max_ratio = 1.2;   ///< [-] c4_max / c4_nominal
+  double gamma_coefficients = 1.0;     ///< [-] Gamma of the adapted c1..c3 (physical units)
+  double gamma_input_gain = 1.0e4;     ///< [-] Gamma of c4 (physical units, 1/(kg m^2))
+};
+
+/// Design values of the ARC-LMI altitude channel, (3.56)-(3.61) with errata 17.
+struct AltitudeChannelConfig {
+  double alpha_per_s = 2.5;     ///< [1/s] LMI decay rate
+  double epsilon = 1.0;         ///< [m^2/s^3] eps of (3.50)
+  double delta_mps2 = 10.0;     ///< [m/s^2] bound on |Delta_h| (a 7 m/s gust's drag ~9.6 m/s^2)
+  double mass_min_kg = 1.2;     ///< [kg] c_m = 1/m <= 1/mass_min
+  double mass_max_kg = 2.0;     ///< [kg] c_m = 1/m >= 1/mass_max
+  double gamma_c_m = 3.0;       ///< [-] Gamma of c_m
+  double c_h_min_per_m = 0.05;  ///< [1/m] lower bound of c_h = k_u / m
+  double c_h_max_per_m = 0.35;  ///< [1/m] upper bound of c_h
+  double gamma_c_h = 20.0;      ///< [-] Gamma of c_h
+};
+
+/// Design values of one ARC backstepping position channel (N or E), (3.62)-(3.74), errata 18.
+struct PositionChannelConfig {
+  double k_position_per_s = 1.5;  ///< [1/s] k1 (N) or k3 (E) of the virtual control alpha
+  double k_velocity_per_s = 3.0;  ///< [1/s] k2 (N) or k4 (E) of (3.70), (3.71)
+  double epsilon = 1.0;           ///< [m^2/s^3] eps of the robust term (eta = z2 of (3.64))
+  double delta_mps2 = 0.3;        ///< [m/s^2] bound on |Delta_N| (wind drag residual)
+  double mass_min_kg = 1.2;       ///< [kg] c1 = 1/m <= 1/mass_min
+  double mass_max_kg = 2.0;       ///< [kg] c1 = 1/m >= 1/mass_max
+  double gamma_c1 = 2.0;          ///< [-] Gamma of c1
+  double c2_min_per_m = 0.05;     ///< [1/m] lower bound of c2 = k_s / m
+  double c2_max_per_m = 0.35;     ///< [1/m] upper bound of c2
+  double gamma_c2 = 2.0;          ///< [-] Gamma of c2
+  /// Add the -z1 term of standard backstepping to (3.70) (errata 18; the thesis omits it).
+  bool backstepping_z1_term = true;
+};
+
+/// Critically damped second-order filter x'' = w^2 (x_cmd - x) - 2 w x' on phi_d, theta_d, psi_d
+/// supplying their first and second derivatives (design notes). Disabled: the thesis's
+/// phi_dot_d = theta_dot_d = 0, and psi_d with the Reference's own derivatives.
+struct CommandFilterConfig {
+  bool enabled = true;
+  double omega_roll_pitch_radps = 15.0;  ///< [rad/s] natural frequency for phi_d, theta_d
+  double omega_yaw_radps = 5.0;          ///< [rad/s] natural frequency for psi_d
+};
+
+struct AutopilotConfig {
+  ControllerType type = ControllerType::kArcLmi;
+  AttitudeChannelConfig roll;
+  AttitudeChannelConfig pitch{.alpha_per_s = 8.0};
+  AttitudeChannelConfig yaw{.alpha_per_s = 3.0, .epsilon = 0.1, .delta_radps2 = 1.0};
+  AltitudeChannelConfig altitude;
+  PositionChannelConfig north;
+  PositionChannelConfig east;
+  CommandFilterConfig command_filter;
+  /// [rad/s] bound on the pitch rate |q| in the roll and yaw polytopes (errata 15, 16): the
+  /// guarantee is regional, valid while |q| <= q_max.
+  double q_max_radps = 3.0;
+  /// [rad] the saturation angle of (3.79) on phi_d, theta_d (the thesis's "beta"; not the LMI's).
+  double max_tilt_rad = 0.7853981633974483;
+  /// [-] the floor on cos(theta) cos(phi) in the altitude law and on T / (m_nominal g) in the
+  /// position laws, so a momentary extreme attitude cannot divide by ~0.
+  double min_thrust_direction = 0.2;
+  /// Verification tolerance handed to the LMI synthesis.
+  double lmi_verify_tolerance = 1e-6;
+
+  /// Throws std::invalid_argument naming field, value, allowed range and unit.
+  void Validate() const;
+};
+
+/// The defaults of shared/docs/autopilot-design-notes.md for a controller type.
+[[nodiscard]] AutopilotConfig DefaultAutopilotConfig(ControllerType type = ControllerType::kArcLmi);
+
+/// The controller's channel coefficients computed from a model (Table 3.1 -> errata 16):
+/// roll   p_dot = c1 pq + c2 qr + c3 Omega_r q + c4 tau_phi + c_cross tau_psi        (3.38)
+/// pitch  q_dot = c1 pr + c2 (r^2 - p^2) - c3 Omega_r p + c4 tau_theta              (3.54)
+/// yaw    r_dot = c1 pq + c2 qr + c3 Omega_r q + c4 tau_psi + c_cross tau_phi        (3.55)
+/// with Omega_r = Omega1 - Omega2 + Omega3 - Omega4 (errata 10) and c_cross = I_xz / gamma.
+struct ChannelCoefficients {
+  Eigen::Vector4d roll;   ///< c1..c4 of (3.38)
+  Eigen::Vector4d pitch;  ///< c1q..c4q of (3.54)
+  Eigen::Vector4d yaw;    ///< c1r..c4r of (3.55), c1r per errata 11
+  double cross_per_kgm2 = 0.0;  ///< [1/(kg m^2)] I_xz / gamma, the known tau cross coupling
+};
+[[nodiscard]] ChannelCoefficients ComputeChannelCoefficients(const vehicle::QuadrotorParams& model);
+
+/// (3.69): u2 = c psi s theta c phi + s psi s phi, u4 = s psi s theta c phi - c psi s phi.
+[[nodiscard]] Eigen::Vector2d ThrustDirectionFromAngles(double phi_rad, double theta_rad,
+                                                        double psi_rad);
+
+struct AngleCommand {
+  double phi_d_rad = 0.0;
+  double theta_d_rad = 0.0;
+  bool saturated = false;  ///< an asin argument was clamped to [-1, 1] or an angle to max_tilt
+};
+/// (3.76), (3.77) and the corrected (3.78) (errata 19):
+///   phi_d = sat(asin(s psi u2 - c psi u4)),
+///   theta_d = sat(asin((c psi u2 + s psi u4) / cos phi_d)), phi_d after its saturation,
+/// asin arguments clamped to [-1, 1], sat at max_tilt_rad (3.79). Never throws.
+[[nodiscard]] AngleCommand InvertAngleCommands(double u2, double u4, double psi_rad,
+                                               double max_tilt_rad);
+
+/// Identifiers of the six channels, in evaluation order of the report arrays.
+enum Channel : int { kRoll = 0, kPitch, kYaw, kAltitude, kNorth, kEast, kChannelCount };
+[[nodiscard]] const char* ChannelName(int channel);
+
+/// The polytope of an ARC-LMI channel's error dynamics (roll, pitch, yaw, altitude):
+/// roll dA1 = [[0,0],[0,1]], psi1 = c1_tilde q in +-max|c1_tilde| q_max (errata 15);
+/// pitch and altitude none (A = A0); yaw dA1 = [[0,0],[0,1]], psi1 = c2r_tilde q (errata 16).
+/// Throws std::invalid_argument for kNorth / kEast (backstepping, no LMI).
+[[nodiscard]] lmi::PolytopicSystem ChannelPolytope(int channel, const AutopilotConfig& config,
+                                                   const vehicle::QuadrotorParams& model);
+
+/// Design result of one channel.
+struct ChannelDesignReport {
+  std::string name;
+  bool uses_lmi = false;              ///< false for the backstepping position channels
+  lmi::SynthesisResult synthesis;     ///< the LMI result with its verification (LMI channels)
+  control::ArcChannelConfig config;   ///< the channel law's configuration as used
+  /// sqrt(eps / (lambda_min(P) alpha)): the radius (2.40) certifies for z(0) = 0.
+  double certified_radius = 0.0;
+  std::string reason;  ///< empty when the channel is designed
+  [[nodiscard]] bool ok() const { return reason.empty(); }
+};
+
+struct DesignReport {
+  std::array<ChannelDesignReport, kChannelCount> channels;
+  bool ok = false;     ///< every channel designed and verified
+  std::string reason;  ///< first failing channel and why; empty when ok
+};
+
+/// Plant measurements available to the controller at one step.
+struct Measurement {
+  double t_s = 0.0;                                    ///< [s]
+  Eigen::Vector3d p_N_m = Eigen::Vector3d::Zero();     ///< [m] position in N (h = -D)
+  Eigen::Vector3d v_N_mps = Eigen::Vector3d::Zero();   ///< [m/s] inertial velocity in N
+  Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();  ///< [rad] phi, theta, psi (ZYX)
+  Eigen::Vector3d w_B_radps = Eigen::Vector3d::Zero();  ///< [rad/s] body rates p, q, r
+  Eigen::Vector4d omega_radps = Eigen::Vector4d::Zero();  ///< [rad/s] rotor speeds, for Omega_r
+};
+
+/// Guidance output at one step (NED; h_d = -p_d_N.z()).
+struct Reference {
+  Eigen::Vector3d p_d_N_m = Eigen::Vector3d::Zero();     ///< [m]
+  Eigen::Vector3d v_d_N_mps = Eigen::Vector3d::Zero();   ///< [m/s]
+  Eigen::Vector3d a_d_N_mps2 = Eigen::Vector3d::Zero();  ///< [m/s^2]
+  double psi_d_rad = 0.0;          ///< [rad] desired heading
+  double psi_dot_d_radps = 0.0;    ///< [rad/s] (used when the command filter is off)
+  double psi_ddot_d_radps2 = 0.0;  ///< [rad/s^2] (used when the command filter is off)
+};
+
+/// Telemetry of one channel at one step.
+struct ChannelTelemetry {
+  double z1 = 0.0;    ///< tracking error [rad] or [m]
+  double z2 = 0.0;    ///< rate error [rad/s] or [m/s]
+  double eta = 0.0;   ///< p12 z1 + p22 z2 (k1 z1 + z2 for position)
+  double u_m = 0.0, u_s = 0.0, u_r = 0.0, rho = 0.0;
+  double u = 0.0;     ///< the channel's output (torque, thrust or u2 / u4)
+  Eigen::Vector3d theta_hat = Eigen::Vector3d::Zero();  ///< estimates (unused entries 0)
+  double theta_u_hat = 0.0;  ///< input-gain estimate (c4, c_m or c1)
+  bool valid = true;
+};
+
+struct Command {
+  Eigen::Vector4d omega_cmd_radps = Eigen::Vector4d::Zero();  ///< [rad/s] clamped to limits
+  double thrust_newton = 0.0;                                 ///< [N] T from the altitude law
+  Eigen::Vector3d torque_B_Nm = Eigen::Vector3d::Zero();      ///< [N m] tau_phi, theta, psi
+  /// [rad] attitude command after the command filter (what the inner loop tracks).
+  Eigen::Vector3d euler_cmd_rad = Eigen::Vector3d::Zero();
+  /// [rad/s], [rad/s^2] its derivatives (zero for phi, theta without a filter).
+  Eigen::Vector3d euler_rate_cmd_radps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d euler_accel_cmd_radps2 = Eigen::Vector3d::Zero();
+  /// [rad] the raw outer-loop command (3.77), (3.78) before the filter, and psi_d.
+  Eigen::Vector3d euler_raw_cmd_rad = Eigen::Vector3d::Zero();
+  Eigen::Vector2d u2_u4 = Eigen::Vector2d::Zero();  ///< [-] intermediate inputs of (3.69)
+  double mass_estimate_kg = 0.0;  ///< [kg] 1 / c_m_hat of the altitude channel
+  bool any_rotor_saturated = false;
+  std::array<bool, 4> rotor_saturated{};
+  bool tilt_saturated = false;  ///< (3.79) or an asin clamp was active
+  /// False when the measurement, reference or dt was non-finite / invalid or the design
+  /// failed: the command then repeats the last valid one (hover trim before any) and no
+  /// estimate moves.
+  bool valid = true;
+  std::array<ChannelTelemetry, kChannelCount> channels{};
+};
+
+/// Everything the autopilot carries between steps.
+struct AutopilotState {
+  std::array<control::ArcChannelState, kChannelCount> estimates;
+  Eigen::Matrix<double, 3, 2> filter = Eigen::Matrix<double, 3, 2>::Zero();  ///< (x, xdot) rows phi, theta, psi
+  bool filter_initialized = false;
+  double tau_psi_prev_nm = 0.0;  ///< [N m] last yaw torque (roll's cross-term compensation)
+  Command last_command;
+  bool has_command = false;
+};
+
+class Autopilot {
+ public:
+  /// Synthesises every channel's LMI gain from its polytope; estimates start at the values of
+  /// `nominal_model` (Table 3.1: m_hat = 1.282 kg). Throws std::invalid_argument for a bad
+  /// config or model; an infeasible channel is reported in design(), not thrown.
+  static Autopilot Build(const AutopilotConfig& config,
+                         const vehicle::QuadrotorParams& nominal_model);
+
+  [[nodiscard]] const DesignReport& design() const { return design_; }
+  [[nodiscard]] const AutopilotConfig& config() const { return config_; }
+  [[nodiscard]] const vehicle::QuadrotorParams& model() const { return model_; }
+  [[nodiscard]] const ChannelCoefficients& coefficients() const { return coefficients_; }
+  [[nodiscard]] const AutopilotState& state() const { return state_; }
+
+  /// One controller step: measurement + reference -> rotor speed commands; then advances the
+  /// estimates (projection, clamped) and the command filter over dt_s. Never throws.
+  Command Update(const Measurement& measurement, const Reference& reference, double dt_s);
+
+  /// Estimates back to the nominal model, command filter re-initialised at the next Update().
+  void Reset();
+
+ private:
+  Autopilot() = default;
+
+  AutopilotConfig config_;
+  vehicle::QuadrotorParams model_;
+  ChannelCoefficients coefficients_;
+  DesignReport design_;
+  AutopilotState state_;
+  AutopilotState initial_state_;
+  std::array<control::ArcChannelInput, kChannelCount> inputs_;  ///< preallocated regressors
+};
+
+}  // namespace arclmi::autopilot
