@@ -1,1 +1,4 @@
-# Tests of the lmi domain are added here.
+# Tests of the lmi domain.
+arclmi_add_test(test_lmi_synthesis
+  SOURCES test_manipulator.cpp
+  LIBS arclmi_lmi)

@@ -37,8 +37,16 @@ struct PolytopicSystem {
 
 struct SynthesisOptions {
   double alpha = 1.0;  ///< [1/s] required decay rate, > 0
-  /// Tolerance of the independent eigenvalue verification (SDP interior-point accuracy).
+  /// Relative tolerance of the independent eigenvalue verification (SDP interior-point
+  /// accuracy); see Verification for how each check uses it. In (0, 1e-2].
   double verify_tolerance = 1e-6;
+  /// Relative safety margin: the SDP is solved for alpha (1 + alpha_margin), so that the
+  /// result verifies at alpha with room for the solver's last digits. >= 0.
+  double alpha_margin = 0.0;
+  /// The problem is homogeneous in (S, L, beta): it is solved with S >= solver_scale I and
+  /// the solution divided by solver_scale (errata item 5: keeps CSDP's numbers near 1 when
+  /// beta is large). 0 chooses it automatically; otherwise > 0.
+  double solver_scale = 0.0;
 };
 
 enum class SynthesisStatus {
@@ -57,6 +65,11 @@ struct Verification {
   double max_closed_loop_real_part = 0.0;        ///< of eig(A_j + B_j K); must be <= -alpha + tol
   double max_lyapunov_decay_eigenvalue = 0.0;    ///< of P Acl_j + Acl_j^T P + 2 alpha P; <= tol*scale
   double k_s_kt_over_beta = 0.0;                 ///< lambda_max(K S K^T) / beta; must be <= 1 + tol
+  /// [1/s] the largest a with P Acl_j + Acl_j^T P <= -2 a P at every vertex (generalised
+  /// eigenvalues of (P Acl_j + Acl_j^T P, P)); must be >= alpha (1 - tol). This is the
+  /// guarantee of Lemma 2.1.1 actually delivered by the numbers.
+  double certified_decay_rate = 0.0;
+  double tolerance = 0.0;                        ///< the relative tolerance used
   std::string failure;                           ///< which check failed, empty if passed
 };
 
@@ -68,7 +81,9 @@ struct SynthesisResult {
   double beta = 0.0;           ///< minimal bound on K S K^T (not ||K||^2; errata item 2)
   double lambda_min_P = 0.0;   ///< smallest eigenvalue of P, for the bound (2.40)
   Verification verification;
-  double solve_time_s = 0.0;   ///< wall time of the SDP solve
+  double solve_time_s = 0.0;   ///< [s] wall time of the SDP solve (set-up + CSDP)
+  int csdp_return_code = -1;   ///< CSDP's raw code (0 solved, 1/2 infeasible, 3 reduced, ...)
+  double solver_scale = 0.0;   ///< the c of S >= c I used by the solve that was kept
   [[nodiscard]] bool ok() const { return status == SynthesisStatus::kOptimal; }
 };
 
