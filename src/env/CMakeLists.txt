@@ -1,4 +1,9 @@
-# Placeholder until the env domain has sources.
-add_library(arclmi_env INTERFACE)
-target_include_directories(arclmi_env INTERFACE ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(arclmi_env INTERFACE Eigen3::Eigen)
+add_library(arclmi_env STATIC
+  constant_wind.cpp
+  dryden_parameters.cpp
+  dryden.cpp
+  gust.cpp
+  simulink_random.cpp
+  wind_field.cpp)
+target_include_directories(arclmi_env PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(arclmi_env PUBLIC Eigen3::Eigen PRIVATE arclmi_warnings)

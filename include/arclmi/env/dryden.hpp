@@ -1,0 +1,140 @@
+#pragma once
+/// @file
+/// Dryden continuous turbulence (MIL-F-8785C / MIL-HDBK-1797), a fixed-step, seeded re-implementation
+/// of the Simulink "Dryden Wind Turbulence Model (Continuous)" block (wind-models.md §1, §5).
+///
+/// Two filter banks run side by side on the same noise, as in the block (§1.6-1.7): the low-altitude
+/// bank (scales from W20, h clamped to 1000 ft) and the medium/high-altitude bank (L_high,
+/// sigma_high(h, POE)); the output is the low bank below 1000 ft, the high bank above 2000 ft and the
+/// linear blend of the two outputs in between. The filter states are normalised and sigma multiplies
+/// them at the output, so altitude and airspeed may change every step without transients.
+///
+/// Frames: the block's low-altitude axes are u along the horizontal direction of the 6 m wind, v
+/// horizontal to its right, w down (Earth axes), turned into body axes by the DCM. Our plant takes the
+/// air velocity in N, so we output v_N = R(psi) [u v w] without a DCM. The high-altitude bank, which
+/// the block expresses in body axes, is put in the same R(psi) axes (a hovering quadrotor's body x
+/// axis is not its flight direction, and this keeps the statistics independent of yaw); docs/wind.md.
+
+#include <cstdint>
+#include <random>
+
+#include <Eigen/Core>
+
+#include "arclmi/env/dryden_parameters.hpp"
+#include "arclmi/env/simulink_random.hpp"
+#include "arclmi/env/units.hpp"
+
+namespace arclmi::env {
+
+/// How the shaping filters are advanced over a step.
+enum class DrydenMode {
+  kExact,  ///< exact sampling of the continuous process driven by white noise (§5.2), any step
+  kZoh,    ///< MathWorks-compatible: noise N(0, pi/Ts) from the Simulink RNG held over Ts, filters
+           ///< advanced exactly for the held input (§5.3)
+};
+
+/// Signs of the turbulence pitch and yaw rates: the three Simulink library variants (§1.4).
+enum class RateSignVariant { kPlusQMinusR, kPlusQPlusR, kMinusQPlusR };
+
+/// Settings of the turbulence; defaults documented in docs/wind.md.
+struct DrydenOptions {
+  DrydenSpec spec = DrydenSpec::kMilF8785C;
+  double w20_mps = kLightW20Mps;  ///< [m/s] wind speed at 20 ft: the low-altitude intensity, >= 0
+  double from_deg = 0.0;          ///< [deg] 6 m wind direction (from, clockwise from north): low axes
+  ExceedanceProbability poe = ExceedanceProbability::k1e2Light;  ///< high-altitude intensity row
+  double l_high_m = FeetToMeters(kDefaultHighScaleLengthFt);     ///< [m] Lu at medium/high altitude
+  double wingspan_m = 0.55;       ///< [m] b of the rate filters (IRIS motor-to-motor diagonal)
+  DrydenMode mode = DrydenMode::kExact;
+  double noise_sample_time_s = 0.1;  ///< [s] Ts of the held noise (kZoh only), > 0
+  std::uint64_t seed = 42;        ///< kExact: seeds the streams; kZoh: block seeds seed .. seed+3
+  double airspeed_floor_mps = 1.0;   ///< [m/s] the filters see max(V, floor), >= 0 (§1.10)
+  bool stationary_start = false;  ///< kExact only: start from the stationary distribution, not 0
+  bool rates = false;             ///< also compute the turbulence angular rates p, q, r
+  RateSignVariant variant = RateSignVariant::kPlusQMinusR;
+};
+
+/// One sample of the turbulence.
+struct DrydenOutput {
+  Eigen::Vector3d v_N = Eigen::Vector3d::Zero();  ///< [m/s] turbulence velocity in N
+  Eigen::Vector3d w_N = Eigen::Vector3d::Zero();  ///< [rad/s] turbulence rates [p q r] in R(psi)
+                                                  ///< axes expressed in N; zero if rates are off
+  Eigen::Vector3d uvw_mps = Eigen::Vector3d::Zero();  ///< [m/s] blended [u v w] in turbulence axes
+  Eigen::Vector3d pqr_rps = Eigen::Vector3d::Zero();  ///< [rad/s] blended [p q r] in turbulence axes
+  Eigen::Vector3d uvw_low_mps = Eigen::Vector3d::Zero();   ///< [m/s] the low bank alone
+  Eigen::Vector3d uvw_high_mps = Eigen::Vector3d::Zero();  ///< [m/s] the high bank alone
+  double high_weight = 0.0;  ///< weight of the high bank in the blend, 0 .. 1
+};
+
+/// The filter coefficients of one transverse (v or w) channel over one step (exact mode, §5.2):
+/// x_{k+1} = phi x_k + chol [eta1 eta2]^T for the normalised states [p1 p2].
+struct TransverseExactStep {
+  Eigen::Matrix2d phi;
+  Eigen::Matrix2d chol;  ///< lower-triangular Cholesky factor of the step covariance Q
+  Eigen::Matrix2d q;     ///< Q = P - phi P phi^T, P = [[1, 1/2], [1/2, 1/2]]
+};
+/// Coefficients for r = V dt / L (L in 8785C notation), with series for small r; r = 0 freezes.
+[[nodiscard]] TransverseExactStep TransverseExactCoefficients(double r);
+
+/// Regularised lower incomplete gamma P(n, x) for n = 1, 2, 3 and x >= 0, accurate for small x.
+[[nodiscard]] double RegularizedGammaP(int n, double x);
+
+/// The continuous-time turbulence of §1 advanced step by step. A value type: copy it to branch.
+class DrydenTurbulence {
+ public:
+  /// Throws std::invalid_argument naming the field if an option is out of range.
+  explicit DrydenTurbulence(const DrydenOptions& options);
+
+  /// The output at the current state for height h_m [m] above ground (sigma and the blend use h).
+  [[nodiscard]] DrydenOutput Output(double h_m) const;
+
+  /// Returns the output at the start of the step [t_s, t_s + dt_s), then advances the state over
+  /// it with h_m and the airspeed (floored) held. airspeed_mps: [m/s] speed relative to the mean
+  /// air; a NaN or negative value is treated as 0 (then the floor applies). dt_s > 0 or throws.
+  DrydenOutput Step(double t_s, double dt_s, double h_m, double airspeed_mps);
+
+  [[nodiscard]] const DrydenOptions& options() const { return options_; }
+  /// The scales of both banks at h_m (what the filters use at that height).
+  [[nodiscard]] DrydenScales LowScales(double h_m) const;
+  [[nodiscard]] DrydenScales HighScales(double h_m) const;
+  /// [m/s] noise currently held on u, v, w, p (kZoh), for tests against the Simulink block.
+  [[nodiscard]] Eigen::Vector4d HeldNoise() const { return held_noise_; }
+
+ private:
+  /// Normalised states of one bank; see dryden.cpp for their definitions per mode.
+  struct Bank {
+    double u = 0.0;
+    Eigen::Vector2d v = Eigen::Vector2d::Zero();
+    Eigen::Vector2d w = Eigen::Vector2d::Zero();
+    double p = 0.0;
+    double q = 0.0;  ///< low-passed unit-sigma w (augmented state for q)
+    double r = 0.0;  ///< low-passed unit-sigma v (augmented state for r)
+  };
+  /// Independent N(0,1) draws for the exact mode, one stream per channel.
+  struct Noise {
+    double u, v1, v2, w1, w2, p, q, r;
+  };
+
+  void Initialise(double h_m);
+  void AdvanceExact(double dt_s, double h_m, double v_mps);
+  void AdvanceZoh(double t_s, double dt_s, double h_m, double v_mps);
+  void AdvanceZohSegment(double dt_s, double h_m, double v_mps);
+  void AdvanceBankExact(Bank& bank, const DrydenScales& s, const Noise& n, double dt_s,
+                        double v_mps) const;
+  void AdvanceBankZoh(Bank& bank, const DrydenScales& s, double dt_s, double v_mps) const;
+  [[nodiscard]] Eigen::Matrix<double, 6, 1> BankOutput(const Bank& bank,
+                                                       const DrydenScales& s) const;
+  void DrawHeldNoise();
+  double Normal(int channel);
+
+  DrydenOptions options_;
+  Bank low_;
+  Bank high_;
+  bool initialised_ = false;
+  std::mt19937_64 streams_[8];  ///< kExact: u, v1, v2, w1, w2, p, q, r
+  SimulinkNormalRng zoh_rng_[4] = {SimulinkNormalRng(0), SimulinkNormalRng(0), SimulinkNormalRng(0),
+                                   SimulinkNormalRng(0)};
+  Eigen::Vector4d held_noise_ = Eigen::Vector4d::Zero();
+  long next_hit_ = 1;  ///< kZoh: the next sample hit is at next_hit_ * Ts
+};
+
+}  // namespace arclmi::env
