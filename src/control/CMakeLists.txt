@@ -1,4 +1,6 @@
-# Placeholder until the control domain has sources.
-add_library(arclmi_control INTERFACE)
-target_include_directories(arclmi_control INTERFACE ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(arclmi_control INTERFACE Eigen3::Eigen)
+# The ARC-LMI channel law (thesis Section 2.2) and its feedback design (Lemma 2.1.1).
+add_library(arclmi_control STATIC
+  arc_channel.cpp
+  channel_design.cpp)
+target_include_directories(arclmi_control PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(arclmi_control PUBLIC arclmi_lmi Eigen3::Eigen PRIVATE arclmi_warnings)

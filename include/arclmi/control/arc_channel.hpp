@@ -11,6 +11,20 @@
 /// "deterministic robust" (estimates frozen) comparison controllers.
 /// Pure functions of (config, state, input): no I/O, no hidden state; never throws on the
 /// flight path (Validate() is the one place that throws).
+///
+/// Sign conventions (derived in arc_channel.cpp):
+///   theta_tilde = theta - theta_hat, so the closed loop is
+///   z2_dot = u_s + u_r + phi_model^T theta_tilde + Delta   (known input gain), and with
+///   g = g_u theta_u:  g u = u_bar + (g_u u) theta_u_tilde, i.e. the input-gain regressor is
+///   phi_u = g_u u and theta_u_hat_dot = Proj(gamma_u g_u u eta).
+/// The part of phi_model^T theta_tilde that is not phi_adapt^T theta_tilde must be covered by
+/// the polytope the gain K was synthesised for (e.g. (2.52) for the manipulator).
+/// With an uncertain input gain (errata item 9) rho is taken in closed form,
+///   r = min((theta_u_max - theta_u_min) / theta_u_hat, max_input_gain_ratio),
+///   rho = (rho0 + r |u_m + u_s|) / (1 - r),  rho0 = delta + |phi_adapt|^T (theta_max - theta_min),
+/// which satisfies rho >= rho0 + r (|u_m + u_s| + |u_r|) because |u_r| <= rho. The guarantee
+/// needs the cap inactive: (theta_u_max - theta_u_min) / theta_u_min <= max_input_gain_ratio
+/// (ArcChannelOutput::input_gain_ratio_capped reports when it is not).
 
 #include <Eigen/Core>
 
@@ -32,6 +46,7 @@ struct ArcChannelConfig {
   Eigen::VectorXd gamma;      ///< diagonal of Gamma (size p), > 0
 
   /// Remark 2.2.1: g = g_u theta_u with theta_u uncertain in [theta_u_min, theta_u_max].
+  /// When false, theta_u_hat is ignored and u = u_bar / g_u.
   bool input_gain_uncertain = false;
   double theta_u_min = 1.0;
   double theta_u_max = 1.0;
@@ -75,6 +90,14 @@ struct ArcChannelOutput {
   double eta = 0.0;
   Eigen::VectorXd theta_hat_dot;  ///< projected rates (zero when adaptation is off)
   double theta_u_hat_dot = 0.0;
+  /// r of the closed-form rho (errata item 9); 0 when the input gain is known.
+  double input_gain_ratio = 0.0;
+  /// True when r hit max_input_gain_ratio: rho then no longer bounds the input-gain error.
+  bool input_gain_ratio_capped = false;
+  /// False when the input was unusable: vector sizes disagree with the config (then every
+  /// output is zero), delta < 0, g_u theta_u_hat = 0, or a non-finite result. When false the
+  /// rates are zero, so AdvanceEstimates() keeps the estimates.
+  bool valid = true;
 };
 
 /// Evaluates the law at one instant.
@@ -98,5 +121,9 @@ struct ArcChannelOutput {
 /// The prescribed bound (2.40), errata item 4:
 /// ||z(t)|| <= sqrt(eps / (lambda_min(P) alpha) (1 - exp(-2 alpha t))), valid for z(0) = 0.
 [[nodiscard]] double ErrorBound(const ArcChannelConfig& config, double t_s);
+
+/// The level bound behind (2.40), (2.39) times 2: z^T P z <= eps / alpha (1 - exp(-2 alpha t))
+/// for z(0) = 0. Tighter than ErrorBound() in every direction but the weakest one of P.
+[[nodiscard]] double LyapunovLevelBound(const ArcChannelConfig& config, double t_s);
 
 }  // namespace arclmi::control

@@ -1,0 +1,212 @@
+#include "arclmi/control/arc_channel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+namespace arclmi::control {
+
+namespace {
+
+[[noreturn]] void Fail(const std::string& field, double value, const std::string& allowed) {
+  std::ostringstream s;
+  s << "ArcChannelConfig." << field << " = " << value << ": must be " << allowed;
+  throw std::invalid_argument(s.str());
+}
+
+void RequireFinite(const std::string& field, double value) {
+  if (!std::isfinite(value)) Fail(field, value, "finite");
+}
+
+}  // namespace
+
+void ArcChannelConfig::Validate() const {
+  for (int j = 0; j < 2; ++j) RequireFinite("K(" + std::to_string(j) + ")", K(j));
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      RequireFinite("P(" + std::to_string(i) + "," + std::to_string(j) + ")", P(i, j));
+    }
+  }
+  // P comes from an SDP: symmetric to solver accuracy, not bit for bit.
+  constexpr double kSymmetryTol = 1e-9;
+  if (std::abs(P(0, 1) - P(1, 0)) > kSymmetryTol * (1.0 + P.cwiseAbs().maxCoeff())) {
+    Fail("P(0,1) - P(1,0)", P(0, 1) - P(1, 0), "0 (P symmetric)");
+  }
+  const double eig_min = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(P).eigenvalues()(0);
+  if (!(eig_min > 0.0)) Fail("lambda_min(P)", eig_min, "> 0 (P positive definite)");
+  if (!(alpha > 0.0) || !std::isfinite(alpha)) Fail("alpha", alpha, "> 0 and finite [1/s]");
+  if (!(lambda_min_P > 0.0)) Fail("lambda_min_P", lambda_min_P, "> 0");
+  // A value above the true eigenvalue would make ErrorBound() promise too much.
+  constexpr double kEigRelTol = 1e-9;
+  if (lambda_min_P > eig_min * (1.0 + kEigRelTol)) {
+    Fail("lambda_min_P", lambda_min_P,
+         "<= the smallest eigenvalue of P (" + std::to_string(eig_min) + ")");
+  }
+  if (!(epsilon > 0.0) || !std::isfinite(epsilon)) Fail("epsilon", epsilon, "> 0 and finite");
+  if (!(kappa > 0.0) || !std::isfinite(kappa)) Fail("kappa", kappa, "> 0 and finite");
+
+  const auto p = theta_min.size();
+  if (theta_max.size() != p) {
+    Fail("theta_max.size()", static_cast<double>(theta_max.size()),
+         "theta_min.size() = " + std::to_string(p));
+  }
+  if (gamma.size() != p) {
+    Fail("gamma.size()", static_cast<double>(gamma.size()),
+         "theta_min.size() = " + std::to_string(p));
+  }
+  for (Eigen::Index i = 0; i < p; ++i) {
+    // Appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on "(" + std::string.
+    std::string idx = "(";
+    idx += std::to_string(i);
+    idx += ")";
+    RequireFinite("theta_min" + idx, theta_min(i));
+    RequireFinite("theta_max" + idx, theta_max(i));
+    if (theta_max(i) < theta_min(i)) {
+      Fail("theta_max" + idx, theta_max(i), ">= theta_min" + idx + " = " +
+                                                std::to_string(theta_min(i)));
+    }
+    if (!(gamma(i) > 0.0) || !std::isfinite(gamma(i))) Fail("gamma" + idx, gamma(i), "> 0");
+  }
+  if (input_gain_uncertain) {
+    RequireFinite("theta_u_max", theta_u_max);
+    if (!(theta_u_min > 0.0) || !std::isfinite(theta_u_min)) {
+      Fail("theta_u_min", theta_u_min, "> 0 (the input gain must keep its sign)");
+    }
+    if (theta_u_max < theta_u_min) {
+      Fail("theta_u_max", theta_u_max, ">= theta_u_min = " + std::to_string(theta_u_min));
+    }
+    if (!(gamma_u >= 0.0) || !std::isfinite(gamma_u)) Fail("gamma_u", gamma_u, ">= 0");
+    if (!(max_input_gain_ratio > 0.0 && max_input_gain_ratio < 1.0)) {
+      Fail("max_input_gain_ratio", max_input_gain_ratio, "in (0, 1)");
+    }
+  }
+}
+
+double ProjectRate(double theta_hat, double rate, double theta_min, double theta_max) {
+  // (2.20) with >= / <= (errata item 8): after a clamp the estimate sits exactly on the
+  // bound, and a discrete step may even leave it a rounding error outside.
+  if (theta_hat >= theta_max && rate > 0.0) return 0.0;
+  if (theta_hat <= theta_min && rate < 0.0) return 0.0;
+  return rate;
+}
+
+double SmoothedRobustTerm(double rho, double eta, double epsilon, double kappa) {
+  // (2.32): S(rho sgn eta) = rho tanh(kappa rho eta / eps); u_r = -S (2.28).
+  return -rho * std::tanh(kappa * rho * eta / epsilon);
+}
+
+double ErrorBound(const ArcChannelConfig& config, double t_s) {
+  if (!(t_s > 0.0)) return 0.0;
+  // -expm1(-x) = 1 - exp(-x) without cancellation for small t.
+  const double growth = -std::expm1(-2.0 * config.alpha * t_s);
+  return std::sqrt(config.epsilon / (config.lambda_min_P * config.alpha) * growth);
+}
+
+double LyapunovLevelBound(const ArcChannelConfig& config, double t_s) {
+  if (!(t_s > 0.0)) return 0.0;
+  return config.epsilon / config.alpha * -std::expm1(-2.0 * config.alpha * t_s);
+}
+
+ArcChannelOutput EvaluateArcChannel(const ArcChannelConfig& config, const ArcChannelState& state,
+                                    const ArcChannelInput& input) {
+  ArcChannelOutput out;
+  const Eigen::Index p = config.theta_min.size();
+  out.theta_hat_dot = Eigen::VectorXd::Zero(p);
+  if (state.theta_hat.size() != p || input.phi_model.size() != p ||
+      input.phi_adapt.size() != p || config.theta_max.size() != p || config.gamma.size() != p) {
+    out.valid = false;  // sizes disagree: a wiring bug; command nothing rather than read past ends
+    return out;
+  }
+  const Eigen::Vector2d z(input.z1, input.z2);
+
+  // eta = [0 1] P z (2.29): the Lyapunov gradient along the input direction.
+  out.eta = config.P(1, 0) * z(0) + config.P(1, 1) * z(1);
+  // u_m (2.23): feedback-linearising model compensation with the current estimates.
+  out.u_m = input.xdd_d - input.f_known - input.phi_model.dot(state.theta_hat);
+  // u_s = +K z (2.25), thesis sign (errata item 3): K has negative entries.
+  out.u_s = config.K.dot(z);
+
+  // rho0 (2.31): |phi_adapt|^T (theta_max - theta_min) + delta >= |phi_adapt^T theta_tilde + Delta|.
+  double rho0 = input.delta;
+  for (Eigen::Index i = 0; i < p; ++i) {
+    rho0 += std::abs(input.phi_adapt(i)) * (config.theta_max(i) - config.theta_min(i));
+  }
+
+  // Input gain of the plant: g = g_u theta_u.
+  double gain = input.g_u;
+  if (config.input_gain_uncertain) {
+    // Remark 2.2.1 and errata item 9. With u = u_bar / (g_u theta_u_hat),
+    //   g_u theta_u u = u_bar + (g_u u) theta_u_tilde,   theta_u_tilde = theta_u - theta_u_hat,
+    // so the extra uncertainty is |g_u u| |theta_u_tilde| <= r |u_m + u_s + u_r| with
+    // r = (theta_u_max - theta_u_min) / theta_u_hat. Using |u_r| <= rho,
+    //   rho >= rho0 + r (|u_m + u_s| + rho)  <=>  rho >= (rho0 + r |u_m + u_s|) / (1 - r).
+    const double r_raw = (config.theta_u_max - config.theta_u_min) / state.theta_u_hat;
+    out.input_gain_ratio = std::min(r_raw, config.max_input_gain_ratio);
+    out.input_gain_ratio_capped = r_raw > config.max_input_gain_ratio;
+    out.rho = (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) /
+              (1.0 - out.input_gain_ratio);
+    gain *= state.theta_u_hat;
+  } else {
+    out.rho = rho0;
+  }
+
+  out.u_r = config.robust_term ? SmoothedRobustTerm(out.rho, out.eta, config.epsilon, config.kappa)
+                               : 0.0;
+  out.u_bar = out.u_m + out.u_s + out.u_r;
+  out.u = out.u_bar / gain;  // (2.34) / Remark 2.2.1
+
+  out.valid = std::isfinite(out.u) && std::isfinite(out.rho) && std::isfinite(out.eta) &&
+              input.delta >= 0.0 && gain != 0.0;
+  if (!config.adaptation || !out.valid) return out;  // rates stay zero: estimates protected
+
+  // (2.35) with (2.20): theta_hat_dot = Proj(Gamma phi_adapt eta). From the Lyapunov
+  // function V = z^T P z / 2 + theta_tilde^T Gamma^-1 theta_tilde / 2 the cross term is
+  // eta phi_adapt^T theta_tilde, and theta_tilde_dot = -theta_hat_dot cancels it.
+  for (Eigen::Index i = 0; i < p; ++i) {
+    out.theta_hat_dot(i) = ProjectRate(state.theta_hat(i), config.gamma(i) * input.phi_adapt(i) * out.eta,
+                                       config.theta_min(i), config.theta_max(i));
+  }
+  if (config.input_gain_uncertain) {
+    // Regressor of theta_u_tilde is phi_u = g_u u (above): theta_u_hat_dot = Proj(gamma_u g_u u eta).
+    out.theta_u_hat_dot = ProjectRate(state.theta_u_hat, config.gamma_u * input.g_u * out.u * out.eta,
+                                      config.theta_u_min, config.theta_u_max);
+  }
+  for (Eigen::Index i = 0; i < p; ++i) {
+    if (!std::isfinite(out.theta_hat_dot(i))) out.valid = false;
+  }
+  if (!std::isfinite(out.theta_u_hat_dot)) out.valid = false;
+  if (!out.valid) {
+    out.theta_hat_dot.setZero();
+    out.theta_u_hat_dot = 0.0;
+  }
+  return out;
+}
+
+ArcChannelState AdvanceEstimates(const ArcChannelConfig& config, const ArcChannelState& state,
+                                 const ArcChannelOutput& output, double dt_s) {
+  ArcChannelState next = state;
+  const Eigen::Index p = config.theta_min.size();
+  if (!config.adaptation || !(dt_s > 0.0) || !std::isfinite(dt_s) ||
+      state.theta_hat.size() != p || output.theta_hat_dot.size() != p ||
+      config.theta_max.size() != p) {
+    return next;
+  }
+  for (Eigen::Index i = 0; i < p; ++i) {
+    const double rate = output.theta_hat_dot(i);
+    if (!std::isfinite(rate)) continue;
+    // Forward Euler, then the clamp of errata item 8 (one step can overshoot a bound).
+    next.theta_hat(i) =
+        std::clamp(state.theta_hat(i) + dt_s * rate, config.theta_min(i), config.theta_max(i));
+  }
+  if (config.input_gain_uncertain && std::isfinite(output.theta_u_hat_dot)) {
+    next.theta_u_hat = std::clamp(state.theta_u_hat + dt_s * output.theta_u_hat_dot,
+                                  config.theta_u_min, config.theta_u_max);
+  }
+  return next;
+}
+
+}  // namespace arclmi::control
