@@ -1,4 +1,8 @@
-# Placeholder until the autopilot domain has sources.
-add_library(arclmi_autopilot INTERFACE)
-target_include_directories(arclmi_autopilot INTERFACE ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(arclmi_autopilot INTERFACE Eigen3::Eigen)
+# The cascaded ARC-LMI quadrotor autopilot (thesis Section 3.2).
+add_library(arclmi_autopilot STATIC
+  autopilot.cpp
+  channels.cpp)
+target_include_directories(arclmi_autopilot PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(arclmi_autopilot
+  PUBLIC arclmi_control arclmi_lmi arclmi_vehicle Eigen3::Eigen
+  PRIVATE arclmi_warnings)

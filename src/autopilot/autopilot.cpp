@@ -1,0 +1,426 @@
+// The cascaded autopilot: Build() designs the six channels, Update() runs one step.
+// Equations, errata and design choices: docs/autopilot.md.
+
+#include "arclmi/autopilot/autopilot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+#include "arclmi/control/channel_design.hpp"
+#include "arclmi/vehicle/quadrotor_model.hpp"
+
+namespace arclmi::autopilot {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// (-pi, pi]
+double WrapPi(double a) {
+  a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
+  return a <= -kPi ? a + 2.0 * kPi : a;
+}
+
+Eigen::VectorXd Vec(std::initializer_list<double> v) {
+  Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
+  Eigen::Index i = 0;
+  for (double e : v) x(i++) = e;
+  return x;
+}
+
+/// Bounds nominal * (1 -+ spread), ordered whatever the sign of nominal.
+std::pair<double, double> Spread(double nominal, double spread) {
+  const double a = nominal * (1.0 - spread), b = nominal * (1.0 + spread);
+  return {std::min(a, b), std::max(a, b)};
+}
+
+control::ArcChannelConfig AttitudeBase(const AttitudeChannelConfig& c, const Eigen::Vector4d& coef,
+                                       ChannelSwitches sw) {
+  control::ArcChannelConfig base;
+  base.epsilon = c.epsilon;
+  base.theta_min.resize(3);
+  base.theta_max.resize(3);
+  for (int i = 0; i < 3; ++i) {
+    const auto [lo, hi] = Spread(coef(i), c.coefficient_spread);
+    base.theta_min(i) = lo;
+    base.theta_max(i) = hi;
+  }
+  base.gamma = Eigen::VectorXd::Constant(3, c.gamma_coefficients);
+  base.input_gain_uncertain = true;
+  base.theta_u_min = coef(3) * c.input_gain_min_ratio;
+  base.theta_u_max = coef(3) * c.input_gain_max_ratio;
+  base.gamma_u = c.gamma_input_gain;
+  base.robust_term = sw.robust_term;
+  base.adaptation = sw.adaptation;
+  return base;
+}
+
+/// Position channel (3.64)-(3.74) written in the channel law's coordinates z = (N - N_d,
+/// Ndot - Ndot_d): the backstepping error z2_bs = Ndot - alpha_N = z2 + k1 z1 is eta of
+/// P = [[1 + k1^2, k1], [k1, 1]] (V = (z1^2 + z2_bs^2) / 2 = z^T P z / 2), and (3.70) with the
+/// -z1 term (errata 18) is u_s = K z, K = [-(1 + k1 k2), -(k1 + k2)] (without it -k1 k2).
+control::ArcChannelConfig PositionConfig(const PositionChannelConfig& c, ChannelSwitches sw,
+                                         double* alpha_out) {
+  const double k1 = c.k_position_per_s, k2 = c.k_velocity_per_s;
+  const double z1_term = c.backstepping_z1_term ? 1.0 : 0.0;
+  const Eigen::RowVector2d K(-(z1_term + k1 * k2), -(k1 + k2));
+  Eigen::Matrix2d P;
+  P << 1.0 + k1 * k1, k1, k1, 1.0;
+  // V_dot = -k1 z1^2 - k2 z2_bs^2 + (1 - z1_term) z1 z2_bs <= -2 alpha V.
+  Eigen::Matrix2d Q;
+  Q << k1, -(1.0 - z1_term) / 2.0, -(1.0 - z1_term) / 2.0, k2;
+  const double alpha = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Q).eigenvalues()(0);
+  *alpha_out = alpha;
+  control::ArcChannelConfig base;
+  base.epsilon = c.epsilon;
+  base.theta_min = Vec({c.c2_min_per_m});
+  base.theta_max = Vec({c.c2_max_per_m});
+  base.gamma = Vec({c.gamma_c2});
+  base.input_gain_uncertain = true;  // c1 = 1/m on g_u = -T (errata 18)
+  base.theta_u_min = 1.0 / c.mass_max_kg;
+  base.theta_u_max = 1.0 / c.mass_min_kg;
+  base.gamma_u = c.gamma_c1;
+  base.robust_term = sw.robust_term;
+  base.adaptation = sw.adaptation;
+  return control::WithFeedback(base, K, P, alpha);
+}
+
+void RequireInside(const std::string& what, double value, double lo, double hi,
+                   const std::string& unit) {
+  if (!(value >= lo && value <= hi)) {
+    throw std::invalid_argument("Autopilot::Build: nominal " + what + " = " +
+                                std::to_string(value) + " lies outside its bounds [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "] [" + unit +
+                                "]: the initial estimate must be inside the projection box");
+  }
+}
+
+void FillTelemetry(const control::ArcChannelInput& in, const control::ArcChannelOutput& out,
+                   const control::ArcChannelState& st, ChannelTelemetry* t) {
+  t->z1 = in.z1;
+  t->z2 = in.z2;
+  t->eta = out.eta;
+  t->u_m = out.u_m;
+  t->u_s = out.u_s;
+  t->u_r = out.u_r;
+  t->rho = out.rho;
+  t->u = out.u;
+  t->theta_hat.setZero();
+  for (Eigen::Index i = 0; i < std::min<Eigen::Index>(3, st.theta_hat.size()); ++i) {
+    t->theta_hat(i) = st.theta_hat(i);
+  }
+  t->theta_u_hat = st.theta_u_hat;
+  t->valid = out.valid;
+}
+
+/// One exact (zero-order-hold input) step of x'' = w^2 (u - x) - 2 w x' over dt.
+void AdvanceFilter(double u, double w, double dt, double* x, double* xdot) {
+  const double e = *x - u, ed = *xdot;
+  const double b = ed + w * e;
+  const double decay = std::exp(-w * dt);
+  *x = u + (e + b * dt) * decay;
+  *xdot = (ed - w * b * dt) * decay;
+}
+
+}  // namespace
+
+Autopilot Autopilot::Build(const AutopilotConfig& config,
+                           const vehicle::QuadrotorParams& nominal_model) {
+  config.Validate();
+  nominal_model.Validate();
+  const double m = nominal_model.mass_kg;
+  RequireInside("mass (altitude.mass_min_kg .. mass_max_kg)", m, config.altitude.mass_min_kg,
+                config.altitude.mass_max_kg, "kg");
+  RequireInside("mass (north.mass_min_kg .. mass_max_kg)", m, config.north.mass_min_kg,
+                config.north.mass_max_kg, "kg");
+  RequireInside("mass (east.mass_min_kg .. mass_max_kg)", m, config.east.mass_min_kg,
+                config.east.mass_max_kg, "kg");
+  RequireInside("c_h = k_u / m", nominal_model.k_u_kg_per_m / m, config.altitude.c_h_min_per_m,
+                config.altitude.c_h_max_per_m, "1/m");
+  RequireInside("c2 = k_s / m (north)", nominal_model.k_s_kg_per_m / m, config.north.c2_min_per_m,
+                config.north.c2_max_per_m, "1/m");
+  RequireInside("c2 = k_s / m (east)", nominal_model.k_s_kg_per_m / m, config.east.c2_min_per_m,
+                config.east.c2_max_per_m, "1/m");
+
+  Autopilot ap;
+  ap.config_ = config;
+  ap.model_ = nominal_model;
+  ap.coefficients_ = ComputeChannelCoefficients(nominal_model);
+  const ChannelCoefficients& c = ap.coefficients_;
+  const ChannelSwitches sw = SwitchesFor(config.type);
+
+  // Base configurations (bounds, Gamma, switches); K, P come from the synthesis below.
+  std::array<control::ArcChannelConfig, kChannelCount> base;
+  base[kRoll] = AttitudeBase(config.roll, c.roll, sw);
+  base[kPitch] = AttitudeBase(config.pitch, c.pitch, sw);
+  base[kYaw] = AttitudeBase(config.yaw, c.yaw, sw);
+  {
+    control::ArcChannelConfig& a = base[kAltitude];
+    a.epsilon = config.altitude.epsilon;
+    a.theta_min = Vec({config.altitude.c_h_min_per_m});
+    a.theta_max = Vec({config.altitude.c_h_max_per_m});
+    a.gamma = Vec({config.altitude.gamma_c_h});
+    a.input_gain_uncertain = true;  // c_m = 1/m on g_u = cos(theta) cos(phi) (errata 17)
+    a.theta_u_min = 1.0 / config.altitude.mass_max_kg;
+    a.theta_u_max = 1.0 / config.altitude.mass_min_kg;
+    a.gamma_u = config.altitude.gamma_c_m;
+    a.robust_term = sw.robust_term;
+    a.adaptation = sw.adaptation;
+  }
+  const double alpha[4] = {config.roll.alpha_per_s, config.pitch.alpha_per_s,
+                           config.yaw.alpha_per_s, config.altitude.alpha_per_s};
+
+  DesignReport& report = ap.design_;
+  report.ok = true;
+  for (int ch = 0; ch < kChannelCount; ++ch) {
+    ChannelDesignReport& r = report.channels[ch];
+    r.name = ChannelName(ch);
+    if (ch <= kAltitude) {
+      r.uses_lmi = true;
+      lmi::SynthesisOptions opt;
+      opt.alpha = alpha[ch];
+      opt.verify_tolerance = config.lmi_verify_tolerance;
+      control::ArcChannelDesign d =
+          control::DesignArcChannel(ChannelPolytope(ch, config, nominal_model), opt, base[ch]);
+      r.synthesis = d.synthesis;
+      r.config = d.config;
+      if (!d.ok()) {
+        r.reason = d.reason.empty() ? std::string(lmi::ToString(d.synthesis.status)) + ": " +
+                                          d.synthesis.reason
+                                    : d.reason;
+      }
+    } else {
+      double a = 0.0;
+      r.config = PositionConfig(ch == kNorth ? config.north : config.east, sw, &a);
+    }
+    if (r.ok()) {
+      r.certified_radius =
+          std::sqrt(r.config.epsilon / (r.config.lambda_min_P * r.config.alpha));
+    } else if (report.ok) {
+      report.ok = false;
+      report.reason = r.name + " channel: " + r.reason;
+    }
+  }
+
+  // Initial estimates: the nominal model (Table 3.1, no package: errata 23).
+  AutopilotState& st = ap.initial_state_;
+  st.estimates[kRoll].theta_hat = c.roll.head<3>();
+  st.estimates[kRoll].theta_u_hat = c.roll(3);
+  st.estimates[kPitch].theta_hat = c.pitch.head<3>();
+  st.estimates[kPitch].theta_u_hat = c.pitch(3);
+  st.estimates[kYaw].theta_hat = c.yaw.head<3>();
+  st.estimates[kYaw].theta_u_hat = c.yaw(3);
+  st.estimates[kAltitude].theta_hat = Vec({nominal_model.k_u_kg_per_m / m});
+  st.estimates[kAltitude].theta_u_hat = 1.0 / m;
+  for (int ch : {kNorth, kEast}) {
+    st.estimates[ch].theta_hat = Vec({nominal_model.k_s_kg_per_m / m});
+    st.estimates[ch].theta_u_hat = 1.0 / m;
+  }
+  for (int ch = 0; ch < kChannelCount; ++ch) {
+    const Eigen::Index p = st.estimates[ch].theta_hat.size();
+    ap.inputs_[ch].phi_model = Eigen::VectorXd::Zero(p);
+    ap.inputs_[ch].phi_adapt = Eigen::VectorXd::Zero(p);
+  }
+  // The hover trim of the nominal model is the fallback command before any valid step.
+  {
+    Command& h = st.last_command;
+    const vehicle::RotorCommand rc =
+        vehicle::MixToRotorSpeeds(m * nominal_model.g_mps2, Eigen::Vector3d::Zero(), nominal_model);
+    h.omega_cmd_radps = rc.omega_radps;
+    h.thrust_newton = m * nominal_model.g_mps2;
+    h.mass_estimate_kg = m;
+    h.rotor_saturated = rc.saturated;
+    h.any_rotor_saturated = rc.AnySaturated();
+    h.valid = false;
+  }
+  ap.state_ = st;
+  return ap;
+}
+
+void Autopilot::Reset() { state_ = initial_state_; }
+
+Command Autopilot::Update(const Measurement& meas, const Reference& ref, double dt_s) {
+  const bool finite = std::isfinite(meas.t_s) && meas.p_N_m.allFinite() &&
+                      meas.v_N_mps.allFinite() && meas.euler_rad.allFinite() &&
+                      meas.w_B_radps.allFinite() && meas.omega_radps.allFinite() &&
+                      ref.p_d_N_m.allFinite() && ref.v_d_N_mps.allFinite() &&
+                      ref.a_d_N_mps2.allFinite() && std::isfinite(ref.psi_d_rad) &&
+                      std::isfinite(ref.psi_dot_d_radps) && std::isfinite(ref.psi_ddot_d_radps2) &&
+                      std::isfinite(dt_s) && dt_s > 0.0;
+  if (!design_.ok || !finite) {
+    Command flagged = state_.last_command;
+    flagged.valid = false;
+    return flagged;
+  }
+  const auto& cfg = design_.channels;
+  const ChannelCoefficients& c = coefficients_;
+  const double g = model_.g_mps2;
+  const double phi = meas.euler_rad(0), theta = meas.euler_rad(1), psi = meas.euler_rad(2);
+  const double p = meas.w_B_radps(0), q = meas.w_B_radps(1), r = meas.w_B_radps(2);
+  const double omega_r = vehicle::RelativeRotorSpeed(meas.omega_radps);  // errata 10
+  // Euler rates (B.2): z2 of the attitude channels is the Euler-rate error, so z1_dot = z2 exactly
+  // and the p_dot vs phi_ddot residual sits in Delta (errata 16).
+  const double sf = std::sin(phi), cf = std::cos(phi), ct = std::cos(theta);
+  const double tt = std::tan(theta);
+  const double phi_dot = p + (q * sf + r * cf) * tt;
+  const double theta_dot = q * cf - r * sf;
+  const double psi_dot = (q * sf + r * cf) / ct;
+
+  Command cmd;
+  std::array<control::ArcChannelOutput, kChannelCount> out;
+  auto& in = inputs_;
+  auto& est = state_.estimates;
+
+  // --- Altitude (3.56)-(3.61), errata 17: z2_dot = -g + c_h (-hdot|hdot|) + c_m g_u T + Delta_h.
+  {
+    const double h = -meas.p_N_m.z(), hdot = -meas.v_N_mps.z();
+    control::ArcChannelInput& a = in[kAltitude];
+    a.z1 = h - (-ref.p_d_N_m.z());
+    a.z2 = hdot - (-ref.v_d_N_mps.z());
+    a.xdd_d = -ref.a_d_N_mps2.z();
+    a.f_known = -g;  // the coefficient 1 on -g is known (errata 17)
+    a.phi_model(0) = -hdot * std::abs(hdot);
+    a.phi_adapt(0) = a.phi_model(0);
+    a.delta = config_.altitude.delta_mps2;
+    a.g_u = std::max(cf * ct, config_.min_thrust_direction);
+    out[kAltitude] = control::EvaluateArcChannel(cfg[kAltitude].config, est[kAltitude], a);
+  }
+  const double thrust = out[kAltitude].u;
+  cmd.thrust_newton = thrust;
+
+  // --- Position (3.62)-(3.74), errata 18: z2_dot = c1 (-T u2) + c2 (-Ndot|Ndot|) + Delta_N.
+  const double thrust_for_position =
+      std::max(thrust, config_.min_thrust_direction * model_.mass_kg * g);
+  for (int ch : {kNorth, kEast}) {
+    const int k = ch == kNorth ? 0 : 1;
+    const double v = meas.v_N_mps(k);
+    control::ArcChannelInput& a = in[ch];
+    a.z1 = meas.p_N_m(k) - ref.p_d_N_m(k);
+    a.z2 = v - ref.v_d_N_mps(k);
+    a.xdd_d = ref.a_d_N_mps2(k);
+    a.f_known = 0.0;
+    a.phi_model(0) = -v * std::abs(v);
+    a.phi_adapt(0) = a.phi_model(0);
+    a.delta = (ch == kNorth ? config_.north : config_.east).delta_mps2;
+    a.g_u = -thrust_for_position;
+    out[ch] = control::EvaluateArcChannel(cfg[ch].config, est[ch], a);
+  }
+  cmd.u2_u4 << out[kNorth].u, out[kEast].u;
+
+  // --- Angle commands (3.76), (3.77), corrected (3.78) (errata 19), with the measured heading.
+  const AngleCommand angles =
+      InvertAngleCommands(out[kNorth].u, out[kEast].u, psi, config_.max_tilt_rad);
+  cmd.tilt_saturated = angles.saturated;
+  cmd.euler_raw_cmd_rad << angles.phi_d_rad, angles.theta_d_rad, ref.psi_d_rad;
+
+  // --- Command filter (design notes) or the thesis's constant references.
+  Eigen::Vector3d xd, xd_dot, xd_ddot;
+  const auto& fc = config_.command_filter;
+  const double w_f[3] = {fc.omega_roll_pitch_radps, fc.omega_roll_pitch_radps, fc.omega_yaw_radps};
+  if (fc.enabled) {
+    if (!state_.filter_initialized) {
+      state_.filter.col(0) = cmd.euler_raw_cmd_rad;
+      state_.filter.col(1).setZero();
+      state_.filter_initialized = true;
+    }
+    for (int i = 0; i < 3; ++i) {
+      const double x = state_.filter(i, 0), xdot = state_.filter(i, 1);
+      // Heading: the filter tracks the wrapped difference, so it turns the short way.
+      const double err = i == 2 ? WrapPi(cmd.euler_raw_cmd_rad(i) - x) : cmd.euler_raw_cmd_rad(i) - x;
+      xd(i) = x;
+      xd_dot(i) = xdot;
+      xd_ddot(i) = w_f[i] * w_f[i] * err - 2.0 * w_f[i] * xdot;
+    }
+  } else {
+    xd = cmd.euler_raw_cmd_rad;
+    xd_dot << 0.0, 0.0, ref.psi_dot_d_radps;  // phi_dot_d = theta_dot_d = 0 (thesis)
+    xd_ddot << 0.0, 0.0, ref.psi_ddot_d_radps2;
+  }
+  cmd.euler_cmd_rad = xd;
+  cmd.euler_rate_cmd_radps = xd_dot;
+  cmd.euler_accel_cmd_radps2 = xd_ddot;
+
+  // --- Roll (3.38)-(3.53), errata 15: c1 polytopic (not adapted), the known Ixz tau_psi / gamma
+  // compensated with the previous yaw torque (one step old; the yaw term is tiny).
+  {
+    control::ArcChannelInput& a = in[kRoll];
+    a.z1 = phi - xd(0);
+    a.z2 = phi_dot - xd_dot(0);
+    a.xdd_d = xd_ddot(0);
+    a.f_known = c.cross_per_kgm2 * state_.tau_psi_prev_nm;
+    a.phi_model << p * q, q * r, omega_r * q;
+    a.phi_adapt << 0.0, q * r, omega_r * q;
+    a.delta = config_.roll.delta_radps2;
+    a.g_u = 1.0;
+    out[kRoll] = control::EvaluateArcChannel(cfg[kRoll].config, est[kRoll], a);
+  }
+  // --- Pitch (3.54): no polytope, all three coefficients adapted (errata 16).
+  {
+    control::ArcChannelInput& a = in[kPitch];
+    a.z1 = theta - xd(1);
+    a.z2 = theta_dot - xd_dot(1);
+    a.xdd_d = xd_ddot(1);
+    a.f_known = 0.0;
+    a.phi_model << p * r, r * r - p * p, -omega_r * p;
+    a.phi_adapt = a.phi_model;
+    a.delta = config_.pitch.delta_radps2;
+    a.g_u = 1.0;
+    out[kPitch] = control::EvaluateArcChannel(cfg[kPitch].config, est[kPitch], a);
+  }
+  // --- Yaw (3.55), errata 11, 16: c2r polytopic; Ixz tau_phi / gamma compensated (this step's).
+  {
+    control::ArcChannelInput& a = in[kYaw];
+    a.z1 = WrapPi(psi - xd(2));
+    a.z2 = psi_dot - xd_dot(2);
+    a.xdd_d = xd_ddot(2);
+    a.f_known = c.cross_per_kgm2 * out[kRoll].u;
+    a.phi_model << p * q, q * r, omega_r * q;
+    a.phi_adapt << p * q, 0.0, omega_r * q;
+    a.delta = config_.yaw.delta_radps2;
+    a.g_u = 1.0;
+    out[kYaw] = control::EvaluateArcChannel(cfg[kYaw].config, est[kYaw], a);
+  }
+  cmd.torque_B_Nm << out[kRoll].u, out[kPitch].u, out[kYaw].u;
+
+  // --- Motor mixing (3.19), clamped to the rotor limits (errata 14).
+  const vehicle::RotorCommand rc = vehicle::MixToRotorSpeeds(thrust, cmd.torque_B_Nm, model_);
+  cmd.omega_cmd_radps = rc.omega_radps;
+  cmd.rotor_saturated = rc.saturated;
+  cmd.any_rotor_saturated = rc.AnySaturated();
+  cmd.mass_estimate_kg = 1.0 / est[kAltitude].theta_u_hat;
+
+  bool all_valid = cmd.omega_cmd_radps.allFinite();
+  for (int ch = 0; ch < kChannelCount; ++ch) {
+    FillTelemetry(in[ch], out[ch], est[ch], &cmd.channels[ch]);
+    all_valid = all_valid && out[ch].valid;
+  }
+  if (!all_valid) {
+    Command flagged = state_.last_command;
+    flagged.valid = false;
+    flagged.channels = cmd.channels;
+    return flagged;
+  }
+
+  // --- Advance: estimates (projection + clamp), command filter, cross-term memory.
+  for (int ch = 0; ch < kChannelCount; ++ch) {
+    est[ch] = control::AdvanceEstimates(cfg[ch].config, est[ch], out[ch], dt_s);
+  }
+  if (fc.enabled) {
+    for (int i = 0; i < 3; ++i) {
+      double target = cmd.euler_raw_cmd_rad(i);
+      if (i == 2) target = state_.filter(i, 0) + WrapPi(target - state_.filter(i, 0));
+      AdvanceFilter(target, w_f[i], dt_s, &state_.filter(i, 0), &state_.filter(i, 1));
+    }
+  }
+  state_.tau_psi_prev_nm = out[kYaw].u;
+  cmd.valid = true;
+  state_.last_command = cmd;
+  state_.has_command = true;
+  return cmd;
+}
+
+}  // namespace arclmi::autopilot
