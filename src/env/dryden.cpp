@@ -387,14 +387,16 @@ Eigen::Matrix<double, 6, 1> DrydenTurbulence::BankOutput(const Bank& bank,
 
 DrydenOutput DrydenTurbulence::Output(double h_m) const {
   DrydenOutput out;
-  const double h_ft = MetersToFeet(std::isfinite(h_m) ? h_m : 0.0);
   const Eigen::Matrix<double, 6, 1> lo = BankOutput(low_, LowScales(h_m));
   const Eigen::Matrix<double, 6, 1> hi = BankOutput(high_, HighScales(h_m));
+  // Thresholds compared in metres (304.8 m, 609.6 m exactly), not after a rounding ft conversion.
+  const double h_low_m = FeetToMeters(kLowAltitudeCeilingFt);
+  const double h_high_m = FeetToMeters(kHighAltitudeFloorFt);
   double weight = 0.0;
-  if (h_ft >= kHighAltitudeFloorFt) {
+  if (h_m >= h_high_m) {
     weight = 1.0;
-  } else if (h_ft > kLowAltitudeCeilingFt) {
-    weight = (h_ft - kLowAltitudeCeilingFt) / (kHighAltitudeFloorFt - kLowAltitudeCeilingFt);
+  } else if (h_m > h_low_m) {
+    weight = (h_m - h_low_m) / (h_high_m - h_low_m);
   }
   // The block blends the two banks' outputs, not their parameters (§1.5).
   Eigen::Matrix<double, 6, 1> mix = lo;

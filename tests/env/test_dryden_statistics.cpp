@@ -1,0 +1,323 @@
+// Dryden output statistics against the MIL values (wind-models.md §6.2-6.4, §6.6), determinism,
+// axes and the zero-airspeed limit. Tolerances are 4 standard errors computed from the theoretical
+// autocorrelation rho of each component, never hand-picked:
+//   variance (mean square about the true mean 0) of N samples at spacing dt, Gaussian process:
+//     s^2 = (2/N) sum_k (1 - |k|/N) rho(k dt)^2           (-> 2 tau/T for u, 5 tau/(4T) for v, w)
+//   autocorrelation at any lag (Bartlett, bounded by Cauchy-Schwarz): the same s;
+//   cross-correlation of independent components: s_ab^2 = (1/N) sum_k rho_a(k dt) rho_b(k dt).
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "arclmi/env/dryden.hpp"
+#include "arclmi/env/wind_field.hpp"
+
+namespace arclmi::env {
+namespace {
+
+constexpr double kSigmas = 4.0;  // tolerance in standard errors
+constexpr double kPi = std::numbers::pi;
+
+using Rho = std::function<double(double)>;  // correlation coefficient against lag [s]
+
+Rho LongitudinalRho(double tau) {
+  return [tau](double lag) { return std::exp(-std::abs(lag) / tau); };
+}
+Rho TransverseRho(double tau) {
+  return [tau](double lag) {
+    const double x = std::abs(lag) / tau;
+    return std::exp(-x) * (1.0 - 0.5 * x);
+  };
+}
+
+double StandardErrorOfVariance(const Rho& rho, double dt, std::size_t n) {
+  double sum = 1.0;  // k = 0
+  for (std::size_t k = 1; k < n; ++k) {
+    const double r = rho(k * dt);
+    const double term = 2.0 * (1.0 - static_cast<double>(k) / n) * r * r;
+    sum += term;
+    if (std::abs(r) < 1e-12) break;
+  }
+  return std::sqrt(2.0 * sum / n);
+}
+
+double StandardErrorOfCross(const Rho& a, const Rho& b, double dt, std::size_t n) {
+  double sum = 1.0;
+  for (std::size_t k = 1; k < n; ++k) {
+    const double r = a(k * dt) * b(k * dt);
+    sum += 2.0 * std::abs(r);
+    if (std::abs(r) < 1e-12) break;
+  }
+  return std::sqrt(sum / n);
+}
+
+struct Record {
+  std::vector<double> c[6];  // u, v, w, p, q, r
+};
+
+Record Simulate(const DrydenOptions& o, double h_m, double v_mps, double dt, std::size_t n) {
+  DrydenTurbulence turb(o);
+  Record rec;
+  for (auto& c : rec.c) c.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const DrydenOutput out = turb.Step(k * dt, dt, h_m, v_mps);
+    for (int i = 0; i < 3; ++i) rec.c[i].push_back(out.uvw_mps(i));
+    for (int i = 0; i < 3; ++i) rec.c[3 + i].push_back(out.pqr_rps(i));
+  }
+  return rec;
+}
+
+double MeanProduct(const std::vector<double>& a, const std::vector<double>& b, std::size_t lag) {
+  double s = 0.0;
+  for (std::size_t i = 0; i + lag < a.size(); ++i) s += a[i] * b[i + lag];
+  return s / static_cast<double>(a.size() - lag);
+}
+
+// Checks variance and autocorrelation of u, v, w and their cross-correlations.
+void CheckVelocityStatistics(const DrydenOptions& o, double h_m, double v_mps, double dt,
+                             std::size_t n, const DrydenScales& s) {
+  const Record rec = Simulate(o, h_m, v_mps, dt, n);
+  const double sig[3] = {s.sigma_u_mps, s.sigma_v_mps, s.sigma_w_mps};
+  const double tau[3] = {s.l_u_m / v_mps, TransverseLength8785(s.spec, s.l_v_m) / v_mps,
+                         TransverseLength8785(s.spec, s.l_w_m) / v_mps};
+  const Rho rho[3] = {LongitudinalRho(tau[0]), TransverseRho(tau[1]), TransverseRho(tau[2])};
+  const char* names[3] = {"u", "v", "w"};
+  for (int i = 0; i < 3; ++i) {
+    SCOPED_TRACE(std::string("component ") + names[i]);
+    const double se = StandardErrorOfVariance(rho[i], dt, n);
+    const double ratio = MeanProduct(rec.c[i], rec.c[i], 0) / (sig[i] * sig[i]);
+    EXPECT_NEAR(ratio, 1.0, kSigmas * se) << "s = " << se;
+    // Lags at xi / L = 0.05, 0.25, 0.5, 1, 2 (§6.4), rounded to whole steps.
+    for (double xi_over_l : {0.05, 0.25, 0.5, 1.0, 2.0}) {
+      const auto lag = static_cast<std::size_t>(std::lround(xi_over_l * tau[i] / dt));
+      if (lag == 0) continue;
+      const double r_hat = MeanProduct(rec.c[i], rec.c[i], lag) / (sig[i] * sig[i]);
+      EXPECT_NEAR(r_hat, rho[i](lag * dt), kSigmas * se * std::sqrt(double(n) / (n - lag)))
+          << "lag " << lag * dt << " s";
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i + 1; j < 3; ++j) {
+      const double se = StandardErrorOfCross(rho[i], rho[j], dt, n);
+      EXPECT_NEAR(MeanProduct(rec.c[i], rec.c[j], 0) / (sig[i] * sig[j]), 0.0, kSigmas * se)
+          << names[i] << "-" << names[j];
+    }
+  }
+}
+
+DrydenOptions Exact(DrydenSpec spec, double w20, std::uint64_t seed) {
+  DrydenOptions o;
+  o.spec = spec;
+  o.w20_mps = w20;
+  o.seed = seed;
+  o.stationary_start = true;  // no start-up transient in the record
+  o.airspeed_floor_mps = 0.0;
+  return o;
+}
+
+// Records are T = N dt >> tau (T/tau_u ~ 1e4): standard errors of 1-1.5 %.
+TEST(DrydenStatistics, LowAltitude50mLightAirspeed10) {
+  const DrydenOptions o = Exact(DrydenSpec::kMilF8785C, kLightW20Mps, 1);
+  CheckVelocityStatistics(o, 50.0, 10.0, 0.5, 400000, LowAltitudeScales(50.0, kLightW20Mps, o.spec));
+}
+
+TEST(DrydenStatistics, LowAltitude5mHoverAirspeed1Hdbk1797) {
+  const DrydenOptions o = Exact(DrydenSpec::kMilHdbk1797, 15.0, 2);
+  CheckVelocityStatistics(o, 5.0, 1.0, 0.5, 400000, LowAltitudeScales(5.0, 15.0, o.spec));
+}
+
+TEST(DrydenStatistics, LowAltitude200mAirspeed25) {
+  const DrydenOptions o = Exact(DrydenSpec::kMilF8785C, 10.0, 3);
+  CheckVelocityStatistics(o, 200.0, 25.0, 0.4, 300000, LowAltitudeScales(200.0, 10.0, o.spec));
+}
+
+TEST(DrydenStatistics, HighAltitude3000mModerateHdbk1797) {
+  DrydenOptions o = Exact(DrydenSpec::kMilHdbk1797, 10.0, 4);
+  o.poe = ExceedanceProbability::k1e3Moderate;
+  // h >= 2000 ft: every axis has sigma_high^2 (§6.6).
+  const DrydenScales s = HighAltitudeScales(3000.0, o.poe, o.l_high_m, o.spec);
+  EXPECT_NEAR(s.sigma_u_mps, 0.3048 * (10.1 + (8.0 - 10.1) * (9842.519685 - 7500) / 7500), 1e-6);
+  CheckVelocityStatistics(o, 3000.0, 30.0, 1.0, 300000, s);
+}
+
+TEST(DrydenStatistics, BothSpecsGiveBitIdenticalVelocities) {
+  // The 1797 lengths are half the 8785C ones and its formulas carry 2L: the same filters.
+  for (double h : {4.0, 120.0, 450.0, 900.0}) {
+    const Record a = Simulate(Exact(DrydenSpec::kMilF8785C, 9.0, 7), h, 3.0, 0.05, 2000);
+    const Record b = Simulate(Exact(DrydenSpec::kMilHdbk1797, 9.0, 7), h, 3.0, 0.05, 2000);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(a.c[i], b.c[i]) << "h = " << h;
+  }
+}
+
+TEST(DrydenStatistics, HeldNoiseModeVarianceWithTheHoldDeficit) {
+  DrydenOptions o;
+  o.mode = DrydenMode::kZoh;
+  o.seed = 23341;
+  o.airspeed_floor_mps = 0.0;
+  const double h = 50.0, v = 50.0;
+  const DrydenScales s = LowAltitudeScales(h, o.w20_mps, o.spec);
+  const double tau_w = s.l_w_m / v;  // 1 s; tau_u = 4 s
+  o.noise_sample_time_s = tau_w / 100.0;  // Ts <= tau/100 (§6.2)
+  const double dt = o.noise_sample_time_s;
+  const std::size_t n = 1500000;
+  // Skip the zero-state transient (the block starts at 0): 60 tau_u.
+  DrydenTurbulence turb(o);
+  const std::size_t skip = 24000;
+  Record rec;
+  for (std::size_t k = 0; k < n + skip; ++k) {
+    const DrydenOutput out = turb.Step(k * dt, dt, h, v);
+    if (k >= skip) {
+      for (int i = 0; i < 3; ++i) rec.c[i].push_back(out.uvw_mps(i));
+    }
+  }
+  const double sig[3] = {s.sigma_u_mps, s.sigma_v_mps, s.sigma_w_mps};
+  const double tau[3] = {s.l_u_m / v, s.l_v_m / v, tau_w};
+  for (int i = 0; i < 3; ++i) {
+    const Rho rho = i == 0 ? LongitudinalRho(tau[i]) : TransverseRho(tau[i]);
+    const double se = StandardErrorOfVariance(rho, dt, n);
+    const double deficit = o.noise_sample_time_s / (3.0 * tau[i]);  // §6.2, at most 0.33 %
+    EXPECT_NEAR(MeanProduct(rec.c[i], rec.c[i], 0) / (sig[i] * sig[i]), 1.0,
+                kSigmas * se + deficit)
+        << "component " << i;
+  }
+}
+
+TEST(DrydenStatistics, RollRateSigmaAndPitchRateVariance) {
+  // sigma_p (§6.3) and the q variance from the spectrum Phi_q = (w/V)^2/(1 + (4bw/(pi V))^2) Phi_w.
+  DrydenOptions o = Exact(DrydenSpec::kMilF8785C, kLightW20Mps, 11);
+  o.rates = true;
+  o.wingspan_m = 0.55;
+  const double h = 10.0, v = 2.0, dt = 0.05;
+  const std::size_t n = 80000;  // T = 4000 s; tau_p = 0.35 s
+  const Record rec = Simulate(o, h, v, dt, n);
+  const DrydenScales s = LowAltitudeScales(h, o.w20_mps, o.spec);
+  const double sigma_p = 0.954256 * s.sigma_w_mps / std::cbrt(s.l_w_m * 0.55 * 0.55);
+  const double tau_p = 4.0 * 0.55 / (kPi * v);
+  const double se_p = StandardErrorOfVariance(LongitudinalRho(tau_p), dt, n);
+  EXPECT_NEAR(MeanProduct(rec.c[3], rec.c[3], 0) / (sigma_p * sigma_p), 1.0,
+              kSigmas * se_p + 2e-6);  // + the 6-digit constant
+  // p is independent of w (separate noise): cross-correlation ~ 0.
+  const double tau_w = s.l_w_m / v;
+  EXPECT_NEAR(MeanProduct(rec.c[3], rec.c[2], 0) / (sigma_p * s.sigma_w_mps), 0.0,
+              kSigmas * StandardErrorOfCross(LongitudinalRho(tau_p), TransverseRho(tau_w), dt, n));
+  // q: the variance is the integral of Phi_q (Simpson on omega = tan(theta)/tau_q).
+  const double b = 0.55;
+  const auto phi_q = [&](double w) {
+    return (w / v) * (w / v) / (1.0 + std::pow(4 * b * w / (kPi * v), 2)) *
+           DrydenSpectrum(s, DrydenComponent::kW, w, v, b);
+  };
+  const int m = 20000;
+  const double scale = kPi * v / (4 * b);
+  double var_q = 0.0;
+  for (int i = 0; i <= m; ++i) {
+    const double th = std::min(i * (kPi / 2) / m, kPi / 2 - 1e-12);
+    const double f = phi_q(scale * std::tan(th)) * scale / std::pow(std::cos(th), 2);
+    var_q += f * (i == 0 || i == m ? 1.0 : (i % 2 ? 4.0 : 2.0));
+  }
+  var_q *= (kPi / 2) / m / 3.0;
+  // q is a high-passed w followed by a low pass of time constant tau_q: its correlation time is at
+  // most tau_w; bound its standard error with the w autocorrelation (conservative).
+  const double se_q = StandardErrorOfVariance(TransverseRho(tau_w), dt, n);
+  EXPECT_NEAR(MeanProduct(rec.c[4], rec.c[4], 0) / var_q, 1.0, kSigmas * se_q);
+  // The sign variant (+q -r) flips r only.
+  DrydenOptions flipped = o;
+  flipped.variant = RateSignVariant::kPlusQPlusR;
+  const Record rec2 = Simulate(flipped, h, v, dt, 200);
+  for (std::size_t k = 0; k < 200; ++k) {
+    EXPECT_EQ(rec2.c[4][k], rec.c[4][k]);
+    EXPECT_EQ(rec2.c[5][k], -rec.c[5][k]);
+  }
+}
+
+TEST(DrydenStatistics, RatesDoNotChangeTheVelocityRealisation) {
+  DrydenOptions a = Exact(DrydenSpec::kMilF8785C, 8.0, 5);
+  a.stationary_start = false;
+  DrydenOptions b = a;
+  b.rates = true;
+  const Record ra = Simulate(a, 20.0, 4.0, 0.02, 3000);
+  const Record rb = Simulate(b, 20.0, 4.0, 0.02, 3000);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(ra.c[i], rb.c[i]);
+}
+
+TEST(DrydenStatistics, DeterministicForEqualSeedsDifferentOtherwise) {
+  for (DrydenMode mode : {DrydenMode::kExact, DrydenMode::kZoh}) {
+    DrydenOptions o;
+    o.mode = mode;
+    o.rates = true;
+    o.seed = 1234;
+    const Record a = Simulate(o, 12.0, 1.5, 0.01, 3000);
+    const Record b = Simulate(o, 12.0, 1.5, 0.01, 3000);
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(a.c[i], b.c[i]);
+    o.seed = 1235;
+    const Record c = Simulate(o, 12.0, 1.5, 0.01, 3000);
+    for (int i = 0; i < 6; ++i) EXPECT_NE(a.c[i], c.c[i]);
+  }
+}
+
+TEST(DrydenStatistics, AxesFollowTheWindDirectionAndBanksBlend) {
+  DrydenOptions o = Exact(DrydenSpec::kMilF8785C, 8.0, 9);
+  o.from_deg = 90.0;
+  DrydenTurbulence turb(o);
+  const double h100ft = 30.48;
+  for (int k = 0; k < 500; ++k) {
+    const DrydenOutput out = turb.Step(k * 0.1, 0.1, h100ft, 5.0);
+    // psi = 90 deg: R(psi) [u v w] = [-v, u, w]: N carries the lateral, E the longitudinal axis.
+    EXPECT_NEAR(out.v_N(0), -out.uvw_mps(1), 1e-15);
+    EXPECT_NEAR(out.v_N(1), out.uvw_mps(0), 1e-15);
+    EXPECT_EQ(out.v_N(2), out.uvw_mps(2));
+    EXPECT_EQ(out.uvw_mps, out.uvw_low_mps);  // below 1000 ft: the low bank alone
+    EXPECT_EQ(out.high_weight, 0.0);
+  }
+  // 1500 ft: exactly half of each bank; the banks share the noise (§6.6).
+  DrydenTurbulence mid(Exact(DrydenSpec::kMilF8785C, 8.0, 9));
+  const double h1500 = 1500.0 * 0.3048;
+  for (int k = 0; k < 500; ++k) {
+    const DrydenOutput out = mid.Step(k * 0.1, 0.1, h1500, 20.0);
+    EXPECT_DOUBLE_EQ(out.high_weight, 0.5);
+    EXPECT_NEAR((out.uvw_mps - 0.5 * (out.uvw_low_mps + out.uvw_high_mps)).norm(), 0.0, 1e-15);
+    EXPECT_NE(out.uvw_low_mps, out.uvw_high_mps);
+  }
+  // At exactly 1000 ft the low bank, at exactly 2000 ft the high bank.
+  EXPECT_EQ(mid.Output(304.8).uvw_mps, mid.Output(304.8).uvw_low_mps);
+  EXPECT_EQ(mid.Output(609.6).uvw_mps, mid.Output(609.6).uvw_high_mps);
+}
+
+TEST(DrydenStatistics, ZeroAirspeedFreezesWithoutNaNAndTheFloorKeepsItAlive) {
+  for (DrydenMode mode : {DrydenMode::kExact, DrydenMode::kZoh}) {
+    DrydenOptions o;
+    o.mode = mode;
+    o.rates = true;
+    o.airspeed_floor_mps = 0.0;
+    DrydenTurbulence turb(o);
+    // Excite, then stop: V = 0 must freeze the field (r -> 0: Phi = I, Q = 0), no NaN.
+    for (int k = 0; k < 200; ++k) (void)turb.Step(k * 0.01, 0.01, 10.0, 3.0);
+    const DrydenOutput before = turb.Output(10.0);
+    for (int k = 200; k < 400; ++k) {
+      const DrydenOutput out = turb.Step(k * 0.01, 0.01, 10.0, 0.0);
+      EXPECT_TRUE(out.v_N.allFinite());
+      EXPECT_TRUE(out.w_N.allFinite());
+    }
+    EXPECT_EQ(turb.Output(10.0).uvw_mps, before.uvw_mps);
+    EXPECT_EQ(turb.Output(10.0).pqr_rps, before.pqr_rps);
+  }
+  // Through WindField: a vehicle hovering in the mean wind (airspeed 0) gets floored turbulence.
+  WindFieldOptions w;
+  w.constant = {1.0, 315.0};
+  w.turbulence = DrydenOptions{};
+  WindField field(w);
+  const Eigen::Vector3d v_hover = ConstantWindN(w.constant);  // drifting with the air
+  double max_turb = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const WindSample s = field.Step(k * 0.01, Eigen::Vector3d(0, 0, -10), v_hover, 0.01);
+    ASSERT_TRUE(s.v_wind_N.allFinite());
+    EXPECT_DOUBLE_EQ(s.airspeed_mps, 1.0);
+    max_turb = std::max(max_turb, s.v_turbulence_N.norm());
+  }
+  EXPECT_GT(max_turb, 0.01);
+}
+
+}  // namespace
+}  // namespace arclmi::env
