@@ -323,8 +323,11 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   const double w_f[3] = {fc.omega_roll_pitch_radps, fc.omega_roll_pitch_radps, fc.omega_yaw_radps};
   if (fc.enabled) {
     if (!state_.filter_initialized) {
-      state_.filter.col(0) = cmd.euler_raw_cmd_rad;
-      state_.filter.col(1).setZero();
+      // Start at the measured attitude and Euler rates: z(0) = 0 in the attitude channels (the
+      // trajectory initialisation the bound (2.40) assumes), even when the outer loop asks for
+      // a tilt at once (x_ddot_d(0) = D a^2 of (3.84)).
+      state_.filter.col(0) = meas.euler_rad;
+      state_.filter.col(1) << phi_dot, theta_dot, psi_dot;
       state_.filter_initialized = true;
     }
     for (int i = 0; i < 3; ++i) {

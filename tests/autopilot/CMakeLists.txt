@@ -1,1 +1,5 @@
-# Tests of the autopilot domain are added here.
+# Tests of the autopilot domain.
+arclmi_add_test(test_autopilot_design SOURCES test_autopilot_design.cpp
+  LIBS arclmi_autopilot arclmi_vehicle)
+arclmi_add_test(test_autopilot_update SOURCES test_autopilot_update.cpp
+  LIBS arclmi_autopilot arclmi_sim arclmi_vehicle)
