@@ -1,4 +1,6 @@
 add_library(arclmi_config
-  yaml_view.cpp)
+  yaml_view.cpp
+  wind_file.cpp)
 target_include_directories(arclmi_config PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arclmi_config PUBLIC yaml-cpp Eigen3::Eigen PRIVATE arclmi_warnings)
+target_link_libraries(arclmi_config PUBLIC arclmi_env)
