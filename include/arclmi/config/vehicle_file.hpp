@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// Vehicle files (e.g. vehicles/iris.yaml): the quadrotor parameters of Table 3.1 with the unit
-/// in every key. All keys are optional except `name`; a missing key keeps the Table 3.1 value.
+/// in every key. Every physical key and both rotor speed limits are required (a forgotten key
+/// must not silently become an IRIS value); drag_frame, rotor_reaction_torque and payload are
+/// optional (defaults: inertial, false, none).
 ///
 ///   name: iris
 ///   mass_kg: 1.282            g_mps2: 9.81
