@@ -11,7 +11,8 @@
 
 namespace arclmi::sim {
 
-/// What the plant sees during one step; held constant over it.
+/// What the plant sees during one step; held constant over it. Note: Eigen vectors are not
+/// zeroed by `{}`: write PlantInput{cmd, Eigen::Vector3d::Zero()}, not PlantInput{cmd, {}}.
 struct PlantInput {
   Eigen::Vector4d omega_cmd_radps = Eigen::Vector4d::Zero();  ///< [rad/s] commanded rotor speeds
   Eigen::Vector3d v_wind_N = Eigen::Vector3d::Zero();  ///< [m/s] air velocity in N, sampled per step
