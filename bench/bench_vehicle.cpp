@@ -1,6 +1,7 @@
 // Open-loop plant throughput: hover commands, 1 ms RK4 steps (StepPlantRk4), wind held per step.
 // Reported counters: plant steps per second and simulated seconds per wall second
-// ("sim_s_per_wall_s", wall clock: UseRealTime). Dryden turbulence will be added here once the wind model exists.
+// ("sim_s_per_wall_s", wall clock: UseRealTime). Dryden turbulence will be added here once the wind
+// model exists.
 #include <benchmark/benchmark.h>
 
 #include "arclmi/sim/multi_rate_loop.hpp"
@@ -11,7 +12,7 @@ namespace {
 using arclmi::sim::PlantInput;
 using arclmi::vehicle::QuadrotorState;
 
-constexpr double kDt = 1e-3;          // [s] plant step
+constexpr double kDt = 1e-3;              // [s] plant step
 constexpr int kStepsPerIteration = 1000;  // one simulated second per iteration
 
 void BM_PlantRk4Hover(benchmark::State& bench) {

@@ -22,10 +22,9 @@ void RejectKeysWithoutUnit(const YamlView& node, const std::vector<std::string>&
     for (const auto& k : keys) {
       if (k.size() > key.size() + 1 && k.compare(0, key.size() + 1, key + "_") == 0) {
         const YamlView at = node.Child(key);
-        throw ConfigError(node.source(), kv.first.Mark().line + 1, kv.first.Mark().column + 1,
-                          at.key_path(),
-                          "unknown key '" + key + "': keys carry their unit; did you mean '" + k +
-                              "'?");
+        throw ConfigError(
+            node.source(), kv.first.Mark().line + 1, kv.first.Mark().column + 1, at.key_path(),
+            "unknown key '" + key + "': keys carry their unit; did you mean '" + k + "'?");
       }
     }
   }
@@ -36,8 +35,7 @@ Payload ReadPayload(const YamlView& node) {
   node.CheckKeys({"mass_kg", "release_time_s", "release_factors"});
   Payload payload;
   payload.mass_kg = node.Double("mass_kg", Range::NonNegative("kg"));
-  payload.release_time_s =
-      node.Double("release_time_s", payload.release_time_s, Range::Any("s"));
+  payload.release_time_s = node.Double("release_time_s", payload.release_time_s, Range::Any("s"));
   if (const auto f = node.OptionalChild("release_factors")) {
     f->CheckKeys({"ixx", "iyy", "izz", "ixz", "k_s", "k_u"});
     const Range factor{0.0, 2.0, true, false, ""};
@@ -54,12 +52,28 @@ Payload ReadPayload(const YamlView& node) {
 }  // namespace
 
 VehicleFile ReadVehicle(const YamlView& node) {
-  const std::vector<std::string> keys = {
-      "name",         "mass_kg",         "g_mps2",          "ixx_kgm2",     "iyy_kgm2",
-      "izz_kgm2",     "ixz_kgm2",        "i_r_kgm2",        "k_t_ns2",      "b_nms2",
-      "l_phi_f_m",    "l_phi_b_m",       "l_theta_f_m",     "l_theta_b_m",  "k_s_kg_per_m",
-      "k_u_kg_per_m", "k_m_per_s",       "omega_min_radps", "omega_max_radps", "drag_frame",
-      "rotor_reaction_torque", "payload"};
+  const std::vector<std::string> keys = {"name",
+                                         "mass_kg",
+                                         "g_mps2",
+                                         "ixx_kgm2",
+                                         "iyy_kgm2",
+                                         "izz_kgm2",
+                                         "ixz_kgm2",
+                                         "i_r_kgm2",
+                                         "k_t_ns2",
+                                         "b_nms2",
+                                         "l_phi_f_m",
+                                         "l_phi_b_m",
+                                         "l_theta_f_m",
+                                         "l_theta_b_m",
+                                         "k_s_kg_per_m",
+                                         "k_u_kg_per_m",
+                                         "k_m_per_s",
+                                         "omega_min_radps",
+                                         "omega_max_radps",
+                                         "drag_frame",
+                                         "rotor_reaction_torque",
+                                         "payload"};
   RejectKeysWithoutUnit(node, keys);
   node.CheckKeys(keys);
   VehicleFile out;

@@ -64,8 +64,8 @@ Matrix4d MixingMatrix(const QuadrotorParams& p) {
   const double b = p.b_nms2;
   Matrix4d M;
   // (3.18); row 4 with the signs of errata 12.
-  M << kt, kt, kt, kt,                                                     //
-      -p.l_phi_f_m * kt, p.l_phi_f_m * kt, p.l_phi_b_m * kt, -p.l_phi_b_m * kt,  //
+  M << kt, kt, kt, kt,                                                                   //
+      -p.l_phi_f_m * kt, p.l_phi_f_m * kt, p.l_phi_b_m * kt, -p.l_phi_b_m * kt,          //
       p.l_theta_f_m * kt, p.l_theta_f_m * kt, -p.l_theta_b_m * kt, -p.l_theta_b_m * kt,  //
       b, -b, b, -b;
   return M;
@@ -147,8 +147,8 @@ Vector3d DragForceNed(const Vector3d& v_rel_N, const Matrix3d& R_NB, const Quadr
 }
 
 QuadrotorStateVector QuadrotorDerivative(double /*t_s*/, const QuadrotorStateVector& x,
-                                         const Vector4d& omega_cmd_radps,
-                                         const Vector3d& v_wind_N, const QuadrotorParams& p) {
+                                         const Vector4d& omega_cmd_radps, const Vector3d& v_wind_N,
+                                         const QuadrotorParams& p) {
   namespace si = state_index;
   const Vector3d v_N = x.segment<3>(si::kVelocity);
   const double qw = x(si::kQuaternion + 0);
@@ -170,8 +170,8 @@ QuadrotorStateVector QuadrotorDerivative(double /*t_s*/, const QuadrotorStateVec
 
   // Translation (3.4): m a = m g e3 + R (-T e3) + F_drag.
   const Vector3d f_drag_N = DragForceNed(v_N - v_wind_N, R_NB, p);
-  const Vector3d a_N = Vector3d(0.0, 0.0, p.g_mps2) +
-                       (R_NB.col(2) * (-wrench.thrust_newton) + f_drag_N) / p.mass_kg;
+  const Vector3d a_N =
+      Vector3d(0.0, 0.0, p.g_mps2) + (R_NB.col(2) * (-wrench.thrust_newton) + f_drag_N) / p.mass_kg;
 
   // Rotation (3.8): gyroscopic moment I_r Omega_r (w x e3) = I_r Omega_r [q, -p, 0] (errata 10).
   const double omega_r = RelativeRotorSpeed(omega);
@@ -202,8 +202,8 @@ QuadrotorStateVector QuadrotorDerivative(double /*t_s*/, const QuadrotorStateVec
 
 Vector3d TotalAngularMomentumNed(const QuadrotorState& s, const QuadrotorParams& p) {
   const Matrix3d R_NB = s.q_NB.normalized().toRotationMatrix();
-  const Vector3d h_B =
-      p.InertiaMatrix() * s.w_B - p.i_r_kgm2 * RelativeRotorSpeed(s.omega_radps) * Vector3d::UnitZ();
+  const Vector3d h_B = p.InertiaMatrix() * s.w_B -
+                       p.i_r_kgm2 * RelativeRotorSpeed(s.omega_radps) * Vector3d::UnitZ();
   return R_NB * h_B;
 }
 

@@ -73,9 +73,9 @@ void QuadrotorParams::Validate() const {
   // A rigid body's principal moments obey the triangle inequality; check it on the
   // eigenvalues of I so that an impossible body is rejected.
   {
-    const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
-                                   InertiaMatrix(), Eigen::EigenvaluesOnly)
-                                   .eigenvalues();
+    const Eigen::Vector3d ev =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(InertiaMatrix(), Eigen::EigenvaluesOnly)
+            .eigenvalues();
     const double slack = 1e-12 * ev.sum();
     if (ev(2) > ev(0) + ev(1) + slack) {
       throw std::invalid_argument(

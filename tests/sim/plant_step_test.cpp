@@ -30,7 +30,7 @@ double StateError(const QuadrotorState& a, const QuadrotorState& b) {
 }
 
 QuadrotorState RunSteps(QuadrotorState s, double duration_s, double dt_s, const PlantInput& in,
-                   const QuadrotorParams& p) {
+                        const QuadrotorParams& p) {
   const int n = static_cast<int>(std::lround(duration_s / dt_s));
   for (int k = 0; k < n; ++k) s = StepPlantRk4(s, k * dt_s, dt_s, in, p);
   return s;
@@ -58,7 +58,8 @@ TEST(StepPlantRk4, RenormalisesTheQuaternion) {
   const QuadrotorParams p = vehicle::IrisTable31();
   QuadrotorState s = Tumbling(p);
   s.q_NB.coeffs() *= 1.1;  // a drifted norm
-  const QuadrotorState e = StepPlantRk4(s, 0.0, 1e-3, PlantInput{s.omega_radps, Vector3d::Zero()}, p);
+  const QuadrotorState e =
+      StepPlantRk4(s, 0.0, 1e-3, PlantInput{s.omega_radps, Vector3d::Zero()}, p);
   EXPECT_NEAR(e.q_NB.norm(), 1.0, 1e-15);
   const QuadrotorState f = RunSteps(Tumbling(p), 2.0, 1e-3, PlantInput{}, p);
   EXPECT_NEAR(f.q_NB.norm(), 1.0, 1e-15);

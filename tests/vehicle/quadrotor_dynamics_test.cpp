@@ -9,8 +9,8 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "arclmi/sim/integrators.hpp"
 #include "arclmi/sim/plant_step.hpp"
@@ -168,8 +168,8 @@ struct AppendixB {
     const double m = P.mass_kg, g = P.g_mps2, ks = P.k_s_kg_per_m, ku = P.k_u_kg_per_m;
     const double Ixx = P.ixx_kgm2, Iyy = P.iyy_kgm2, Izz = P.izz_kgm2, Ixz = P.ixz_kgm2;
     const double Ir = P.i_r_kgm2;
-    const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta),
-                 st = std::sin(theta), cs = std::cos(psi), ss = std::sin(psi);
+    const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), st = std::sin(theta),
+                 cs = std::cos(psi), ss = std::sin(psi);
     // (3.16), (3.12)-(3.15) with errata 12 for tau_psi.
     const double f1 = P.k_t_ns2 * O1 * O1, f2 = P.k_t_ns2 * O2 * O2, f3 = P.k_t_ns2 * O3 * O3,
                  f4 = P.k_t_ns2 * O4 * O4;
@@ -180,10 +180,10 @@ struct AppendixB {
     const double Or = O1 - O2 + O3 - O4;  // errata 10
     // Body-axis wind (the thesis leaves it undefined): w_xyz = R_b^I w_N with (3.1).
     const double wx = ct * cs * wind_N.x() + ct * ss * wind_N.y() - st * wind_N.z();
-    const double wy = (sf * st * cs - cf * ss) * wind_N.x() + (sf * st * ss + cf * cs) * wind_N.y() +
-                      sf * ct * wind_N.z();
-    const double wz = (cf * st * cs + sf * ss) * wind_N.x() + (cf * st * ss - sf * cs) * wind_N.y() +
-                      cf * ct * wind_N.z();
+    const double wy = (sf * st * cs - cf * ss) * wind_N.x() +
+                      (sf * st * ss + cf * cs) * wind_N.y() + sf * ct * wind_N.z();
+    const double wz = (cf * st * cs + sf * ss) * wind_N.x() +
+                      (cf * st * ss - sf * cs) * wind_N.y() + cf * ct * wind_N.z();
     // (B.4)
     dy(0) = cs * ct * u + (cs * st * sf - ss * cf) * v + (cs * st * cf + ss * sf) * w;
     dy(1) = ss * ct * u + (ss * st * sf + cs * cf) * v + (ss * st * cf - cs * sf) * w;
@@ -221,8 +221,8 @@ Vector4d Manoeuvre(double t) {
   const double pitch = t < 0.25 ? 12.0 : (t < 0.5 ? -12.0 : 0.0);
   const double roll = 2.0 * std::sin(2.0 * kPi * t);
   const double yaw = 60.0;
-  return hover + Vector4d(pitch - roll + yaw, pitch + roll - yaw, -pitch + roll + yaw,
-                          -pitch - roll - yaw);
+  return hover +
+         Vector4d(pitch - roll + yaw, pitch + roll - yaw, -pitch + roll + yaw, -pitch - roll - yaw);
 }
 
 TEST(AppendixB, QuaternionModelAgreesWithTheEulerEquationsOnAnAggressiveManoeuvre) {
@@ -245,8 +245,8 @@ TEST(AppendixB, QuaternionModelAgreesWithTheEulerEquationsOnAnAggressiveManoeuvr
     dx = QuadrotorDerivative(t, x, Manoeuvre(t), wind_N, P);
   };
 
-  constexpr double kTol = 1e-12;    // both integrations
-  constexpr double kAgree = 1e-7;   // [m, m/s, rad, rad/s] agreement to integration accuracy
+  constexpr double kTol = 1e-12;   // both integrations
+  constexpr double kAgree = 1e-7;  // [m, m/s, rad, rad/s] agreement to integration accuracy
   Vec16 y = y0;
   QuadrotorStateVector x = PackState(s0);
   auto dense_b = ode::make_dense_output(kTol, kTol, Dopri16());

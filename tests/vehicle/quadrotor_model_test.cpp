@@ -7,8 +7,8 @@
 #include <numbers>
 #include <random>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 namespace arclmi::vehicle {
 namespace {
@@ -64,8 +64,8 @@ TEST(HoverTrim, EqualSpeedsBalanceWeightButPitchTheNoseDown) {
   s.omega_radps.setConstant(MeanHoverRotorSpeed(p));
   const QuadrotorStateVector dx = Derivative(s, s.omega_radps, p);
   EXPECT_NEAR(dx(state_index::kVelocity + 2), 0.0, kTrimTol);
-  const double tau_theta = p.k_t_ns2 * s.omega_radps(0) * s.omega_radps(0) * 2.0 *
-                           (p.l_theta_f_m - p.l_theta_b_m);
+  const double tau_theta =
+      p.k_t_ns2 * s.omega_radps(0) * s.omega_radps(0) * 2.0 * (p.l_theta_f_m - p.l_theta_b_m);
   EXPECT_LT(tau_theta, 0.0);
   EXPECT_NEAR(dx(state_index::kBodyRate + 1), tau_theta / p.iyy_kgm2, kTrimTol);
 }
@@ -161,12 +161,12 @@ TEST(Drag, BodyFrameFormIsB1AndDiffersWhenTilted) {
 
 TEST(Mixing, MatricesAreExactInverses) {
   for (QuadrotorParams p : {IrisTable31(), [] {
-         QuadrotorParams q = IrisTable31();
-         q.l_phi_f_m = 0.3;
-         q.l_theta_b_m = 0.2;
-         q.b_nms2 = 3e-7;
-         return q;
-       }()}) {
+                              QuadrotorParams q = IrisTable31();
+                              q.l_phi_f_m = 0.3;
+                              q.l_theta_b_m = 0.2;
+                              q.b_nms2 = 3e-7;
+                              return q;
+                            }()}) {
     const Matrix4d M = MixingMatrix(p);
     const Matrix4d Minv = InverseMixingMatrix(p);
     EXPECT_LT((M * Minv - Matrix4d::Identity()).cwiseAbs().maxCoeff(), kRoundOff);
@@ -203,8 +203,8 @@ TEST(Mixing, RealisesFeasibleWrenchesAndFlagsInfeasibleOnes) {
   EXPECT_FALSE(neg.saturated[1]);
   EXPECT_EQ(neg.omega_radps(0), p.omega_min_radps);
   // NaN never propagates.
-  const RotorCommand nan = MixToRotorSpeeds(std::numeric_limits<double>::quiet_NaN(),
-                                            Vector3d::Zero(), p);
+  const RotorCommand nan =
+      MixToRotorSpeeds(std::numeric_limits<double>::quiet_NaN(), Vector3d::Zero(), p);
   EXPECT_TRUE(nan.AnySaturated());
   EXPECT_TRUE(nan.omega_radps.allFinite());
 }
@@ -212,8 +212,8 @@ TEST(Mixing, RealisesFeasibleWrenchesAndFlagsInfeasibleOnes) {
 TEST(Mixing, ClampRotorCommandFlagsEachLimit) {
   QuadrotorParams p = IrisTable31();
   p.omega_min_radps = 100.0;
-  const RotorCommand c = ClampRotorCommand(
-      Vector4d(50.0, 400.0, 900.0, std::numeric_limits<double>::quiet_NaN()), p);
+  const RotorCommand c =
+      ClampRotorCommand(Vector4d(50.0, 400.0, 900.0, std::numeric_limits<double>::quiet_NaN()), p);
   EXPECT_EQ(c.omega_radps, Vector4d(100.0, 400.0, 750.0, 100.0));
   EXPECT_TRUE(c.saturated[0]);
   EXPECT_FALSE(c.saturated[1]);
@@ -222,8 +222,8 @@ TEST(Mixing, ClampRotorCommandFlagsEachLimit) {
   // The derivative drives the motors towards the clamped command.
   QuadrotorState s;
   s.omega_radps.setConstant(700.0);
-  const Vector4d wdot = Derivative(s, Vector4d::Constant(2000.0), p)
-                            .segment<4>(state_index::kRotorSpeed);
+  const Vector4d wdot =
+      Derivative(s, Vector4d::Constant(2000.0), p).segment<4>(state_index::kRotorSpeed);
   EXPECT_LT((wdot - Vector4d::Constant(p.k_m_per_s * 50.0)).norm(), kRoundOff * 1e3);
 }
 
@@ -234,7 +234,7 @@ Matrix3d ThesisRbI(double f, double t, double s) {
   const double cf = std::cos(f), sf = std::sin(f), ct = std::cos(t), st = std::sin(t),
                cs = std::cos(s), ss = std::sin(s);
   Matrix3d R;
-  R << ct * cs, ct * ss, -st,                           //
+  R << ct * cs, ct * ss, -st,                                   //
       sf * st * cs - cf * ss, sf * st * ss + cf * cs, sf * ct,  //
       cf * st * cs + sf * ss, cf * st * ss - sf * cs, cf * ct;
   return R;
@@ -242,8 +242,8 @@ Matrix3d ThesisRbI(double f, double t, double s) {
 
 TEST(Euler, QuaternionMatchesEquations31And32AndRoundTrips) {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> ang(-kPi + 1e-6, kPi), pitch(-kPi / 2 + 1e-3,
-                                                                       kPi / 2 - 1e-3);
+  std::uniform_real_distribution<double> ang(-kPi + 1e-6, kPi),
+      pitch(-kPi / 2 + 1e-3, kPi / 2 - 1e-3);
   for (int i = 0; i < 500; ++i) {
     const EulerAngles e{ang(rng), pitch(rng), ang(rng)};
     const Matrix3d R = QuaternionFromEuler(e).toRotationMatrix();

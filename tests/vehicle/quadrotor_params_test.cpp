@@ -5,14 +5,14 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 namespace arclmi::vehicle {
 namespace {
 
-constexpr double kExact = 0.0;          // values typed from the table
-constexpr double kInverseTol = 1e-12;   // closed form vs LU, relative to ||I^-1|| ~ 200
+constexpr double kExact = 0.0;         // values typed from the table
+constexpr double kInverseTol = 1e-12;  // closed form vs LU, relative to ||I^-1|| ~ 200
 
 std::string ValidateMessage(const QuadrotorParams& p) {
   try {

@@ -28,9 +28,9 @@
 namespace arclmi::config {
 
 struct VehicleFile {
-  std::string name;                           ///< free-form vehicle name
-  vehicle::QuadrotorParams params;            ///< validated
-  std::optional<vehicle::Payload> payload;    ///< present if the file has a payload section
+  std::string name;                         ///< free-form vehicle name
+  vehicle::QuadrotorParams params;          ///< validated
+  std::optional<vehicle::Payload> payload;  ///< present if the file has a payload section
 };
 
 /// Reads a vehicle from a mapping node (e.g. the `vehicle:` section of a scenario).

@@ -57,9 +57,9 @@ struct LoopTiming {
                                   ": allowed 0 < value < inf [s]");
     }
     if (plant_steps_per_control < 1) {
-      throw std::invalid_argument("plant_steps_per_control = " +
-                                  std::to_string(plant_steps_per_control) +
-                                  ": allowed value >= 1 [-]");
+      throw std::invalid_argument(
+          "plant_steps_per_control = " + std::to_string(plant_steps_per_control) +
+          ": allowed value >= 1 [-]");
     }
   }
 };
@@ -67,11 +67,11 @@ struct LoopTiming {
 /// What a loop run ended with.
 template <class State>
 struct LoopResult {
-  State state;                       ///< state at t_s
-  double t_s = 0.0;                  ///< [s] time reached
-  std::int64_t plant_steps = 0;      ///< plant steps taken
+  State state;                        ///< state at t_s
+  double t_s = 0.0;                   ///< [s] time reached
+  std::int64_t plant_steps = 0;       ///< plant steps taken
   std::int64_t controller_calls = 0;  ///< controller evaluations
-  bool stopped_by_observer = false;  ///< the observer asked to stop before t1
+  bool stopped_by_observer = false;   ///< the observer asked to stop before t1
 };
 
 /// Runs the multi-rate loop from (state0, t0_s) for round((t1_s - t0_s) / plant_dt_s) steps.
@@ -105,8 +105,8 @@ template <class State, class Controller, class Step, class Observer>
     result.state = step(std::as_const(result.state), t_k, dt, std::as_const(command));
     ++result.plant_steps;
     result.t_s = t0_s + static_cast<double>(k + 1) * dt;
-    using ObserverReturn = decltype(observer(result.t_s, std::as_const(result.state),
-                                             std::as_const(command)));
+    using ObserverReturn =
+        decltype(observer(result.t_s, std::as_const(result.state), std::as_const(command)));
     if constexpr (std::is_same_v<ObserverReturn, bool>) {
       if (!observer(result.t_s, std::as_const(result.state), std::as_const(command))) {
         result.stopped_by_observer = true;

@@ -15,15 +15,15 @@ namespace arclmi::sim {
 /// zeroed by `{}`: write PlantInput{cmd, Eigen::Vector3d::Zero()}, not PlantInput{cmd, {}}.
 struct PlantInput {
   Eigen::Vector4d omega_cmd_radps = Eigen::Vector4d::Zero();  ///< [rad/s] commanded rotor speeds
-  Eigen::Vector3d v_wind_N = Eigen::Vector3d::Zero();  ///< [m/s] air velocity in N, sampled per step
+  Eigen::Vector3d v_wind_N =
+      Eigen::Vector3d::Zero();  ///< [m/s] air velocity in N, sampled per step
 };
 
 /// Advances the plant from (state, t_s) by dt_s [s] with one RK4 step of QuadrotorDerivative,
 /// then renormalises q_NB. Rotor speeds are kept >= 0. Never throws (dt_s must be > 0 and
 /// finite; checked by the caller, e.g. LoopTiming::Validate).
-[[nodiscard]] vehicle::QuadrotorState StepPlantRk4(const vehicle::QuadrotorState& state,
-                                                   double t_s, double dt_s,
-                                                   const PlantInput& input,
+[[nodiscard]] vehicle::QuadrotorState StepPlantRk4(const vehicle::QuadrotorState& state, double t_s,
+                                                   double dt_s, const PlantInput& input,
                                                    const vehicle::QuadrotorParams& params);
 
 /// Reference integration from t0_s to t1_s with the adaptive Dormand-Prince 5(4) stepper, input

@@ -37,7 +37,8 @@ struct Payload {
 };
 
 /// Plant parameters with the payload on board (errata 23): mass m + m_p, the rest unchanged.
-[[nodiscard]] QuadrotorParams ParamsWithPayload(const QuadrotorParams& base, const Payload& payload);
+[[nodiscard]] QuadrotorParams ParamsWithPayload(const QuadrotorParams& base,
+                                                const Payload& payload);
 
 /// Plant parameters after the release (Table 3.2): base mass, inertias and drag times the
 /// factors. This is what a mission event "payload released" switches the plant to.

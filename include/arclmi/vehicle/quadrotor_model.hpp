@@ -30,7 +30,7 @@ struct QuadrotorState {
   Eigen::Vector3d p_N = Eigen::Vector3d::Zero();  ///< [m] position of the centre of mass in N
   Eigen::Vector3d v_N = Eigen::Vector3d::Zero();  ///< [m/s] inertial velocity in N
   Eigen::Quaterniond q_NB = Eigen::Quaterniond::Identity();  ///< attitude, rotates B into N
-  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();  ///< [rad/s] body rates (p, q, r) in B
+  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();             ///< [rad/s] body rates (p, q, r) in B
   Eigen::Vector4d omega_radps = Eigen::Vector4d::Zero();  ///< [rad/s] rotor speeds Omega_1..4, >= 0
 
   /// [m] altitude h = -D.
@@ -58,7 +58,7 @@ inline constexpr int kRotorSpeed = 13;
 
 /// Thrust and body torques produced by the rotors, (3.12)-(3.18).
 struct RotorWrench {
-  double thrust_newton = 0.0;                      ///< [N] T along -z_B
+  double thrust_newton = 0.0;                       ///< [N] T along -z_B
   Eigen::Vector3d tau_B = Eigen::Vector3d::Zero();  ///< [N m] (tau_phi, tau_theta, tau_psi)
 };
 

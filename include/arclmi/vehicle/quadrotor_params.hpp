@@ -27,22 +27,22 @@ enum class DragFrame {
 [[nodiscard]] std::string DragFrameName(DragFrame frame);
 
 struct QuadrotorParams {
-  double mass_kg = 1.282;        ///< [kg] m, total mass carried by the rotors (incl. any payload)
-  double g_mps2 = 9.81;          ///< [m/s^2] g, gravitational acceleration (along +D)
-  double ixx_kgm2 = 4.856e-3;    ///< [kg m^2] I_xx
-  double iyy_kgm2 = 4.856e-3;    ///< [kg m^2] I_yy
-  double izz_kgm2 = 8.801e-3;    ///< [kg m^2] I_zz
-  double ixz_kgm2 = 2.428e-4;    ///< [kg m^2] I_xz; inertia matrix has -I_xz off-diagonal (3.7)
-  double i_r_kgm2 = 8.801e-5;    ///< [kg m^2] I_r, rotor moment of inertia about its axis
-  double k_t_ns2 = 1.733e-5;     ///< [N s^2] k_t, thrust factor f_i = k_t Omega_i^2 (3.16)
-  double b_nms2 = 1.140e-7;      ///< [N m s^2] b, drag-torque factor tau_i = b Omega_i^2 (3.17)
-  double l_phi_f_m = 0.222;      ///< [m] l_phi,f, roll arm of the front rotors 1, 2 (3.13)
-  double l_phi_b_m = 0.206;      ///< [m] l_phi,b, roll arm of the back rotors 3, 4 (3.13)
-  double l_theta_f_m = 0.130;    ///< [m] l_theta,f, pitch arm of the front rotors 1, 2 (3.14)
-  double l_theta_b_m = 0.136;    ///< [m] l_theta,b, pitch arm of the back rotors 3, 4 (3.14)
-  double k_s_kg_per_m = 0.250;   ///< [kg/m] k_s, sideways quadratic drag (3.4)
-  double k_u_kg_per_m = 0.250;   ///< [kg/m] k_u, up/down quadratic drag (3.4)
-  double k_m_per_s = 20.0;       ///< [1/s] k_m, first-order motor gain (3.23)
+  double mass_kg = 1.282;          ///< [kg] m, total mass carried by the rotors (incl. any payload)
+  double g_mps2 = 9.81;            ///< [m/s^2] g, gravitational acceleration (along +D)
+  double ixx_kgm2 = 4.856e-3;      ///< [kg m^2] I_xx
+  double iyy_kgm2 = 4.856e-3;      ///< [kg m^2] I_yy
+  double izz_kgm2 = 8.801e-3;      ///< [kg m^2] I_zz
+  double ixz_kgm2 = 2.428e-4;      ///< [kg m^2] I_xz; inertia matrix has -I_xz off-diagonal (3.7)
+  double i_r_kgm2 = 8.801e-5;      ///< [kg m^2] I_r, rotor moment of inertia about its axis
+  double k_t_ns2 = 1.733e-5;       ///< [N s^2] k_t, thrust factor f_i = k_t Omega_i^2 (3.16)
+  double b_nms2 = 1.140e-7;        ///< [N m s^2] b, drag-torque factor tau_i = b Omega_i^2 (3.17)
+  double l_phi_f_m = 0.222;        ///< [m] l_phi,f, roll arm of the front rotors 1, 2 (3.13)
+  double l_phi_b_m = 0.206;        ///< [m] l_phi,b, roll arm of the back rotors 3, 4 (3.13)
+  double l_theta_f_m = 0.130;      ///< [m] l_theta,f, pitch arm of the front rotors 1, 2 (3.14)
+  double l_theta_b_m = 0.136;      ///< [m] l_theta,b, pitch arm of the back rotors 3, 4 (3.14)
+  double k_s_kg_per_m = 0.250;     ///< [kg/m] k_s, sideways quadratic drag (3.4)
+  double k_u_kg_per_m = 0.250;     ///< [kg/m] k_u, up/down quadratic drag (3.4)
+  double k_m_per_s = 20.0;         ///< [1/s] k_m, first-order motor gain (3.23)
   double omega_min_radps = 0.0;    ///< [rad/s] lowest commanded rotor speed (assumption)
   double omega_max_radps = 750.0;  ///< [rad/s] highest commanded rotor speed (assumption)
 
