@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -256,7 +258,6 @@ Verification VerifySynthesis(const PolytopicSystem& system, double alpha, const 
     fail("S is not positive definite");
     return v;
   }
-  const double lambda_min_s = MinEigenvalue(Ss);
 
   // Schur block, relative to its size.
   Eigen::MatrixXd schur(m + n, m + n);
@@ -270,9 +271,10 @@ Verification VerifySynthesis(const PolytopicSystem& system, double alpha, const 
 
   const Eigen::MatrixXd K = s_llt.solve(L.transpose()).transpose();  // K = L S^-1
   const Eigen::MatrixXd P = Sym(s_llt.solve(Eigen::MatrixXd::Identity(n, n)));
-  const double lambda_min_p = MinEigenvalue(P);
-  v.k_s_kt_over_beta = beta > 0.0 ? MaxEigenvalue(Sym(K * Ss * K.transpose())) / beta
-                                   : std::numeric_limits<double>::infinity();
+  // beta is 0 when K = 0 is optimal (the open loop already decays at alpha): divide by a
+  // floor of tol so that 0 / 0 reads as satisfied.
+  v.k_s_kt_over_beta =
+      MaxEigenvalue(Sym(K * Ss * K.transpose())) / std::max(beta, tolerance);
   if (!(v.k_s_kt_over_beta <= 1.0 + tolerance)) {
     fail("lambda_max(K S K^T) / beta = " + Num(v.k_s_kt_over_beta) + " > 1 + " + Num(tolerance));
   }
@@ -313,14 +315,17 @@ Verification VerifySynthesis(const PolytopicSystem& system, double alpha, const 
     }
   }
 
-  // A vertex LMI violated by e costs at most e / (2 lambda_min(S)) of decay rate; allow
-  // a relative loss of tol.
-  const double lmi_allowed = 2.0 * alpha * tolerance * lambda_min_s;
+  // The decisive check is the certified decay rate (scale-free). The raw eigenvalues are
+  // held to what it implies: N_j + 2 alpha (1 - tol) S <= 0 gives
+  // N_j + 2 alpha S <= 2 alpha tol S <= 2 alpha tol lambda_max(S) I, and likewise in P.
+  // (Dividing by lambda_min instead would be sufficient but needlessly strict when S is
+  // ill-conditioned, as at a flat optimum with cond(S) ~ 1e5.)
+  const double lmi_allowed = 2.0 * alpha * tolerance * MaxEigenvalue(Ss);
   if (v.max_vertex_lmi_eigenvalue > lmi_allowed) {
     fail("a vertex LMI has eigenvalue " + Num(v.max_vertex_lmi_eigenvalue) + " > " +
          Num(lmi_allowed));
   }
-  const double lyap_allowed = 2.0 * alpha * tolerance * lambda_min_p;
+  const double lyap_allowed = 2.0 * alpha * tolerance * MaxEigenvalue(P);
   if (v.max_lyapunov_decay_eigenvalue > lyap_allowed) {
     fail("P Acl + Acl^T P + 2 alpha P has eigenvalue " + Num(v.max_lyapunov_decay_eigenvalue) +
          " > " + Num(lyap_allowed));
@@ -338,90 +343,21 @@ Verification VerifySynthesis(const PolytopicSystem& system, double alpha, const 
   return v;
 }
 
-SynthesisResult SynthesizeStateFeedback(const PolytopicSystem& system,
-                                        const SynthesisOptions& options) {
-  system.Validate();
-  ValidateOptions(options);
-  const auto vertices = system.Vertices();
+namespace {
+
+bool Usable(int code) { return code == 0 || code == 3; }
+
+// One CSDP attempt turned into a (not yet classified) result: S, L, beta rescaled by 1/c,
+// K, P and the verification.
+SynthesisResult FromOutcome(const PolytopicSystem& system, const SynthesisOptions& options,
+                            const internal::CsdpOutcome& out, double c) {
   const int n = system.n();
   const int m = system.m();
-
+  const VariableMap vars{n, m};
   SynthesisResult r;
   r.alpha = options.alpha;
-  const double alpha_solve = options.alpha * (1.0 + options.alpha_margin);
-
-  const auto t0 = std::chrono::steady_clock::now();
-  const VariableMap vars{n, m};
-  auto solve = [&](double c) {
-    return internal::SolveWithCsdp(BuildProblem(vertices, n, m, alpha_solve, c));
-  };
-  // Scale choice (errata item 5; measurements in docs/lmi.md). CSDP declares the LMIs
-  // infeasible once |y| passes dinftol = 1e8, so with S >= I a feasible problem whose beta
-  // exceeds ~1e8 (manipulator at alpha = 100) is reported infeasible, and beyond ~1e6 the
-  // accuracy drops (code 3). A tiny c is no cure either: C = c I then sinks below CSDP's
-  // absolute tolerances. Automatic: solve with c = 1; if beta lands outside [1e-3, 1e5] or the
-  // answer is infeasible/inaccurate, estimate beta with smaller c and solve again with
-  // c = 1 / sqrt(beta), which puts c and c beta on either side of 1.
-  double c = options.solver_scale > 0.0 ? options.solver_scale : 1.0;
-  internal::CsdpOutcome out = solve(c);
-  bool probed = false;
-  if (options.solver_scale == 0.0) {
-    auto scaled_beta = [&](const internal::CsdpOutcome& o) { return o.y(vars.Beta()); };
-    const bool good = out.return_code == 0 && scaled_beta(out) >= 1e-3 && scaled_beta(out) <= 1e5;
-    if (!good) {
-      double beta_estimate = std::numeric_limits<double>::quiet_NaN();
-      if (out.return_code == 0 || out.return_code == 3) {
-        beta_estimate = scaled_beta(out) / c;
-      } else {
-        probed = true;
-        for (const double c_probe : {1e-4, 1e-8}) {
-          const internal::CsdpOutcome probe = solve(c_probe);
-          if (probe.return_code == 0 || probe.return_code == 3) {
-            beta_estimate = scaled_beta(probe) / c_probe;
-            break;
-          }
-        }
-      }
-      if (std::isfinite(beta_estimate) && beta_estimate > 0.0) {
-        const double c_new = 1.0 / std::sqrt(beta_estimate);
-        internal::CsdpOutcome second = solve(c_new);
-        // Keep the first answer only if it was usable and the second is not.
-        const bool second_usable = second.return_code == 0 || second.return_code == 3;
-        const bool first_usable = out.return_code == 0 || out.return_code == 3;
-        if (second_usable || !first_usable) {
-          out = std::move(second);
-          c = c_new;
-        }
-      }
-    }
-  }
-  r.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.csdp_return_code = out.return_code;
   r.solver_scale = c;
-
-  if (out.return_code == 1 || out.return_code == 2) {
-    r.status = SynthesisStatus::kInfeasible;
-    std::ostringstream os;
-    if (out.return_code == 2) {
-      // Certificate X >= 0 with A(X) = 0 and tr(C X) > 0: no (S, L, beta) satisfies the LMIs.
-      os << "no S, L satisfy the LMIs of Lemma 2.1.1 for alpha = " << options.alpha
-         << " 1/s over the " << vertices.size()
-         << " vertices (CSDP: dual infeasible, certificate tr(C X) = " << out.primal_objective
-         << ")";
-      if (probed) os << "; also infeasible when solved with S >= 1e-4 I and S >= 1e-8 I";
-    } else {
-      os << "CSDP reports the SDP primal infeasible (code 1): " << internal::DescribeCsdpCode(1);
-    }
-    r.reason = os.str();
-    return r;
-  }
-  if (out.return_code != 0 && out.return_code != 3) {
-    r.status = SynthesisStatus::kNumericalTrouble;
-    r.reason = "CSDP stopped with code " + std::to_string(out.return_code) + ": " +
-               internal::DescribeCsdpCode(out.return_code);
-    return r;
-  }
-
   r.S.resize(n, n);
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) r.S(i, j) = out.y(vars.S(i, j)) / c;
@@ -437,18 +373,179 @@ SynthesisResult SynthesizeStateFeedback(const PolytopicSystem& system,
     r.P = Sym(s_llt.solve(Eigen::MatrixXd::Identity(n, n)));
     r.lambda_min_P = MinEigenvalue(r.P);
   }
-  r.verification = VerifySynthesis(system, options.alpha, r.S, r.L, r.beta,
-                                    options.verify_tolerance);
-  if (!r.verification.passed) {
+  r.verification =
+      VerifySynthesis(system, options.alpha, r.S, r.L, r.beta, options.verify_tolerance);
+  if (r.verification.passed) {
+    r.status = SynthesisStatus::kOptimal;
+    if (out.return_code == 3) {
+      r.reason = "CSDP solved to reduced accuracy only; the eigenvalue check passed";
+    }
+  } else {
     r.status = SynthesisStatus::kVerificationFailed;
     r.reason = "CSDP reported " + internal::DescribeCsdpCode(out.return_code) +
                ", but the eigenvalue check failed: " + r.verification.failure;
+  }
+  return r;
+}
+
+// Checks CSDP's infeasibility certificate with Eigen. X >= 0 (projected onto the PSD cone)
+// with r_k = sum_b <F_bk, X_b> and t = sum_b <C_b, X_b> > 0 gives, for any feasible y,
+// 0 <= <sum_k y_k F_k - C, X> = y^T r - t, so ||y|| >= t / ||r||: no solution of the scaled
+// problem is shorter than that, and none of the original one shorter than t / (c ||r||).
+// Returns that radius (in the norm of the vector of S's upper triangle, L and beta), or 0 if
+// X certifies nothing.
+double CertifiedInfeasibilityRadius(const internal::DualLmiProblem& p,
+                                    const std::vector<Eigen::MatrixXd>& X, double c) {
+  if (X.size() != p.C.size()) return 0.0;
+  std::vector<Eigen::MatrixXd> Xp;
+  for (const Eigen::MatrixXd& x : X) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Sym(x));
+    const Eigen::VectorXd lambda = es.eigenvalues().cwiseMax(0.0);
+    Xp.push_back(es.eigenvectors() * lambda.asDiagonal() * es.eigenvectors().transpose());
+  }
+  double t = 0.0;
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(p.num_vars);
+  for (std::size_t b = 0; b < p.C.size(); ++b) {
+    t += (p.C[b].array() * Xp[b].array()).sum();
+    for (std::size_t k = 0; k < p.F[b].size(); ++k) {
+      if (p.F[b][k].size() == 0) continue;
+      r(static_cast<Eigen::Index>(k)) += (p.F[b][k].array() * Xp[b].array()).sum();
+    }
+  }
+  if (!(t > 0.0)) return 0.0;
+  const double r_norm = r.norm();
+  if (r_norm == 0.0) return std::numeric_limits<double>::infinity();
+  return t / (c * r_norm);
+}
+
+std::string ScaleText(double c) {
+  std::ostringstream os;
+  os << "S >= " << c << " I";
+  return os.str();
+}
+
+}  // namespace
+
+SynthesisResult SynthesizeStateFeedback(const PolytopicSystem& system,
+                                        const SynthesisOptions& options) {
+  system.Validate();
+  ValidateOptions(options);
+  const auto vertices = system.Vertices();
+  const int n = system.n();
+  const int m = system.m();
+  const VariableMap vars{n, m};
+  const double alpha_solve = options.alpha * (1.0 + options.alpha_margin);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  struct Attempt {
+    double c;
+    internal::CsdpOutcome out;
+  };
+  std::vector<Attempt> attempts;
+  auto solve = [&](double c) -> const Attempt& {
+    attempts.push_back({c, internal::SolveWithCsdp(BuildProblem(vertices, n, m, alpha_solve, c))});
+    return attempts.back();
+  };
+
+  // Scale choice (errata item 5; measurements in docs/lmi.md). The problem is homogeneous,
+  // so S >= c I with the solution divided by c is the same problem for every c > 0, but not
+  // for CSDP: it declares the LMIs infeasible once |y| passes dinftol = 1e8, so with c = 1 a
+  // feasible problem whose beta exceeds ~1e8 (manipulator at alpha = 100) is reported
+  // infeasible, and beyond ~1e6 the accuracy drops (code 3) or it stalls (codes 5-7). A tiny
+  // c alone is no cure: C = c I then sinks below CSDP's absolute tolerances. Automatic: solve
+  // with c = 1; if that is not a full-accuracy answer with c beta in [1e-3, 1e5], find an
+  // estimate of beta (probing c = 1e-2 ... 1e-8 if needed) and solve again with
+  // c = 1 / sqrt(beta), which puts c and c beta on either side of 1.
+  const bool automatic = options.solver_scale == 0.0;
+  const Attempt& first = solve(automatic ? 1.0 : options.solver_scale);
+  const double first_beta = first.out.y(vars.Beta());
+  const bool first_good =
+      first.out.return_code == 0 && first_beta >= 1e-3 && first_beta <= 1e5;
+  if (automatic && !first_good) {
+    double beta_estimate = Usable(first.out.return_code) ? first_beta : -1.0;
+    if (!Usable(first.out.return_code)) {
+      for (const double c_probe : {1e-2, 1e-4, 1e-6, 1e-8}) {
+        const Attempt& probe = solve(c_probe);
+        if (Usable(probe.out.return_code)) {
+          beta_estimate = probe.out.y(vars.Beta()) / c_probe;
+          break;
+        }
+      }
+    }
+    if (std::isfinite(beta_estimate) && beta_estimate > 0.0) {
+      (void)solve(1.0 / std::sqrt(beta_estimate));
+    }
+  }
+  const double solve_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Prefer a verified full-accuracy answer, then a verified reduced-accuracy one, then (to
+  // report it) an unverified one; the latest attempt wins a tie (it has the better scale).
+  std::optional<SynthesisResult> best;
+  auto rank = [](const SynthesisResult& r) {
+    return r.ok() ? (r.csdp_return_code == 0 ? 3 : 2) : 1;
+  };
+  for (const Attempt& a : attempts) {
+    if (!Usable(a.out.return_code)) continue;
+    SynthesisResult r = FromOutcome(system, options, a.out, a.c);
+    if (!best || rank(r) >= rank(*best)) best = std::move(r);
+  }
+  std::string tried;
+  for (const Attempt& a : attempts) {
+    tried += (tried.empty() ? "" : ", ") + ScaleText(a.c) + ": code " +
+             std::to_string(a.out.return_code);
+  }
+  if (best) {
+    best->solve_time_s = solve_time_s;
+    best->csdp_solves = static_cast<int>(attempts.size());
+    if (!best->ok()) best->reason += " (CSDP attempts: " + tried + ")";
+    return *best;
+  }
+
+  // No usable answer: infeasible if CSDP produced an infeasibility certificate at any scale,
+  // otherwise numerical trouble.
+  SynthesisResult r;
+  r.alpha = options.alpha;
+  r.solve_time_s = solve_time_s;
+  r.csdp_solves = static_cast<int>(attempts.size());
+  // Of several certificates keep the strongest (CSDP stops once |y| passes dinftol = 1e8, so
+  // a certificate at scale c excludes solutions up to about 1e8 / c).
+  const Attempt* certificate = nullptr;
+  double radius = -1.0;
+  for (const Attempt& a : attempts) {
+    if (a.out.return_code != 2 && a.out.return_code != 1) continue;
+    const double ra = a.out.return_code == 2
+                          ? CertifiedInfeasibilityRadius(
+                                BuildProblem(vertices, n, m, alpha_solve, a.c), a.out.X, a.c)
+                          : 0.0;
+    if (certificate == nullptr || ra > radius) {
+      certificate = &a;
+      radius = ra;
+    }
+  }
+  if (certificate != nullptr) {
+    r.status = SynthesisStatus::kInfeasible;
+    r.csdp_return_code = certificate->out.return_code;
+    r.solver_scale = certificate->c;
+    std::ostringstream os;
+    if (certificate->out.return_code == 2) {
+      r.infeasibility_radius = radius;
+      os << "no S, L satisfy the LMIs of Lemma 2.1.1 for alpha = " << options.alpha
+         << " 1/s over the " << vertices.size() << " vertices (CSDP: dual infeasible; its "
+         << "certificate, checked with Eigen, excludes every solution with |(S, L, beta)| < "
+         << std::setprecision(3) << r.infeasibility_radius << ")";
+    } else {
+      os << "CSDP reports the SDP primal infeasible (the objective unbounded below)";
+    }
+    if (attempts.size() > 1) os << "; CSDP attempts: " << tried;
+    r.reason = os.str();
     return r;
   }
-  r.status = SynthesisStatus::kOptimal;
-  if (out.return_code == 3) {
-    r.reason = "CSDP solved to reduced accuracy only; the eigenvalue check passed";
-  }
+  r.status = SynthesisStatus::kNumericalTrouble;
+  r.csdp_return_code = attempts.back().out.return_code;
+  r.solver_scale = attempts.back().c;
+  r.reason = "CSDP found no usable answer (" + internal::DescribeCsdpCode(r.csdp_return_code) +
+             "); attempts: " + tried;
   return r;
 }
 

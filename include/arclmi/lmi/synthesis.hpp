@@ -84,6 +84,10 @@ struct SynthesisResult {
   double solve_time_s = 0.0;   ///< [s] wall time of the SDP solve (set-up + CSDP)
   int csdp_return_code = -1;   ///< CSDP's raw code (0 solved, 1/2 infeasible, 3 reduced, ...)
   double solver_scale = 0.0;   ///< the c of S >= c I used by the solve that was kept
+  int csdp_solves = 0;         ///< CSDP calls made (1 unless the automatic scale search ran)
+  /// kInfeasible only: CSDP's Farkas certificate, checked with Eigen, proves that no solution
+  /// has ||(S upper triangle, L, beta)||_2 below this (inf: exact certificate; 0: none).
+  double infeasibility_radius = 0.0;
   [[nodiscard]] bool ok() const { return status == SynthesisStatus::kOptimal; }
 };
 
