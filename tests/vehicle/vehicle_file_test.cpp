@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "arclmi/vehicle/quadrotor_model.hpp"
+
 namespace arclmi::config {
 namespace {
 
@@ -78,6 +80,18 @@ TEST(VehicleFile, ShippedIrisIsTable31) {
   EXPECT_EQ(v.name, "iris");
   ExpectSameParams(v.params, vehicle::IrisTable31());
   EXPECT_FALSE(v.payload.has_value());
+}
+
+TEST(VehicleFile, ShippedPx4SitlIrisLoadsAndHovers) {
+  const VehicleFile v =
+      LoadVehicleFile(std::string(ARCLMI_SOURCE_DIR) + "/vehicles/iris_px4_sitl.yaml");
+  EXPECT_EQ(v.name, "iris_px4_sitl");
+  EXPECT_EQ(v.params.izz_kgm2, 0.055225);
+  EXPECT_NEAR(v.params.b_nms2, 0.06 * v.params.k_t_ns2, 1e-20);  // momentConstant 0.06 m
+  // Hover about 793 rad/s, thrust-to-weight about 1.9 at 1100 rad/s.
+  EXPECT_NEAR(vehicle::MeanHoverRotorSpeed(v.params), 793.0, 1.0);
+  const double tw = 4 * v.params.k_t_ns2 * 1100.0 * 1100.0 / (v.params.mass_kg * v.params.g_mps2);
+  EXPECT_NEAR(tw, 1.92, 0.01);
 }
 
 TEST(VehicleFile, OptionsAndPayload) {
