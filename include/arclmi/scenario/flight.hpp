@@ -1,0 +1,133 @@
+#pragma once
+/// @file
+/// The closed loop of a mission: quadrotor plant (RK4 at plant_dt_s), the air (constant wind +
+/// Dryden + gusts, sampled once per plant step and held over it), the cascaded ARC-LMI autopilot
+/// (called every plant_steps_per_control plant steps, its rotor commands held in between: ZOH),
+/// and the guidance (waypoints with restarts, or the comparison's sinusoidal altitude).
+/// Built on sim::RunZeroOrderHoldLoop. Deterministic; no I/O (outputs: mission_output.hpp).
+///
+/// Payload: carried from the start (ParamsWithPayload, errata 23) and released at
+/// payload.release_time_s or when a waypoint's release action fires (ParamsAfterRelease,
+/// Table 3.2). The controller never learns of it except through its own estimates.
+///
+/// The run stops early on a non-finite state, ground contact (h <= ground_altitude_m) or a tilt
+/// past max_tilt_deg (angle between z_B and down); FlightMetrics::status names the reason.
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/env/wind_field.hpp"
+#include "arclmi/guidance/waypoints.hpp"
+#include "arclmi/report/time_series_log.hpp"
+#include "arclmi/vehicle/payload.hpp"
+#include "arclmi/vehicle/quadrotor_params.hpp"
+
+namespace arclmi::scenario {
+
+/// A waypoint plan for the guidance of guidance/waypoints.hpp.
+struct WaypointPlan {
+  guidance::GuidanceConfig config;
+  std::vector<guidance::Waypoint> waypoints;
+};
+
+/// Where the reference comes from.
+using ReferenceSource = std::variant<WaypointPlan, guidance::SinusoidalAltitudeReference>;
+
+/// Everything that defines one closed-loop flight.
+struct FlightConfig {
+  std::string name;                      ///< mission name, for reports
+  vehicle::QuadrotorParams plant;        ///< base plant parameters (Table 3.1 + rotor limits)
+  std::optional<vehicle::Payload> payload;  ///< carried from t = 0 (none: bare vehicle)
+  /// Controller model: the estimates start from it (Table 3.1, bare: m_hat = 1.282 kg). Its rotor
+  /// limits are overwritten with the plant's so the autopilot clamps where the motors do.
+  vehicle::QuadrotorParams controller_model;
+  autopilot::AutopilotConfig autopilot;
+  ReferenceSource reference;
+  env::WindFieldOptions wind;
+
+  Eigen::Vector3d initial_p_N_m{0.0, 0.0, -10.0};  ///< [m] start position (NED)
+  Eigen::Vector3d initial_v_N_mps = Eigen::Vector3d::Zero();  ///< [m/s] start velocity
+  double initial_psi_rad = 0.0;                    ///< [rad] start heading
+  /// Rotors start at the zero-torque hover trim of the true (loaded) mass.
+
+  double duration_s = 60.0;          ///< [s] simulated time
+  double plant_dt_s = 1e-3;          ///< [s] RK4 step of the plant
+  double controller_rate_hz = 1000;  ///< [Hz] autopilot rate; 1/(N plant_dt_s)
+  double log_period_s = 0.01;        ///< [s] row spacing of the log (metrics use every step)
+
+  double max_tilt_deg = 90.0;       ///< [deg] stop when the tilt exceeds this
+  double ground_altitude_m = 0.0;   ///< [m] stop when h <= this (ground contact)
+
+  /// [s] window for max_altitude_error_gust_m (the comparison's 5-12 s gust); none if empty.
+  std::optional<std::pair<double, double>> gust_window_s;
+  /// [s] start of the window of mean_altitude_error_after_m (the comparison's 15 s); none if empty.
+  std::optional<double> late_window_start_s;
+
+  /// [m] the thesis's claimed bound on ||xi_e|| (0.1 delivery, 0.2 inspection; 0 = none): drawn
+  /// in the error figure and reported, not enforced.
+  double claimed_max_position_error_m = 0.0;
+
+  /// Throws std::invalid_argument naming field, value, allowed range and unit.
+  void Validate() const;
+};
+
+/// How a flight ended.
+enum class FlightStatus {
+  kOk,               ///< ran for duration_s
+  kNonFiniteState,   ///< the plant state became NaN / Inf
+  kGroundContact,    ///< h <= ground_altitude_m
+  kAttitudeLimit,    ///< tilt > max_tilt_deg
+  kDesignFailed,     ///< the autopilot's LMI design failed (nothing flown)
+};
+/// "ok", "non-finite-state", "ground-contact", "attitude-limit", "design-failed".
+[[nodiscard]] const char* ToString(FlightStatus status);
+
+/// The figures of merit of one flight (the keys of summary.json).
+struct FlightMetrics {
+  FlightStatus status = FlightStatus::kOk;
+  std::string reason;          ///< human-readable, with the time
+  double stop_time_s = 0.0;    ///< [s] when the run ended
+  bool completed = false;      ///< ran to the end and (waypoints) every waypoint reached
+  double max_position_error_m = 0.0;   ///< max ||xi_d - xi|| incl. the errors before restarts
+  double rms_position_error_m = 0.0;   ///< over controller steps
+  double max_altitude_error_m = 0.0;   ///< max |h - h_d|
+  double max_pre_restart_error_m = 0.0;  ///< max ||xi_d - xi|| just before a guidance restart
+  double max_rotor_speed_ratio = 0.0;  ///< max Omega_i / Omega_max of the plant's rotors
+  double rotor_saturation_fraction = 0.0;  ///< fraction of controller steps with a clamped rotor
+  double max_tilt_deg = 0.0;           ///< [deg] largest tilt flown
+  double mass_estimate_final_kg = 0.0;  ///< [kg] autopilot's 1 / c_m_hat at the end
+  double true_mass_final_kg = 0.0;      ///< [kg] plant mass at the end
+  std::optional<double> release_time_s;  ///< [s] when the payload was released
+  /// [-] |m_hat - m| / m just before the release and 5 s after it (NaN without release).
+  double mass_error_before_release = 0.0;
+  double mass_error_5s_after_release = 0.0;
+  double max_altitude_error_gust_m = 0.0;       ///< in gust_window_s (0 if none)
+  double mean_altitude_error_after_m = 0.0;     ///< from late_window_start_s (0 if none)
+  double sim_time_s = 0.0;   ///< [s] simulated
+  double wall_time_s = 0.0;  ///< [s] wall-clock time of the simulation loop
+  std::size_t waypoints_reached = 0;
+  std::size_t waypoints_total = 0;
+};
+
+/// The column names of FlightResult::log (units in the names).
+[[nodiscard]] std::vector<std::string> FlightLogColumns();
+
+/// Result of FlyMission.
+struct FlightResult {
+  FlightConfig config;
+  FlightMetrics metrics;
+  report::TimeSeriesLog log{FlightLogColumns()};  ///< rows every log_period_s
+  std::vector<guidance::GuidanceEvent> events;             ///< waypoint events (empty otherwise)
+  autopilot::DesignReport design;
+};
+
+/// Flies one mission. Throws std::invalid_argument for an invalid config; a failed design or a
+/// crash is a result (metrics.status), not an exception.
+[[nodiscard]] FlightResult FlyMission(const FlightConfig& config);
+
+}  // namespace arclmi::scenario

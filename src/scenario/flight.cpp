@@ -1,0 +1,322 @@
+#include "arclmi/scenario/flight.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "arclmi/sim/multi_rate_loop.hpp"
+#include "arclmi/sim/plant_step.hpp"
+#include "arclmi/vehicle/quadrotor_model.hpp"
+
+namespace arclmi::scenario {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+[[noreturn]] void Fail(const std::string& field, double value, const std::string& allowed,
+                       const std::string& unit) {
+  std::ostringstream msg;
+  msg << "flight." << field << " = " << value << ": allowed " << allowed << " [" << unit << "]";
+  throw std::invalid_argument(msg.str());
+}
+
+autopilot::Reference ToAutopilot(const guidance::Reference& r) {
+  autopilot::Reference a;
+  a.p_d_N_m = r.p_d_N_m;
+  a.v_d_N_mps = r.v_d_N_mps;
+  a.a_d_N_mps2 = r.a_d_N_mps2;
+  a.psi_d_rad = r.psi_d_rad;
+  a.psi_dot_d_radps = r.psi_dot_d_radps;
+  a.psi_ddot_d_radps2 = r.psi_ddot_d_radps2;
+  return a;
+}
+
+autopilot::Measurement Measure(double t_s, const vehicle::QuadrotorState& s) {
+  autopilot::Measurement m;
+  m.t_s = t_s;
+  m.p_N_m = s.p_N;
+  m.v_N_mps = s.v_N;
+  const vehicle::EulerAngles e = vehicle::EulerFromQuaternion(s.q_NB);
+  m.euler_rad = {e.phi_rad, e.theta_rad, e.psi_rad};
+  m.w_B_radps = s.w_B;
+  m.omega_radps = s.omega_radps;
+  return m;
+}
+
+bool StateFinite(const vehicle::QuadrotorState& s) {
+  return s.p_N.allFinite() && s.v_N.allFinite() && s.q_NB.coeffs().allFinite() &&
+         s.w_B.allFinite() && s.omega_radps.allFinite();
+}
+
+// [deg] angle between z_B and down.
+double TiltDeg(const vehicle::QuadrotorState& s) {
+  const double c = s.q_NB.normalized().toRotationMatrix()(2, 2);
+  return std::acos(std::clamp(c, -1.0, 1.0)) * kRadToDeg;
+}
+
+// What the controller produced at one call; held by the loop until the next call.
+struct ControlOutput {
+  Eigen::Vector4d omega_cmd_radps = Eigen::Vector4d::Zero();
+};
+
+}  // namespace
+
+const char* ToString(FlightStatus status) {
+  switch (status) {
+    case FlightStatus::kOk: return "ok";
+    case FlightStatus::kNonFiniteState: return "non-finite-state";
+    case FlightStatus::kGroundContact: return "ground-contact";
+    case FlightStatus::kAttitudeLimit: return "attitude-limit";
+    case FlightStatus::kDesignFailed: return "design-failed";
+  }
+  return "unknown";
+}
+
+void FlightConfig::Validate() const {
+  plant.Validate();
+  controller_model.Validate();
+  autopilot.Validate();
+  if (payload) payload->Validate();
+  if (!std::isfinite(duration_s) || duration_s <= 0.0) Fail("duration_s", duration_s, "(0, inf)", "s");
+  if (!std::isfinite(plant_dt_s) || plant_dt_s <= 0.0 || plant_dt_s > 0.01)
+    Fail("plant_dt_s", plant_dt_s, "(0, 0.01]", "s");
+  (void)sim::LoopTiming::FromRates(plant_dt_s, controller_rate_hz);  // throws with its message
+  if (!std::isfinite(log_period_s) || log_period_s <= 0.0)
+    Fail("log_period_s", log_period_s, "(0, inf)", "s");
+  if (!std::isfinite(max_tilt_deg) || max_tilt_deg <= 0.0 || max_tilt_deg > 180.0)
+    Fail("max_tilt_deg", max_tilt_deg, "(0, 180]", "deg");
+  if (!std::isfinite(ground_altitude_m)) Fail("ground_altitude_m", ground_altitude_m, "finite", "m");
+  if (!initial_p_N_m.allFinite() || !initial_v_N_mps.allFinite() || !std::isfinite(initial_psi_rad))
+    throw std::invalid_argument("flight.initial_*: the initial position, velocity and heading must be finite");
+  if (-initial_p_N_m.z() <= ground_altitude_m)
+    Fail("initial altitude", -initial_p_N_m.z(), "> ground_altitude_m", "m");
+  if (const auto* plan = std::get_if<WaypointPlan>(&reference)) {
+    plan->config.Validate();
+    if (plan->waypoints.empty()) throw std::invalid_argument("flight.waypoints: empty list (need >= 1)");
+  }
+  if (gust_window_s && !(gust_window_s->second >= gust_window_s->first))
+    Fail("gust_window_s.end", gust_window_s->second, ">= start", "s");
+}
+
+std::vector<std::string> FlightLogColumns() {
+  return {"t_s",          "n_m",          "e_m",          "h_m",
+          "n_d_m",        "e_d_m",        "h_d_m",        "v_n_mps",
+          "v_e_mps",      "h_dot_mps",    "phi_rad",      "theta_rad",
+          "psi_rad",      "phi_cmd_rad",  "theta_cmd_rad", "psi_cmd_rad",
+          "omega1_radps", "omega2_radps", "omega3_radps", "omega4_radps",
+          "omega1_ratio", "omega2_ratio", "omega3_ratio", "omega4_ratio",
+          "thrust_newton", "wind_n_mps",  "wind_e_mps",   "wind_d_mps",
+          "mass_true_kg", "mass_estimate_kg", "position_error_m", "altitude_error_m",
+          "rotor_saturated", "waypoint_index", "payload_on_board"};
+}
+
+FlightResult FlyMission(const FlightConfig& config) {
+  config.Validate();
+  FlightResult result;
+  result.config = config;
+  result.log = report::TimeSeriesLog(FlightLogColumns());
+  FlightMetrics& m = result.metrics;
+
+  // The plant, with the payload on board from the start (errata 23).
+  const vehicle::QuadrotorParams& base = config.plant;
+  vehicle::QuadrotorParams params =
+      config.payload ? vehicle::ParamsWithPayload(base, *config.payload) : base;
+  const vehicle::QuadrotorParams released_params =
+      config.payload ? vehicle::ParamsAfterRelease(base, *config.payload) : base;
+  bool payload_on_board = config.payload.has_value() && config.payload->mass_kg > 0.0;
+
+  // The controller, designed for the bare Table 3.1 model with the plant's rotor limits.
+  vehicle::QuadrotorParams model = config.controller_model;
+  model.omega_min_radps = base.omega_min_radps;
+  model.omega_max_radps = base.omega_max_radps;
+  autopilot::Autopilot ap = autopilot::Autopilot::Build(config.autopilot, model);
+  result.design = ap.design();
+  m.true_mass_final_kg = params.mass_kg;
+  if (!result.design.ok) {
+    m.status = FlightStatus::kDesignFailed;
+    m.reason = "autopilot design failed: " + result.design.reason;
+    return result;
+  }
+
+  env::WindField wind(config.wind);
+  vehicle::QuadrotorState s0 =
+      vehicle::HoverState(config.initial_p_N_m, config.initial_psi_rad, params);
+  s0.v_N = config.initial_v_N_mps;
+
+  std::optional<guidance::WaypointGuidance> waypoints;
+  const auto* sinusoid = std::get_if<guidance::SinusoidalAltitudeReference>(&config.reference);
+  if (const auto* plan = std::get_if<WaypointPlan>(&config.reference)) {
+    waypoints.emplace(plan->config, plan->waypoints, 0.0, s0.p_N, s0.v_N, config.initial_psi_rad);
+    m.waypoints_total = plan->waypoints.size();
+  }
+
+  const sim::LoopTiming timing = sim::LoopTiming::FromRates(config.plant_dt_s, config.controller_rate_hz);
+  const double control_dt = timing.ControlPeriodS();
+  const double omega_max = base.omega_max_radps;
+
+  // Running metrics.
+  double sum_sq_error = 0.0;
+  std::size_t n_control = 0, n_saturated = 0;
+  double sum_late = 0.0;
+  std::size_t n_late = 0;
+  double last_mass_estimate = model.mass_kg;
+  double next_log_s = 0.0;
+  bool after_release_recorded = false;
+  Eigen::Vector3d last_wind_N = Eigen::Vector3d::Zero();
+  m.mass_error_before_release = kNaN;
+  m.mass_error_5s_after_release = kNaN;
+
+  auto release = [&](double t_s) {
+    if (!payload_on_board) return;
+    payload_on_board = false;
+    m.mass_error_before_release = std::abs(last_mass_estimate - params.mass_kg) / params.mass_kg;
+    params = released_params;
+    m.release_time_s = t_s;
+  };
+
+  std::vector<double> row(result.log.columns().size());
+  auto controller = [&](double t_s, const vehicle::QuadrotorState& s) {
+    if (payload_on_board && t_s >= config.payload->release_time_s) release(t_s);
+    const autopilot::Measurement meas = Measure(t_s, s);
+    guidance::Reference ref;
+    if (waypoints) {
+      std::size_t n_new = 0;
+      ref = waypoints->Update(t_s, s.p_N, s.v_N, &n_new);
+      const auto& events = waypoints->events();
+      for (std::size_t i = events.size() - n_new; i < events.size(); ++i) {
+        const guidance::GuidanceEvent& e = events[i];
+        if (std::isfinite(e.error_before_restart_m)) {
+          m.max_pre_restart_error_m = std::max(m.max_pre_restart_error_m, e.error_before_restart_m);
+        }
+        if (e.kind == guidance::GuidanceEvent::Kind::kReached) ++m.waypoints_reached;
+        if (e.kind == guidance::GuidanceEvent::Kind::kAction &&
+            e.action == guidance::WaypointAction::kReleasePayload) {
+          release(t_s);
+        }
+      }
+    } else {
+      ref = sinusoid->Evaluate(t_s);
+    }
+    const autopilot::Command cmd = ap.Update(meas, ToAutopilot(ref), control_dt);
+    last_mass_estimate = cmd.mass_estimate_kg;
+
+    const double position_error = (ref.p_d_N_m - s.p_N).norm();
+    const double altitude_error = std::abs(ref.p_d_N_m.z() - s.p_N.z());
+    if (std::isfinite(position_error)) {
+      m.max_position_error_m = std::max(m.max_position_error_m, position_error);
+      m.max_altitude_error_m = std::max(m.max_altitude_error_m, altitude_error);
+      sum_sq_error += position_error * position_error;
+    }
+    ++n_control;
+    if (cmd.any_rotor_saturated) ++n_saturated;
+    if (config.gust_window_s && t_s >= config.gust_window_s->first &&
+        t_s <= config.gust_window_s->second) {
+      m.max_altitude_error_gust_m = std::max(m.max_altitude_error_gust_m, altitude_error);
+    }
+    if (config.late_window_start_s && t_s >= *config.late_window_start_s) {
+      sum_late += altitude_error;
+      ++n_late;
+    }
+    if (m.release_time_s && !after_release_recorded && t_s >= *m.release_time_s + 5.0) {
+      m.mass_error_5s_after_release = std::abs(cmd.mass_estimate_kg - params.mass_kg) / params.mass_kg;
+      after_release_recorded = true;
+    }
+
+    if (t_s + 1e-9 >= next_log_s) {
+      next_log_s += config.log_period_s;
+      std::size_t c = 0;
+      row[c++] = t_s;
+      row[c++] = s.p_N.x();
+      row[c++] = s.p_N.y();
+      row[c++] = -s.p_N.z();
+      row[c++] = ref.p_d_N_m.x();
+      row[c++] = ref.p_d_N_m.y();
+      row[c++] = -ref.p_d_N_m.z();
+      row[c++] = s.v_N.x();
+      row[c++] = s.v_N.y();
+      row[c++] = -s.v_N.z();
+      for (int i = 0; i < 3; ++i) row[c++] = meas.euler_rad[i];
+      for (int i = 0; i < 3; ++i) row[c++] = cmd.euler_cmd_rad[i];
+      for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i];
+      for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i] / omega_max;
+      row[c++] = cmd.thrust_newton;
+      for (int i = 0; i < 3; ++i) row[c++] = last_wind_N[i];
+      row[c++] = params.mass_kg;
+      row[c++] = cmd.mass_estimate_kg;
+      row[c++] = position_error;
+      row[c++] = altitude_error;
+      row[c++] = cmd.any_rotor_saturated ? 1.0 : 0.0;
+      row[c++] = waypoints ? static_cast<double>(waypoints->active_waypoint()) : 0.0;
+      row[c++] = payload_on_board ? 1.0 : 0.0;
+      result.log.Append(row);
+    }
+    return ControlOutput{cmd.omega_cmd_radps};
+  };
+
+  auto step = [&](const vehicle::QuadrotorState& s, double t_s, double dt_s,
+                  const ControlOutput& out) {
+    const env::WindSample air = wind.Step(t_s, s.p_N, s.v_N, dt_s);
+    last_wind_N = air.v_wind_N;
+    return sim::StepPlantRk4(s, t_s, dt_s, {out.omega_cmd_radps, air.v_wind_N}, params);
+  };
+
+  auto observer = [&](double t_s, const vehicle::QuadrotorState& s, const ControlOutput&) {
+    std::ostringstream why;
+    if (!StateFinite(s)) {
+      m.status = FlightStatus::kNonFiniteState;
+      why << "the plant state became non-finite at t = " << t_s << " s";
+    } else if (-s.p_N.z() <= config.ground_altitude_m) {
+      m.status = FlightStatus::kGroundContact;
+      why << "ground contact (h = " << -s.p_N.z() << " m) at t = " << t_s << " s";
+    } else {
+      const double tilt = TiltDeg(s);
+      m.max_tilt_deg = std::max(m.max_tilt_deg, tilt);
+      if (tilt > config.max_tilt_deg) {
+        m.status = FlightStatus::kAttitudeLimit;
+        why << "tilt " << tilt << " deg > " << config.max_tilt_deg << " deg at t = " << t_s << " s";
+      }
+      m.max_rotor_speed_ratio = std::max(m.max_rotor_speed_ratio, s.omega_radps.maxCoeff() / omega_max);
+    }
+    if (m.status != FlightStatus::kOk) {
+      m.reason = why.str();
+      return false;
+    }
+    return true;
+  };
+
+  result.log.Reserve(static_cast<std::size_t>(config.duration_s / config.log_period_s) + 2);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto loop = sim::RunZeroOrderHoldLoop(s0, 0.0, config.duration_s, timing, controller, step,
+                                              observer);
+  m.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  m.sim_time_s = loop.t_s;
+  m.stop_time_s = loop.t_s;
+  m.rms_position_error_m = n_control > 0 ? std::sqrt(sum_sq_error / n_control) : 0.0;
+  m.rotor_saturation_fraction = n_control > 0 ? static_cast<double>(n_saturated) / n_control : 0.0;
+  m.mean_altitude_error_after_m = n_late > 0 ? sum_late / n_late : 0.0;
+  m.mass_estimate_final_kg = last_mass_estimate;
+  m.true_mass_final_kg = params.mass_kg;
+  m.max_position_error_m = std::max(m.max_position_error_m, m.max_pre_restart_error_m);
+  if (waypoints) result.events = waypoints->events();
+  m.completed = m.status == FlightStatus::kOk && (!waypoints || waypoints->completed());
+  if (m.status == FlightStatus::kOk) {
+    std::ostringstream why;
+    if (waypoints && !waypoints->completed()) {
+      why << "ran " << loop.t_s << " s; reached " << m.waypoints_reached << " of "
+          << m.waypoints_total << " waypoints (not completed)";
+    } else {
+      why << "ran " << loop.t_s << " s" << (waypoints ? "; every waypoint reached" : "");
+    }
+    m.reason = why.str();
+  }
+  return result;
+}
+
+}  // namespace arclmi::scenario

@@ -1,0 +1,339 @@
+// Outputs of a mission run: CSV logs, summary.json and the figures (the I/O edge).
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "arclmi/report/gnuplot.hpp"
+#include "arclmi/report/output_directory.hpp"
+#include "arclmi/scenario/missions.hpp"
+
+namespace arclmi::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json NumberOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+std::string LateKey(double start_s) {
+  std::ostringstream s;
+  s << "mean_altitude_error_after_" << std::lround(start_s) << "s_m";
+  return s.str();
+}
+
+void WriteWaypointsCsv(const fs::path& dir, const FlightResult& f) {
+  std::ostringstream s;
+  s << "index,n_m,e_m,h_m,hold_s,release_payload\n";
+  if (const auto* plan = std::get_if<WaypointPlan>(&f.config.reference)) {
+    for (std::size_t i = 0; i < plan->waypoints.size(); ++i) {
+      const guidance::Waypoint& w = plan->waypoints[i];
+      s << i << "," << w.north_m << "," << w.east_m << "," << w.altitude_m << "," << w.hold_s
+        << "," << (w.action == guidance::WaypointAction::kReleasePayload ? 1 : 0) << "\n";
+    }
+  }
+  report::WriteTextFile(dir / "waypoints.csv", s.str());
+}
+
+void WriteEventsCsv(const fs::path& dir, const FlightResult& f) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "t_s,event,waypoint,error_before_restart_m\n";
+  for (const guidance::GuidanceEvent& e : f.events) {
+    s << e.t_s << "," << guidance::GuidanceEventName(e.kind) << "," << e.waypoint << ",";
+    if (std::isfinite(e.error_before_restart_m)) s << e.error_before_restart_m;
+    s << "\n";
+  }
+  if (f.metrics.release_time_s) s << *f.metrics.release_time_s << ",payload-released,,\n";
+  report::WriteTextFile(dir / "events.csv", s.str());
+}
+
+// Position at the release, for the red dashed line of Figure 3.9.
+void WriteReleaseCsv(const fs::path& dir, const FlightResult& f) {
+  std::ostringstream s;
+  s << "n_m,e_m,h_m\n";
+  if (f.metrics.release_time_s && f.log.rows() > 0) {
+    const auto t = f.log.Column("t_s");
+    const std::size_t in = f.log.ColumnIndex("n_m"), ie = f.log.ColumnIndex("e_m"),
+                      ih = f.log.ColumnIndex("h_m");
+    for (std::size_t r = 0; r < f.log.rows(); ++r) {
+      if (t[r] >= *f.metrics.release_time_s) {
+        const auto row = f.log.Row(r);
+        s << row[in] << "," << row[ie] << "," << row[ih] << "\n";
+        s << row[in] << "," << row[ie] << "," << 0.0 << "\n";
+        break;
+      }
+    }
+  }
+  report::WriteTextFile(dir / "release.csv", s.str());
+}
+
+std::string Title(const FlightResult& f, const std::string& what) {
+  return "set title '" + f.config.name + " (" +
+         autopilot::ToString(f.config.autopilot.type) + "): " + what + "' noenhanced\n";
+}
+
+void PlotFlight(const fs::path& dir, const FlightResult& f) {
+  const std::string log = "'log.csv'";
+  const bool has_waypoints = std::holds_alternative<WaypointPlan>(f.config.reference);
+  std::ostringstream gp;
+
+  // Figure 3.9 / 3.18: three-dimensional path with waypoints, release line and start.
+  gp << report::GnuplotPngPreamble("path_3d.png", 1000, 800) << Title(f, "3-D trajectory")
+     << "set xlabel 'East [m]'\nset ylabel 'North [m]'\nset zlabel 'h [m]' rotate parallel\n"
+     << "set view 60, 300\nset ticslevel 0\nset key outside right top\n"
+     << "splot " << log << " using 'e_m':'n_m':'h_m' with lines lw 2 lc rgb '#1f4e9c' title 'flown', "
+     << log << " using 'e_d_m':'n_d_m':'h_d_m' with lines dt 2 lc rgb 'black' title 'desired'";
+  if (has_waypoints) {
+    gp << ", 'waypoints.csv' using 'e_m':'n_m':'h_m' with points pt 7 ps 2.5 lc rgb '#2ca02c' "
+          "title 'waypoints'";
+  }
+  if (f.metrics.release_time_s) {
+    gp << ", 'release.csv' using 'e_m':'n_m':'h_m' with lines dt 2 lw 2 lc rgb 'red' "
+          "title 'package drop'";
+  }
+  gp << ", " << log << " every ::0::0 using 'e_m':'n_m':'h_m' with points pt 3 ps 3 lc rgb "
+        "'black' title 'start'\n";
+  report::RunGnuplot(gp.str(), dir);
+
+  // Figure 3.10: altitude and reference.
+  gp.str("");
+  gp << report::GnuplotPngPreamble("altitude.png") << Title(f, "altitude")
+     << "set xlabel 't [s]'\nset ylabel 'h [m]'\n"
+     << "plot " << log << " using 't_s':'h_m' with lines lw 2 lc rgb '#1f4e9c' title 'h', "
+     << log << " using 't_s':'h_d_m' with lines dt 2 lc rgb 'black' title 'h_d'\n";
+  report::RunGnuplot(gp.str(), dir);
+
+  // Figure 3.11 / 3.19: error norm and altitude error, with the thesis's claim.
+  gp.str("");
+  gp << report::GnuplotPngPreamble("errors.png") << Title(f, "tracking errors")
+     << "set xlabel 't [s]'\nset ylabel 'error [m]'\n"
+     << "plot " << log << " using 't_s':'position_error_m' with lines lw 2 lc rgb '#1f4e9c' "
+        "title '||{/Symbol x}_e||', "
+     << log << " using 't_s':'altitude_error_m' with lines lc rgb '#d62728' title '|h_e|'";
+  if (f.config.claimed_max_position_error_m > 0) {
+    gp << ", " << f.config.claimed_max_position_error_m
+       << " with lines dt 3 lc rgb 'black' title 'thesis bound'";
+  }
+  gp << "\n";
+  report::RunGnuplot(gp.str(), dir);
+
+  // Figure 3.12 / 3.20: roll, pitch, yaw and their commands.
+  gp.str("");
+  gp << report::GnuplotPngPreamble("angles.png", 1000, 900)
+     << "set multiplot layout 3,1 title '" << f.config.name << ": attitude (solid) and command "
+        "(dashed)' noenhanced\nset key inside right top\nd = 180/pi\n";
+  const char* names[3][3] = {{"phi_rad", "phi_cmd_rad", "{/Symbol f} [deg]"},
+                             {"theta_rad", "theta_cmd_rad", "{/Symbol q} [deg]"},
+                             {"psi_rad", "psi_cmd_rad", "{/Symbol y} [deg]"}};
+  for (int a = 0; a < 3; ++a) {
+    const char* const* n = names[a];
+    gp << "set ylabel '" << n[2] << "'\n"
+       << (a == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n") << "plot " << log
+       << " using 't_s':(column('" << n[0] << "')*d) with lines lw 2 lc rgb '#1f4e9c' title "
+          "'flown', "
+       << log << " using 't_s':(column('" << n[1]
+       << "')*d) with lines dt 2 lc rgb 'black' title 'command'\n";
+  }
+  gp << "unset multiplot\n";
+  report::RunGnuplot(gp.str(), dir);
+
+  // Figure 3.13 / 3.21: the air velocity in N.
+  gp.str("");
+  gp << report::GnuplotPngPreamble("wind.png") << Title(f, "air velocity in N")
+     << "set xlabel 't [s]'\nset ylabel 'wind [m/s]'\n"
+     << "plot " << log << " using 't_s':'wind_n_mps' with lines title 'north', " << log
+     << " using 't_s':'wind_e_mps' with lines title 'east', " << log
+     << " using 't_s':'wind_d_mps' with lines title 'down'\n";
+  report::RunGnuplot(gp.str(), dir);
+
+  // Figure 3.14 / 3.22: rotor speeds normalised by the limit.
+  gp.str("");
+  gp << report::GnuplotPngPreamble("rotors.png") << Title(f, "rotor speeds / limit")
+     << "set xlabel 't [s]'\nset ylabel '{/Symbol W}_i / {/Symbol W}_{max}'\nset yrange [0:1.05]\n"
+     << "plot 1 with lines dt 3 lc rgb 'black' title 'limit'";
+  for (int i = 1; i <= 4; ++i) {
+    gp << ", " << log << " using 't_s':'omega" << i << "_ratio' with lines title 'rotor " << i
+       << "'";
+  }
+  gp << "\n";
+  report::RunGnuplot(gp.str(), dir);
+
+  // Figure 3.15 / 3.23: mass estimate and true total mass.
+  gp.str("");
+  gp << report::GnuplotPngPreamble("mass.png") << Title(f, "total mass")
+     << "set xlabel 't [s]'\nset ylabel 'mass [kg]'\n"
+     << "plot " << log << " using 't_s':'mass_estimate_kg' with lines lw 2 lc rgb '#1f4e9c' "
+        "title 'estimate', "
+     << log << " using 't_s':'mass_true_kg' with lines dt 2 lw 2 lc rgb '#d62728' title 'true'\n";
+  report::RunGnuplot(gp.str(), dir);
+}
+
+}  // namespace
+
+nlohmann::json SummaryJson(const FlightResult& f) {
+  const FlightMetrics& m = f.metrics;
+  nlohmann::json j;
+  j["mission"] = f.config.name;
+  j["controller"] = autopilot::ToString(f.config.autopilot.type);
+  j["max_position_error_m"] = m.max_position_error_m;
+  j["rms_position_error_m"] = m.rms_position_error_m;
+  j["max_altitude_error_m"] = m.max_altitude_error_m;
+  j["max_pre_restart_error_m"] = m.max_pre_restart_error_m;
+  j["max_rotor_speed_ratio"] = m.max_rotor_speed_ratio;
+  j["rotor_saturation_fraction"] = m.rotor_saturation_fraction;
+  j["max_tilt_deg"] = m.max_tilt_deg;
+  j["mass_estimate_final_kg"] = m.mass_estimate_final_kg;
+  j["true_mass_final_kg"] = m.true_mass_final_kg;
+  j["release_time_s"] = m.release_time_s ? nlohmann::json(*m.release_time_s) : nlohmann::json(nullptr);
+  j["mass_estimate_error_before_release"] = NumberOrNull(m.mass_error_before_release);
+  j["mass_estimate_error_5s_after_release"] = NumberOrNull(m.mass_error_5s_after_release);
+  j["completed"] = m.completed;
+  j["status"] = ToString(m.status);
+  j["reason"] = m.reason;
+  j["waypoints_reached"] = m.waypoints_reached;
+  j["waypoints_total"] = m.waypoints_total;
+  j["sim_time_s"] = m.sim_time_s;
+  j["wall_time_s"] = m.wall_time_s;
+  j["plant_dt_s"] = f.config.plant_dt_s;
+  j["controller_rate_hz"] = f.config.controller_rate_hz;
+  j["rotor_speed_limit_radps"] = f.config.plant.omega_max_radps;
+  if (f.config.claimed_max_position_error_m > 0)
+    j["thesis_max_position_error_m"] = f.config.claimed_max_position_error_m;
+  if (f.config.gust_window_s) {
+    j["max_altitude_error_gust_m"] = m.max_altitude_error_gust_m;
+    j["gust_window_s"] = {f.config.gust_window_s->first, f.config.gust_window_s->second};
+  }
+  if (f.config.late_window_start_s) {
+    j[LateKey(*f.config.late_window_start_s)] = m.mean_altitude_error_after_m;
+  }
+  // The design: each channel's gain and the radius (2.40) certifies (errata 4, design notes:
+  // the flight results are met empirically, not certified by that radius).
+  nlohmann::json design = nlohmann::json::object();
+  design["ok"] = f.design.ok;
+  if (!f.design.ok) design["reason"] = f.design.reason;
+  for (const autopilot::ChannelDesignReport& c : f.design.channels) {
+    if (c.name.empty()) continue;
+    nlohmann::json ch;
+    ch["uses_lmi"] = c.uses_lmi;
+    if (c.uses_lmi) {
+      ch["K"] = {c.config.K(0), c.config.K(1)};
+      ch["alpha_per_s"] = c.config.alpha;
+      ch["epsilon"] = c.config.epsilon;
+      ch["lambda_min_P"] = c.config.lambda_min_P;
+      ch["certified_radius"] = c.certified_radius;
+    }
+    if (!c.ok()) ch["reason"] = c.reason;
+    design[c.name] = ch;
+  }
+  j["design"] = design;
+  return j;
+}
+
+void WriteFlightOutputs(const fs::path& dir, const FlightResult& f, bool plots,
+                        const nlohmann::json* summary) {
+  f.log.WriteCsv(dir / "log.csv");
+  WriteWaypointsCsv(dir, f);
+  WriteEventsCsv(dir, f);
+  WriteReleaseCsv(dir, f);
+  if (summary != nullptr) report::WriteJsonFile(dir / "summary.json", *summary);
+  if (plots && f.log.rows() > 1) PlotFlight(dir, f);
+}
+
+void WriteComparisonOutputs(const fs::path& dir, const std::vector<FlightResult>& flights,
+                            bool plots) {
+  if (flights.empty()) return;
+  // Combined log on the first flight's time grid (all flights share it unless one stopped early).
+  std::vector<std::string> cols{"t_s", "h_d_m"};
+  std::vector<std::string> keys;
+  for (const FlightResult& f : flights) {
+    std::string key = autopilot::ToString(f.config.autopilot.type);
+    for (char& ch : key) if (ch == '-') ch = '_';
+    keys.push_back(key);
+    cols.push_back("h_" + key + "_m");
+    cols.push_back("altitude_error_" + key + "_m");
+    cols.push_back("mass_estimate_" + key + "_kg");
+  }
+  cols.push_back("mass_true_kg");
+  report::TimeSeriesLog log(cols);
+  const std::size_t rows = flights.front().log.rows();
+  const auto t = flights.front().log.Column("t_s");
+  const auto hd = flights.front().log.Column("h_d_m");
+  const auto mt = flights.front().log.Column("mass_true_kg");
+  std::vector<std::vector<double>> h, he, mh;
+  for (const FlightResult& f : flights) {
+    h.push_back(f.log.Column("h_m"));
+    he.push_back(f.log.Column("altitude_error_m"));
+    mh.push_back(f.log.Column("mass_estimate_kg"));
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> row(cols.size());
+  for (std::size_t r = 0; r < rows; ++r) {
+    std::size_t c = 0;
+    row[c++] = t[r];
+    row[c++] = hd[r];
+    for (std::size_t k = 0; k < flights.size(); ++k) {
+      const bool have = r < h[k].size();
+      row[c++] = have ? h[k][r] : nan;
+      row[c++] = have ? he[k][r] : nan;
+      row[c++] = have ? mh[k][r] : nan;
+    }
+    row[c++] = mt[r];
+    log.Append(row);
+  }
+  log.WriteCsv(dir / "log.csv");
+  if (!plots || rows < 2) return;
+
+  const std::string csv = "'log.csv'";
+  std::ostringstream gp;
+  // Figure 3.16: altitude tracking with the package drop and the gust.
+  gp << report::GnuplotPngPreamble("comparison_altitude.png")
+     << "set title 'controller comparison: altitude (1 m/s NW wind, 7 m/s gust 5-12 s, drop at "
+        "10 s)'\nset xlabel 't [s]'\nset ylabel 'h [m]'\n"
+     << "set object 1 rect from 5, graph 0 to 12, graph 1 fc rgb '#eeeeee' behind\n"
+     << "set arrow 1 from 10, graph 0 to 10, graph 1 nohead dt 2 lc rgb 'red'\n"
+     << "plot " << csv << " using 't_s':'h_d_m' with lines dt 2 lw 2 lc rgb 'black' title 'h_d'";
+  for (const std::string& k : keys) {
+    gp << ", " << csv << " using 't_s':'h_" << k << "_m' with lines title '" << k << "' noenhanced";
+  }
+  gp << "\n";
+  report::RunGnuplot(gp.str(), dir);
+
+  // Figure 3.17: absolute altitude error, linear and logarithmic.
+  gp.str("");
+  gp << report::GnuplotPngPreamble("comparison_altitude_error.png", 1000, 900)
+     << "max(a,b) = (a > b ? a : b)\n"
+     << "set multiplot layout 2,1 title 'controller comparison: |h_e| = |h - h_d| (gust 5-12 s "
+        "shaded, drop at 10 s)'\n"
+     << "set object 1 rect from 5, graph 0 to 12, graph 1 fc rgb '#eeeeee' behind\n"
+     << "set arrow 1 from 10, graph 0 to 10, graph 1 nohead dt 2 lc rgb 'red'\n"
+     << "set ylabel '|h_e| [m]'\nunset xlabel\n";
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) gp << "set logscale y\nset ylabel '|h_e| [m] (log)'\nset xlabel 't [s]'\n";
+    gp << "plot ";
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      gp << (i ? ", " : "") << csv << " using 't_s':(max(column('altitude_error_" << keys[i]
+         << "_m'),1e-7)) with lines title '" << keys[i] << "' noenhanced";
+    }
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+  report::RunGnuplot(gp.str(), dir);
+
+  // Mass estimates.
+  gp.str("");
+  gp << report::GnuplotPngPreamble("comparison_mass.png")
+     << "set title 'controller comparison: total mass estimate'\nset xlabel 't [s]'\n"
+        "set ylabel 'mass [kg]'\n"
+     << "plot " << csv << " using 't_s':'mass_true_kg' with lines dt 2 lw 2 lc rgb 'black' "
+        "title 'true'";
+  for (const std::string& k : keys) {
+    gp << ", " << csv << " using 't_s':'mass_estimate_" << k << "_kg' with lines title '" << k
+       << "' noenhanced";
+  }
+  gp << "\n";
+  report::RunGnuplot(gp.str(), dir);
+}
+
+}  // namespace arclmi::scenario

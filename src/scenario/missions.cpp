@@ -1,0 +1,253 @@
+// The thesis missions (Section 3.3). Every value the thesis leaves open is chosen here with its
+// reason; docs/missions.md lists the same choices. Sources: thesis Section 3.3, errata items 20-24
+// and section 3, shared/docs/autopilot-design-notes.md (an independent prototype that met all
+// three claims with these waypoints and timings).
+#include "arclmi/scenario/missions.hpp"
+
+#include <sstream>
+
+#include "arclmi/report/output_directory.hpp"
+#include "arclmi/vehicle/quadrotor_params.hpp"
+
+namespace arclmi::scenario {
+namespace {
+
+using guidance::Waypoint;
+using guidance::WaypointAction;
+
+// Errata 24: the text of Example 1 says a "north-east" wind, the captions of Figures 3.13 and
+// 3.16 say "NW". We follow the captions (the figures are what was flown): 1 m/s FROM 315 deg.
+constexpr double kMeanWindSpeedMps = 1.0;
+constexpr double kMeanWindFromDeg = 315.0;
+
+// The downward gust of both examples: 7 m/s along +D, 1-cosine rise and fall over 1 s each,
+// shaped over time (errata 22: shaped over distance at ~1 m/s airspeed it would take 80 s to
+// rise). The rise starts at start_s, the fall at end_s (the thesis's second, cancelling block).
+env::TimeGust DownwardGust(double start_s, double end_s) {
+  env::TimeGust g;
+  g.start_s = start_s;
+  g.end_s = end_s;
+  g.rise_s = 1.0;
+  g.fall_s = 1.0;
+  g.peak_N = {0.0, 0.0, 7.0};
+  return g;
+}
+
+// What every mission shares: Table 3.1 plant with the plant engineer's rotor limits
+// (omega_max = 750 rad/s, errata section 3: T/W = 3.1 bare, clear of the ~703 rad/s the front
+// pair needs in the comparison's gust with 0.5 kg), 1 ms RK4, the controller every step (as
+// the design-notes prototype), the controller's model = Table 3.1 bare (initial estimates
+// "without the package", Section 3.3.1), the design values of DefaultAutopilotConfig.
+FlightConfig CommonConfig(const std::string& name) {
+  FlightConfig c;
+  c.name = name;
+  c.plant = vehicle::IrisTable31();
+  c.controller_model = vehicle::IrisTable31();
+  c.autopilot = autopilot::DefaultAutopilotConfig(autopilot::ControllerType::kArcLmi);
+  c.plant_dt_s = 1e-3;
+  c.controller_rate_hz = 1000.0;
+  c.log_period_s = 0.01;
+  return c;
+}
+
+// Guidance shared by the waypoint missions: fixed a = 0.5 1/s for position (design notes:
+// a <= 0.6 or a restart's xddot_d(0) = D a^2 saturates the rotors; 0.5 is Section 3.2.4's
+// gentler example) and heading; "reached" within 0.25 m (design notes).
+guidance::GuidanceConfig MissionGuidance() {
+  guidance::GuidanceConfig g;
+  g.trajectory.mode = guidance::ParameterMode::kFixed;
+  g.trajectory.fixed_a_per_s = 0.5;
+  g.heading_a_per_s = 0.5;
+  g.reached_radius_m = 0.25;
+  g.heading_min_horizontal_m = 0.5;
+  return g;
+}
+
+MissionRunReport FinishReport(const std::string& name, report::StagedDirectory& staged,
+                              nlohmann::json summary, bool ok, const std::string& details) {
+  report::WriteJsonFile(staged.path() / "summary.json", summary);
+  MissionRunReport r;
+  r.out_dir = staged.Commit();
+  r.ok = ok;
+  r.summary = std::move(summary);
+  std::ostringstream msg;
+  msg << name << ": " << (ok ? "completed" : "FAILED") << "\n" << details
+      << "results in " << r.out_dir.string() << "\n";
+  r.message = msg.str();
+  return r;
+}
+
+std::string OneLine(const FlightResult& f) {
+  std::ostringstream s;
+  const FlightMetrics& m = f.metrics;
+  s << "  status " << ToString(m.status) << " (" << m.reason << ")\n"
+    << "  max position error " << m.max_position_error_m << " m, rms " << m.rms_position_error_m
+    << " m, max altitude error " << m.max_altitude_error_m << " m\n"
+    << "  max rotor speed ratio " << m.max_rotor_speed_ratio << ", saturated "
+    << 100.0 * m.rotor_saturation_fraction << " % of the time\n"
+    << "  mass estimate " << m.mass_estimate_final_kg << " kg (true " << m.true_mass_final_kg
+    << " kg); simulated " << m.sim_time_s << " s in " << m.wall_time_s << " s\n";
+  return s.str();
+}
+
+}  // namespace
+
+FlightConfig PackageDeliveryConfig() {
+  FlightConfig c = CommonConfig("package-delivery");
+  // Table 3.1 package of 0.5 kg on board from the start, released by the delivery waypoint's
+  // action (not by a clock), with the Table 3.2 changes (errata 23 semantics).
+  vehicle::Payload payload;
+  payload.mass_kg = vehicle::kIrisPackageMassKg;
+  c.payload = payload;
+  // Waypoints (thesis: only a sketch, Figure 3.7): start in hover at (0, 0, 10), descend along
+  // the way to 5 m, release, climb back to 10 m, 5 m spacing so each move stays small
+  // (Section 3.2.4's advice for a constant a). Hold 4 s at the drop point with the release 2 s
+  // after arrival (so the vehicle is settled before and the re-learning is seen while it hovers),
+  // 3 s at the end. As the design-notes prototype.
+  WaypointPlan plan;
+  plan.config = MissionGuidance();
+  plan.waypoints = {
+      Waypoint{5.0, 0.0, 7.5},
+      Waypoint{10.0, 0.0, 5.0, /*hold_s=*/4.0, WaypointAction::kReleasePayload,
+               /*action_delay_s=*/2.0},
+      Waypoint{15.0, 0.0, 7.5},
+      Waypoint{20.0, 0.0, 10.0, /*hold_s=*/3.0},
+  };
+  c.reference = plan;
+  c.wind.constant = {kMeanWindSpeedMps, kMeanWindFromDeg};
+  c.initial_p_N_m = {0.0, 0.0, -10.0};
+  c.initial_psi_rad = 0.0;
+  c.duration_s = 60.0;
+  c.claimed_max_position_error_m = 0.1;  // Section 3.3.1
+  return c;
+}
+
+FlightConfig ControllerComparisonConfig(autopilot::ControllerType type) {
+  FlightConfig c = CommonConfig("controller-comparison");
+  c.autopilot = autopilot::DefaultAutopilotConfig(type);
+  // 0.5 kg package dropped at t = 10 s (Figure 3.16), Table 3.2 changes.
+  vehicle::Payload payload;
+  payload.mass_kg = vehicle::kIrisPackageMassKg;
+  payload.release_time_s = 10.0;
+  c.payload = payload;
+  // The thesis does not give the sinusoid: h_d = 10 + 1 sin(0.5 t) m over (0, 0), heading north.
+  // The vehicle starts at h = 10 m climbing at hdot_d(0) = 0.5 m/s, so z(0) = 0 (trajectory
+  // initialisation, as the theorem assumes).
+  guidance::SinusoidalAltitudeReference ref;
+  ref.north_m = 0.0;
+  ref.east_m = 0.0;
+  ref.mean_altitude_m = 10.0;
+  ref.amplitude_m = 1.0;
+  ref.omega_radps = 0.5;
+  ref.psi_rad = 0.0;
+  c.reference = ref;
+  c.initial_p_N_m = {0.0, 0.0, -10.0};
+  c.initial_v_N_mps = {0.0, 0.0, -ref.amplitude_m * ref.omega_radps};
+  c.wind.constant = {kMeanWindSpeedMps, kMeanWindFromDeg};
+  // Gust 5-12 s (Figure 3.16's caption): rise from 5 s, fall from 12 s.
+  c.wind.time_gusts = {DownwardGust(5.0, 12.0)};
+  c.duration_s = 30.0;
+  c.gust_window_s = std::make_pair(5.0, 12.0);
+  c.late_window_start_s = 15.0;
+  return c;
+}
+
+FlightConfig BuildingInspectionConfig(std::uint64_t seed) {
+  FlightConfig c = CommonConfig("building-inspection");
+  // 0.25 kg camera on board for the whole flight (never released): mass only (errata 23).
+  vehicle::Payload payload;
+  payload.mass_kg = 0.25;
+  c.payload = payload;
+  // Around a right-angle corner at 10 m: north 10 m along E = 0, then east 10 m along N = 10,
+  // 5 m spacing; the building's corner is inside the turn (docs/missions.md: a building face
+  // 1 m from each leg). Hold 5 s at the end. As the design-notes prototype.
+  WaypointPlan plan;
+  plan.config = MissionGuidance();
+  plan.waypoints = {
+      Waypoint{0.0, 0.0, 10.0},
+      Waypoint{5.0, 0.0, 10.0},
+      Waypoint{10.0, 0.0, 10.0},  // the corner
+      Waypoint{10.0, 5.0, 10.0},
+      Waypoint{10.0, 10.0, 10.0, /*hold_s=*/5.0},
+  };
+  c.reference = plan;
+  // Dryden continuous turbulence, MIL-F-8785C, "light" low-altitude intensity W20 = 15 kt
+  // (7.7 m/s; the thesis does not give W20), exact discretisation at the plant step, seeded.
+  // No mean wind: the thesis names only turbulence and the gust for this example. The gust is
+  // 6-12 s as the caption of Figure 3.21 (the text says 5 s; errata 24).
+  env::DrydenOptions dryden;
+  dryden.spec = env::DrydenSpec::kMilF8785C;
+  dryden.w20_mps = env::kLightW20Mps;
+  dryden.mode = env::DrydenMode::kExact;
+  dryden.seed = seed;
+  c.wind.turbulence = dryden;
+  c.wind.time_gusts = {DownwardGust(6.0, 12.0)};
+  c.initial_p_N_m = {0.0, 0.0, -10.0};
+  c.duration_s = 45.0;
+  c.gust_window_s = std::make_pair(6.0, 12.0);
+  c.claimed_max_position_error_m = 0.2;  // Section 3.3.2
+  return c;
+}
+
+std::vector<autopilot::ControllerType> ComparisonControllers() {
+  return {autopilot::ControllerType::kArcLmi, autopilot::ControllerType::kDirectAdaptive,
+          autopilot::ControllerType::kDeterministicRobust};
+}
+
+MissionRunReport RunPackageDelivery(const MissionRunOptions& options) {
+  report::StagedDirectory staged(options.out_dir);
+  const FlightResult f = FlyMission(PackageDeliveryConfig());
+  const nlohmann::json summary = SummaryJson(f);
+  WriteFlightOutputs(staged.path(), f, options.plots, nullptr);
+  return FinishReport("package-delivery", staged, summary, f.metrics.completed, OneLine(f));
+}
+
+MissionRunReport RunBuildingInspection(const MissionRunOptions& options) {
+  report::StagedDirectory staged(options.out_dir);
+  const FlightResult f = FlyMission(BuildingInspectionConfig(options.seed));
+  nlohmann::json summary = SummaryJson(f);
+  summary["dryden_seed"] = options.seed;
+  WriteFlightOutputs(staged.path(), f, options.plots, nullptr);
+  return FinishReport("building-inspection", staged, summary, f.metrics.completed, OneLine(f));
+}
+
+MissionRunReport RunControllerComparison(const MissionRunOptions& options) {
+  report::StagedDirectory staged(options.out_dir);
+  std::vector<FlightResult> flights;
+  nlohmann::json summary = nlohmann::json::object();
+  std::ostringstream details;
+  bool ok = true;
+  for (autopilot::ControllerType type : ComparisonControllers()) {
+    flights.push_back(FlyMission(ControllerComparisonConfig(type)));
+    const FlightResult& f = flights.back();
+    const std::string name = autopilot::ToString(type);
+    summary[name] = SummaryJson(f);
+    const std::filesystem::path sub = staged.path() / name;
+    std::filesystem::create_directories(sub);
+    WriteFlightOutputs(sub, f, options.plots, &summary[name]);
+    ok = ok && f.metrics.completed;
+    details << " " << name << ":\n" << OneLine(f) << "  max |h_e| in the gust (5-12 s) "
+            << f.metrics.max_altitude_error_gust_m << " m, mean |h_e| after 15 s "
+            << f.metrics.mean_altitude_error_after_m << " m\n";
+  }
+  WriteComparisonOutputs(staged.path(), flights, options.plots);
+  return FinishReport("controller-comparison", staged, summary, ok, details.str());
+}
+
+const std::vector<BuiltInMission>& BuiltInMissions() {
+  static const std::vector<BuiltInMission> kMissions = {
+      {"package-delivery",
+       "Section 3.3.1: 10 m -> 5 m, release 0.5 kg, back to 10 m in a 1 m/s wind",
+       RunPackageDelivery},
+      {"controller-comparison",
+       "Figures 3.16-3.17: sinusoidal altitude, 7 m/s gust, drop at 10 s; arc-lmi, "
+       "direct-adaptive, drc",
+       RunControllerComparison},
+      {"building-inspection",
+       "Section 3.3.2: 0.25 kg around a building corner in Dryden turbulence and a 7 m/s gust",
+       RunBuildingInspection},
+  };
+  return kMissions;
+}
+
+}  // namespace arclmi::scenario

@@ -1,0 +1,134 @@
+// The thesis's mission claims (Section 3.3, issue 4 acceptance) flown in the closed loop:
+// plant + wind + ARC-LMI autopilot + guidance. No timed assertion; each mission 30-60 s simulated.
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "arclmi/scenario/flight.hpp"
+#include "arclmi/scenario/missions.hpp"
+
+namespace arclmi::scenario {
+namespace {
+
+void Print(const FlightResult& f) {
+  const FlightMetrics& m = f.metrics;
+  std::printf(
+      "[%s/%s] status=%s completed=%d max_err=%.4f m rms=%.4f m max_h_err=%.4f m pre_restart=%.4f "
+      "rotor_ratio=%.3f sat=%.4f mass_final=%.4f/%.4f kg before=%.4f after5=%.4f gust=%.4f "
+      "late=%.3g sim=%.1f s wall=%.2f s\n",
+      f.config.name.c_str(), autopilot::ToString(f.config.autopilot.type), ToString(m.status),
+      m.completed, m.max_position_error_m, m.rms_position_error_m, m.max_altitude_error_m,
+      m.max_pre_restart_error_m, m.max_rotor_speed_ratio, m.rotor_saturation_fraction,
+      m.mass_estimate_final_kg, m.true_mass_final_kg, m.mass_error_before_release,
+      m.mass_error_5s_after_release, m.max_altitude_error_gust_m, m.mean_altitude_error_after_m,
+      m.sim_time_s, m.wall_time_s);
+}
+
+// Section 3.3.1: ||xi_e|| <= 0.1 m, no saturation, the mass estimate learns before and after.
+TEST(MissionPackageDelivery, MeetsTheThesisClaims) {
+  const FlightResult f = FlyMission(PackageDeliveryConfig());
+  Print(f);
+  const FlightMetrics& m = f.metrics;
+  ASSERT_EQ(m.status, FlightStatus::kOk) << m.reason;
+  EXPECT_TRUE(m.completed) << m.reason;
+  EXPECT_EQ(m.waypoints_reached, 4u);
+  EXPECT_LE(m.max_position_error_m, 0.10);                  // the thesis's claim
+  EXPECT_LE(m.max_pre_restart_error_m, m.max_position_error_m);  // restarts hide nothing
+  EXPECT_LT(m.max_rotor_speed_ratio, 1.0);
+  EXPECT_EQ(m.rotor_saturation_fraction, 0.0);               // no rotor at a limit, ever
+  ASSERT_TRUE(m.release_time_s.has_value());
+  EXPECT_NEAR(m.true_mass_final_kg, 1.282, 1e-12);           // Table 3.2: package gone
+  EXPECT_LE(m.mass_error_before_release, 0.05);              // within 5 % of 1.782 kg
+  EXPECT_LE(m.mass_error_5s_after_release, 0.05);            // within 5 % of 1.282 kg
+  EXPECT_NEAR(m.sim_time_s, 60.0, 1e-9);
+}
+
+TEST(MissionControllerComparison, ArcLmiHasTheSmallestGustAndLateErrors) {
+  std::vector<FlightResult> flights;
+  for (autopilot::ControllerType type : ComparisonControllers()) {
+    flights.push_back(FlyMission(ControllerComparisonConfig(type)));
+    Print(flights.back());
+    ASSERT_EQ(flights.back().metrics.status, FlightStatus::kOk) << flights.back().metrics.reason;
+  }
+  const FlightMetrics& arc = flights[0].metrics;
+  ASSERT_EQ(flights[0].config.autopilot.type, autopilot::ControllerType::kArcLmi);
+  for (std::size_t i = 1; i < flights.size(); ++i) {
+    const FlightMetrics& other = flights[i].metrics;
+    EXPECT_LT(arc.max_altitude_error_gust_m, other.max_altitude_error_gust_m)
+        << autopilot::ToString(flights[i].config.autopilot.type);
+    EXPECT_LT(arc.mean_altitude_error_after_m, other.mean_altitude_error_after_m)
+        << autopilot::ToString(flights[i].config.autopilot.type);
+  }
+  EXPECT_NEAR(*arc.release_time_s, 10.0, 1e-9);
+}
+
+// Section 3.3.2 for several Dryden seeds, not one.
+class MissionBuildingInspection : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(MissionBuildingInspection, MeetsTheThesisClaims) {
+  const FlightResult f = FlyMission(BuildingInspectionConfig(GetParam()));
+  Print(f);
+  const FlightMetrics& m = f.metrics;
+  ASSERT_EQ(m.status, FlightStatus::kOk) << m.reason;
+  EXPECT_TRUE(m.completed) << m.reason;
+  EXPECT_LE(m.max_position_error_m, 0.20);  // the thesis's claim
+  EXPECT_LT(m.max_rotor_speed_ratio, 1.0);
+  EXPECT_NEAR(m.true_mass_final_kg, 1.532, 1e-12);  // 0.25 kg never released
+}
+INSTANTIATE_TEST_SUITE_P(DrydenSeeds, MissionBuildingInspection,
+                         ::testing::Values(1u, 7u, 42u, 2024u));
+
+// The runner's own behaviour: stop conditions and a time-based release.
+TEST(MissionRunner, StopsOnGroundContactWithReasonAndTime) {
+  FlightConfig c = PackageDeliveryConfig();
+  c.ground_altitude_m = 8.0;  // the first waypoint is at 7.5 m
+  const FlightResult f = FlyMission(c);
+  EXPECT_EQ(f.metrics.status, FlightStatus::kGroundContact);
+  EXPECT_FALSE(f.metrics.completed);
+  EXPECT_GT(f.metrics.stop_time_s, 0.0);
+  EXPECT_LT(f.metrics.stop_time_s, 20.0);
+  EXPECT_NE(f.metrics.reason.find("ground contact"), std::string::npos);
+  const auto h = f.log.Column("h_m");
+  ASSERT_FALSE(h.empty());
+  EXPECT_LT(h.back(), 8.1);
+}
+
+TEST(MissionRunner, ReleasesThePayloadAtItsTimeAndLogsUnits) {
+  FlightConfig c = PackageDeliveryConfig();
+  c.duration_s = 3.0;
+  c.payload->release_time_s = 1.5;
+  const FlightResult f = FlyMission(c);
+  ASSERT_EQ(f.metrics.status, FlightStatus::kOk) << f.metrics.reason;
+  ASSERT_TRUE(f.metrics.release_time_s.has_value());
+  EXPECT_NEAR(*f.metrics.release_time_s, 1.5, 1e-9);
+  const auto t = f.log.Column("t_s");
+  const auto mass = f.log.Column("mass_true_kg");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_NEAR(mass[i], t[i] < 1.5 ? 1.782 : 1.282, 1e-12) << "t = " << t[i];
+  }
+  EXPECT_FALSE(f.metrics.completed);  // 3 s is not enough for the waypoints
+  // Units in every column name (the _s, _m, _radps... suffixes).
+  for (const std::string& col : f.log.columns()) {
+    EXPECT_TRUE(col.ends_with("_s") || col.ends_with("_m") || col.ends_with("_mps") ||
+                col.ends_with("_rad") || col.ends_with("_radps") || col.ends_with("_ratio") ||
+                col.ends_with("_kg") || col.ends_with("_newton") || col == "rotor_saturated" ||
+                col == "waypoint_index" || col == "payload_on_board")
+        << col;
+  }
+}
+
+TEST(MissionRunner, SlowerControllerRateHoldsCommands) {
+  // 250 Hz controller over a 1 ms plant: the loop still hovers through the first segment.
+  FlightConfig c = PackageDeliveryConfig();
+  c.duration_s = 5.0;
+  c.controller_rate_hz = 250.0;
+  const FlightResult f = FlyMission(c);
+  ASSERT_EQ(f.metrics.status, FlightStatus::kOk) << f.metrics.reason;
+  EXPECT_LT(f.metrics.max_position_error_m, 0.5);
+  c.controller_rate_hz = 300.0;  // not 1/(N dt)
+  EXPECT_THROW((void)FlyMission(c), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace arclmi::scenario
