@@ -3,6 +3,11 @@
 /// Integration of pure derivative functions xdot = f(x, t) with Boost.Odeint, for Eigen
 /// state vectors. The controller's commands are held over each step (zero-order hold) by
 /// capturing them in f: call Rk4Step once per simulation step with the held input.
+/// For the quadrotor use sim/plant_step.hpp (StepPlantRk4 renormalises the quaternion).
+/// Note: with fixed-size Eigen states, GCC reports -Wmaybe-uninitialized inside Eigen for
+/// IntegrateAdaptive (Odeint copies its not-yet-written work vectors): a false positive. Silence it
+/// in the translation unit with `#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"` (and
+/// "-Wuninitialized") placed before the first include, as src/sim/plant_step.cpp does.
 
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen_algebra.hpp>

@@ -20,7 +20,8 @@ struct PlantInput {
 };
 
 /// Advances the plant from (state, t_s) by dt_s [s] with one RK4 step of QuadrotorDerivative,
-/// then renormalises q_NB. Rotor speeds are kept >= 0. Never throws (dt_s must be > 0 and
+/// then renormalises q_NB. The derivative clamps the commands to [omega_min, omega_max]; to log
+/// saturation, call vehicle::ClampRotorCommand(input.omega_cmd_radps, params) on the same input. Rotor speeds are kept >= 0. Never throws (dt_s must be > 0 and
 /// finite; checked by the caller, e.g. LoopTiming::Validate).
 [[nodiscard]] vehicle::QuadrotorState StepPlantRk4(const vehicle::QuadrotorState& state, double t_s,
                                                    double dt_s, const PlantInput& input,
