@@ -51,7 +51,9 @@ struct ChannelSwitches {
 /// The uncertain coefficients c1..c3 lie in nominal * [1 - spread, 1 + spread] (sign-aware);
 /// the input gain c4 in nominal * [input_gain_min_ratio, input_gain_max_ratio].
 struct AttitudeChannelConfig {
-  double alpha_per_s = 8.0;           ///< [1/s] LMI decay rate alpha
+  /// [1/s] LMI decay rate alpha. 16 for roll and pitch (the design notes' 8 leaves too little
+  /// margin under Dryden turbulence, docs/autopilot.md), 3 for yaw.
+  double alpha_per_s = 16.0;
   double epsilon = 0.1;               ///< [rad^2/s^3] eps of (3.50) (bound on eta * smoothing loss)
   double delta_radps2 = 2.0;          ///< [rad/s^2] bound on |Delta| (residuals, cross terms)
   double coefficient_spread = 0.3;    ///< [-] relative half-width of the c1..c3 bounds
@@ -79,7 +81,9 @@ struct PositionChannelConfig {
   double k_position_per_s = 1.5;  ///< [1/s] k1 (N) or k3 (E) of the virtual control alpha
   double k_velocity_per_s = 3.0;  ///< [1/s] k2 (N) or k4 (E) of (3.70), (3.71)
   double epsilon = 1.0;           ///< [m^2/s^3] eps of the robust term (eta = z2 of (3.64))
-  double delta_mps2 = 0.3;        ///< [m/s^2] bound on |Delta_N| (wind drag residual)
+  /// [m/s^2] bound on |Delta_N|: the drag of the wind and its turbulence (0.8 covers ~1.5 m/s
+  /// gusts on a 1 m/s mean wind; the design notes' 0.3 misses 0.2 m in Dryden turbulence).
+  double delta_mps2 = 0.8;
   double mass_min_kg = 1.2;       ///< [kg] c1 = 1/m <= 1/mass_min
   double mass_max_kg = 2.0;       ///< [kg] c1 = 1/m >= 1/mass_max
   double gamma_c1 = 2.0;          ///< [-] Gamma of c1
@@ -102,7 +106,7 @@ struct CommandFilterConfig {
 struct AutopilotConfig {
   ControllerType type = ControllerType::kArcLmi;
   AttitudeChannelConfig roll;
-  AttitudeChannelConfig pitch{.alpha_per_s = 8.0};
+  AttitudeChannelConfig pitch;
   AttitudeChannelConfig yaw{.alpha_per_s = 3.0, .epsilon = 0.1, .delta_radps2 = 1.0};
   AltitudeChannelConfig altitude;
   PositionChannelConfig north;
