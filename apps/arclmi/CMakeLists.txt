@@ -2,7 +2,8 @@ add_executable(arclmi
   main.cpp
   cmd_design.cpp
   cmd_run.cpp
-  cmd_wind.cpp)
+  cmd_wind.cpp
+  cmd_report.cpp)
 target_link_libraries(arclmi PRIVATE
   CLI11::CLI11
   arclmi_scenario arclmi_sim arclmi_autopilot arclmi_control arclmi_lmi arclmi_vehicle arclmi_env arclmi_guidance

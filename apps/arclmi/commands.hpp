@@ -23,5 +23,6 @@ int& PendingExitCode();
 void RegisterDesignCommand(CLI::App& app);  // arclmi design FILE.yaml
 void RegisterRunCommand(CLI::App& app);     // arclmi run NAME --out DIR
 void RegisterWindCommand(CLI::App& app);    // arclmi wind FILE.yaml --out DIR
+void RegisterReportCommand(CLI::App& app);  // arclmi report DIR
 
 }  // namespace arclmi::app

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   RegisterDesignCommand(app);
   RegisterRunCommand(app);
   RegisterWindCommand(app);
+  RegisterReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

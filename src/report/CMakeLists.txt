@@ -2,6 +2,12 @@ add_library(arclmi_report
   time_series_log.cpp
   output_directory.cpp
   gnuplot.cpp
-  mat_file.cpp)
+  mat_file.cpp
+  html_report.cpp)
 target_include_directories(arclmi_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arclmi_report PUBLIC nlohmann_json::nlohmann_json PRIVATE matio::matio arclmi_warnings)
+# report.html inlines Plotly: embed the npm package's bundle into the library (cmake/EmbedFile.cmake).
+include(EmbedFile)
+arclmi_embed_text_file(TARGET arclmi_report FUNCTION PlotlyJs
+  FILE "${PROJECT_SOURCE_DIR}/node_modules/plotly.js-dist-min/plotly.min.js"
+  HINT "Install it with `npm ci` in ${PROJECT_SOURCE_DIR} (scripts/setup.sh does this).")

@@ -1,0 +1,535 @@
+// The run report: decimation, what the page contains, and that it renders cleanly in headless
+// Chromium (tests/report/render_check.mjs drives the browser through the DevTools protocol).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "arclmi/report/html_report.hpp"
+#include "arclmi/report/output_directory.hpp"
+#include "arclmi/report/time_series_log.hpp"
+
+namespace fs = std::filesystem;
+using arclmi::report::MinMaxDecimate;
+using arclmi::report::TimeSeriesLog;
+using nlohmann::json;
+
+namespace {
+
+constexpr std::size_t kMaxPoints = 5000;  // the report's default budget per trace
+constexpr double kSpikeOmega_radps = 1234.5;  // exactly representable in 7 significant digits
+constexpr double kReleaseTime_s = 20.0;
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("arclmi_html_report_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path ArtefactDir() {
+  const fs::path dir = ARCLMI_REPORT_ARTEFACT_DIR;
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A quadrotor-like run: a climbing circle at 200 Hz for 60 s (12000 rows, more than the budget),
+// with a rotor-speed spike at one sample that decimation must keep.
+TimeSeriesLog QuadrotorLog(std::size_t* spike_row = nullptr) {
+  TimeSeriesLog log({"t_s", "n_m", "e_m", "h_m", "n_d_m", "e_d_m", "h_d_m", "phi_rad", "theta_rad",
+                     "psi_rad", "phi_cmd_rad", "theta_cmd_rad", "psi_cmd_rad", "omega_1_radps",
+                     "omega_2_radps", "omega_3_radps", "omega_4_radps", "omega_ratio_1", "omega_ratio_2",
+                     "omega_ratio_3", "omega_ratio_4", "wind_n_mps", "wind_e_mps", "wind_d_mps", "mass_kg",
+                     "mass_hat_kg", "position_error_norm_m", "battery_soc", "strain_gauge_Hz"});
+  constexpr double kDt_s = 0.005;
+  constexpr std::size_t kRows = 12000;
+  const std::size_t spike = 7777;
+  if (spike_row != nullptr) *spike_row = spike;
+  std::mt19937 rng(42);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  for (std::size_t i = 0; i < kRows; ++i) {
+    const double t = kDt_s * static_cast<double>(i);
+    const double a = 2 * std::numbers::pi * t / 30.0;
+    const double nd = 10 * std::cos(a), ed = 10 * std::sin(a), hd = 2 + 0.1 * t;
+    const double n = nd + noise(rng), e = ed + noise(rng), h = hd + noise(rng);
+    const double m = t < kReleaseTime_s ? 2.0 : 1.5;
+    const double m_hat = m + 0.3 * std::exp(-(t - (t < kReleaseTime_s ? 0 : kReleaseTime_s)));
+    double om = 600 + 30 * std::sin(0.5 * t);
+    if (i == spike) om = kSpikeOmega_radps;
+    const double ratio = om / 1300.0;
+    log.Append({t, n, e, h, nd, ed, hd, 0.05 * std::sin(a), -0.05 * std::cos(a), a, 0.05 * std::sin(a),
+                -0.05 * std::cos(a), a, om, om - 5, om + 5, om - 10, ratio, ratio, ratio, ratio,
+                3 + 0.5 * std::sin(t), 1.0, 0.0, m, m_hat, std::hypot(n - nd, e - ed, h - hd),
+                100 - t, 50 + std::sin(t)});
+  }
+  return log;
+}
+
+json QuadrotorSummary() {
+  return {{"mission", "synthetic package delivery"},
+          {"status", "completed"},
+          {"max_position_error_m", 0.08},
+          {"rms_position_error_m", 0.03},
+          {"max_rotor_speed_ratio", kSpikeOmega_radps / 1300.0},
+          {"rotor_speed_limit_radps", 1300.0},
+          {"waypoints", {{10, 0, 2}, {0, 10, 4.5}, {-10, 0, 6}}},
+          {"payload_release", {{"t_s", kReleaseTime_s}}},
+          {"building", {{"center_m", {0, 0, 0}}, {"size_m", {4, 6, 5}}}},
+          {"controllers", {{"arc-lmi", {{"rms_m", 0.03}}}, {"drc", {{"rms_m", 0.05}}}}}};
+}
+
+// A manipulator-like run (thesis Section 2.3).
+TimeSeriesLog ManipulatorLog() {
+  TimeSeriesLog log({"t_s", "x1_rad", "x_d_rad", "x2_radps", "z1_rad", "z2_radps", "norm_z", "bound", "u_Nm",
+                     "u_m_Nm", "u_s_Nm", "u_r_Nm", "theta_hat_1", "theta_hat_2", "d_Nm"});
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = 0.005 * i;
+    const double xd = std::sin(t);
+    const double z1 = 0.2 * std::exp(-2 * t) * std::cos(5 * t);
+    const double z = std::abs(z1) * 1.5;
+    log.Append({t, xd + z1, xd, std::cos(t), z1, -0.4 * std::exp(-2 * t), z, 0.3 * std::exp(-t) + 0.01,
+                2 * std::sin(t), 1.5 * std::sin(t), -0.3 * z1, 0.1 * std::cos(3 * t), 1 - std::exp(-t),
+                0.5 * std::exp(-t), 0.2 * std::sin(2 * t)});
+  }
+  return log;
+}
+
+json FiguresOf(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"arclmi-figures\">";
+  const auto a = html.find(open);
+  EXPECT_NE(a, std::string::npos);
+  if (a == std::string::npos) return json::array();
+  const auto b = html.find("</script>", a);
+  return json::parse(html.substr(a + open.size(), b - a - open.size()));
+}
+
+const json* FigureById(const json& figs, const std::string& id) {
+  for (const auto& f : figs) {
+    if (f["id"] == id) return &f;
+  }
+  return nullptr;
+}
+
+const json* TraceByName(const json& figs, const std::string& name, std::string* fig_id = nullptr) {
+  for (const auto& f : figs) {
+    for (const auto& t : f["data"]) {
+      if (t.value("name", "") == name) {
+        if (fig_id != nullptr) *fig_id = f["id"];
+        return &t;
+      }
+    }
+  }
+  return nullptr;
+}
+
+double MaxOf(const json& arr) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (const auto& v : arr) {
+    if (v.is_number()) m = std::max(m, v.get<double>());
+  }
+  return m;
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path WriteRun(const std::string& name, const TimeSeriesLog& log, const json& summary) {
+  const fs::path dir = FreshDir(name);
+  log.WriteCsv(dir / "log.csv");
+  if (!summary.is_null()) arclmi::report::WriteJsonFile(dir / "summary.json", summary);
+  return dir;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Decimation
+
+TEST(MinMaxDecimate, ShortSeriesAreKeptWhole) {
+  const std::vector<double> y = {3, 1, 4, 1, 5};
+  const auto idx = MinMaxDecimate(y, 5);
+  EXPECT_EQ(idx, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  EXPECT_THROW((void)MinMaxDecimate(y, 3), std::invalid_argument);
+}
+
+TEST(MinMaxDecimate, KeepsEverySpikeTheBudgetAllows) {
+  // 200000 samples of noise with 40 isolated spikes up and 40 down, spaced far wider than a bucket:
+  // each is its bucket's extreme, so each must survive. A plain stride would drop almost all.
+  constexpr std::size_t kN = 200000;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> noise(-1.0, 1.0);
+  std::vector<double> y(kN);
+  for (auto& v : y) v = noise(rng);
+  std::vector<std::size_t> ups, downs;
+  for (std::size_t k = 0; k < 40; ++k) {
+    ups.push_back(1000 + k * 4900);
+    downs.push_back(3400 + k * 4900);
+    y[ups.back()] = 10.0 + static_cast<double>(k);
+    y[downs.back()] = -10.0 - static_cast<double>(k);
+  }
+  const auto idx = MinMaxDecimate(y, kMaxPoints);
+  EXPECT_LE(idx.size(), kMaxPoints);
+  EXPECT_GE(idx.size(), kMaxPoints - 2);  // the budget is used, not wasted
+  EXPECT_TRUE(std::is_sorted(idx.begin(), idx.end()));
+  EXPECT_EQ(std::adjacent_find(idx.begin(), idx.end()), idx.end()) << "duplicate index";
+  EXPECT_EQ(idx.front(), 0u);
+  EXPECT_EQ(idx.back(), kN - 1);
+  for (std::size_t i : ups) EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), i)) << "lost spike at " << i;
+  for (std::size_t i : downs) EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), i)) << "lost dip at " << i;
+  // The envelope survives: the kept samples span the same range as all samples.
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t i : idx) {
+    lo = std::min(lo, y[i]);
+    hi = std::max(hi, y[i]);
+  }
+  EXPECT_EQ(hi, *std::max_element(y.begin(), y.end()));
+  EXPECT_EQ(lo, *std::min_element(y.begin(), y.end()));
+}
+
+TEST(MinMaxDecimate, IgnoresNonFiniteValuesButKeepsGaps) {
+  std::vector<double> y(10000, 0.0);
+  y[5000] = 2.0;
+  for (std::size_t i = 8000; i < 9000; ++i) y[i] = std::numeric_limits<double>::quiet_NaN();
+  y[4000] = std::numeric_limits<double>::infinity();
+  const auto idx = MinMaxDecimate(y, 100);
+  EXPECT_LE(idx.size(), 100u);
+  EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), std::size_t{5000}));
+  EXPECT_FALSE(std::binary_search(idx.begin(), idx.end(), std::size_t{4000})) << "inf picked as a maximum";
+  const bool gap_kept = std::any_of(idx.begin(), idx.end(), [&](std::size_t i) { return std::isnan(y[i]); });
+  EXPECT_TRUE(gap_kept) << "an all-NaN stretch must leave a gap in the line";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Page content
+
+TEST(HtmlReport, QuadrotorPageCarriesTheDataTheSceneAndUnits) {
+  std::size_t spike_row = 0;
+  const TimeSeriesLog log = QuadrotorLog(&spike_row);
+  const json summary = QuadrotorSummary();
+  const std::string html = arclmi::report::RenderHtmlReport(log, summary, summary);
+  const json figs = FiguresOf(html);
+
+  // Plotly is inlined and nothing is loaded from elsewhere.
+  EXPECT_NE(html.find("plotly.js v"), std::string::npos);
+  EXPECT_EQ(html.find("<script src"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+
+  // The rotor-speed spike survives decimation, and traces respect the budget.
+  std::string fig_id;
+  const json* om = TraceByName(figs, "omega_1_radps", &fig_id);
+  ASSERT_NE(om, nullptr);
+  EXPECT_EQ(fig_id, "fig-rotors");
+  EXPECT_LE((*om)["y"].size(), kMaxPoints);
+  EXPECT_LT((*om)["y"].size(), log.rows());
+  EXPECT_EQ(MaxOf((*om)["y"]), kSpikeOmega_radps);
+  constexpr double kRound7Tol = 1e-5;  // the page stores 7 significant digits
+  EXPECT_NEAR(MaxOf((*om)["x"]), log.Row(log.rows() - 1)[0], kRound7Tol) << "the last sample is kept";
+  // ...and appears in the column table computed from every sample, with the time of the maximum.
+  ASSERT_EQ(spike_row, 7777u);  // at t = 7777 * 5 ms = 38.885 s
+  EXPECT_NE(html.find("<td>omega_1_radps</td><td>rad/s</td><td>570</td><td>1234.5</td><td>38.885</td>"),
+            std::string::npos);
+
+  // Sections chosen by name.
+  for (const char* id : {"fig-path", "fig-position", "fig-errors", "fig-attitude", "fig-rotors", "fig-wind",
+                         "fig-mass", "fig-other"}) {
+    EXPECT_NE(FigureById(figs, id), nullptr) << id;
+  }
+  EXPECT_EQ(FigureById(figs, "fig-estimates"), nullptr);
+  TraceByName(figs, "phi_cmd_rad", &fig_id);
+  EXPECT_EQ(fig_id, "fig-attitude");
+  EXPECT_EQ(TraceByName(figs, "phi_cmd_rad")->at("line").value("dash", ""), "dash") << "commanded is dashed";
+  TraceByName(figs, "mass_hat_kg", &fig_id);
+  EXPECT_EQ(fig_id, "fig-mass");
+  TraceByName(figs, "position_error_norm_m", &fig_id);
+  EXPECT_EQ(fig_id, "fig-errors");
+  TraceByName(figs, "battery_soc", &fig_id);
+  EXPECT_EQ(fig_id, "fig-other") << "an unknown column falls back";
+  TraceByName(figs, "strain_gauge_Hz", &fig_id);
+  EXPECT_EQ(fig_id, "fig-other");
+
+  // Units on every axis.
+  for (const auto& f : figs) {
+    for (const auto& [key, axis] : f["layout"].items()) {
+      if (key.rfind("yaxis", 0) == 0) {
+        const std::string t = axis["title"]["text"];
+        EXPECT_EQ(t.back(), ']') << f["id"] << " " << key << ": " << t;
+      }
+      if (key.rfind("xaxis", 0) == 0 && axis.contains("title")) {
+        EXPECT_EQ(axis["title"]["text"], "t_s [s]") << f["id"];
+      }
+    }
+  }
+  const json& scene = FigureById(figs, "fig-path")->at("layout").at("scene");
+  EXPECT_EQ(scene["xaxis"]["title"]["text"], "E [m]");
+  EXPECT_EQ(scene["yaxis"]["title"]["text"], "N [m]");
+  EXPECT_EQ(scene["zaxis"]["title"]["text"], "h [m]");
+
+  // The ratio panel has the limit 1, the speed panel the limit from the summary.
+  const json& rl = FigureById(figs, "fig-rotors")->at("layout");
+  std::vector<double> limits;
+  for (const auto& s : rl["shapes"]) {
+    if (s["y0"] == s["y1"]) limits.push_back(s["y0"].get<double>());
+  }
+  std::sort(limits.begin(), limits.end());
+  EXPECT_EQ(limits, (std::vector<double>{1.0, 1300.0}));
+
+  // 3-D scene: path (x = E, y = N, z = h), waypoints, release point at t = 20 s, building.
+  const json* wp = TraceByName(figs, "waypoints");
+  ASSERT_NE(wp, nullptr);
+  EXPECT_EQ((*wp)["y"], json({10, 0, -10}));
+  EXPECT_EQ((*wp)["x"], json({0, 10, 0}));
+  EXPECT_EQ((*wp)["z"], json({2, 4.5, 6}));
+  const json* rel = TraceByName(figs, "payload release");
+  ASSERT_NE(rel, nullptr);
+  const std::size_t i_rel = static_cast<std::size_t>(std::llround(kReleaseTime_s / 0.005));
+  ASSERT_DOUBLE_EQ(log.Row(i_rel)[0], kReleaseTime_s);
+  EXPECT_NEAR((*rel)["y"][0].get<double>(), log.Row(i_rel)[1], kRound7Tol);
+  EXPECT_NEAR((*rel)["x"][0].get<double>(), log.Row(i_rel)[2], kRound7Tol);
+  EXPECT_NEAR((*rel)["z"][0].get<double>(), log.Row(i_rel)[3], kRound7Tol);
+  const json* bld = TraceByName(figs, "building");
+  ASSERT_NE(bld, nullptr);
+  EXPECT_EQ(MaxOf((*bld)["x"]), 3.0);  // E half-width
+  EXPECT_EQ(MaxOf((*bld)["y"]), 2.0);  // N half-length
+  EXPECT_EQ(MaxOf((*bld)["z"]), 5.0);  // height
+  const json* desired = TraceByName(figs, "desired");
+  ASSERT_NE(desired, nullptr);
+  EXPECT_EQ(desired->at("type"), "scatter3d");
+  // The release time marks every time-series figure.
+  bool marked = false;
+  for (const auto& s : FigureById(figs, "fig-wind")->at("layout")["shapes"]) {
+    marked = marked || (s["x0"] == kReleaseTime_s && s["x1"] == kReleaseTime_s);
+  }
+  EXPECT_TRUE(marked);
+
+  // Summary table, with one column per controller.
+  EXPECT_NE(html.find("<td class=\"k\">max_position_error_m</td><td>0.08</td>"), std::string::npos);
+  EXPECT_NE(html.find("<th>arc-lmi</th><th>drc</th>"), std::string::npos);
+  EXPECT_NE(html.find("banner ok"), std::string::npos);
+}
+
+TEST(HtmlReport, ManipulatorPageShowsErrorsBoundEstimatesControlAndDisturbance) {
+  const TimeSeriesLog log = ManipulatorLog();
+  const json summary = {{"scenario", "manipulator"}, {"status", "completed"}};
+  const json figs = FiguresOf(arclmi::report::RenderHtmlReport(log, summary, summary));
+  EXPECT_EQ(FigureById(figs, "fig-path"), nullptr) << "no position columns, no flight path";
+  const std::pair<const char*, const char*> expected[] = {
+      {"z1_rad", "fig-errors"},       {"z2_radps", "fig-errors"},   {"norm_z", "fig-errors"},
+      {"bound", "fig-errors"},        {"theta_hat_1", "fig-estimates"}, {"theta_hat_2", "fig-estimates"},
+      {"u_Nm", "fig-control"},        {"u_r_Nm", "fig-control"},    {"d_Nm", "fig-disturbance"},
+      {"x1_rad", "fig-states"},       {"x_d_rad", "fig-states"}};
+  for (const auto& [name, fig] : expected) {
+    std::string id;
+    ASSERT_NE(TraceByName(figs, name, &id), nullptr) << name;
+    EXPECT_EQ(id, fig) << name;
+  }
+  // ||z|| and the bound share a panel; the bound is drawn as a red dashed limit.
+  EXPECT_EQ(TraceByName(figs, "norm_z")->at("yaxis"), TraceByName(figs, "bound")->at("yaxis"));
+  EXPECT_EQ(TraceByName(figs, "bound")->at("line").value("color", ""), "#d62728");
+  EXPECT_EQ(TraceByName(figs, "x_d_rad")->at("line").value("dash", ""), "dash");
+  // z1 [rad] and z2 [rad/s] are on different panels.
+  EXPECT_NE(TraceByName(figs, "z1_rad")->at("yaxis"), TraceByName(figs, "z2_radps")->at("yaxis"));
+}
+
+TEST(HtmlReport, UnknownColumnsStillGetAFallbackSection) {
+  TimeSeriesLog log({"tick", "alpha", "beta_Hz", "gamma_Hz"});
+  for (int i = 0; i < 50; ++i) log.Append({double(i), std::sin(i), 2.0 * i, 7.0});
+  const std::string html = arclmi::report::RenderHtmlReport(log, nullptr, nullptr);
+  const json figs = FiguresOf(html);
+  ASSERT_EQ(figs.size(), 1u);
+  EXPECT_EQ(figs[0]["id"], "fig-other");
+  std::string id;
+  for (const char* c : {"tick", "alpha", "beta_Hz", "gamma_Hz"}) {
+    EXPECT_NE(TraceByName(figs, c, &id), nullptr) << c << ": with no time column every column is plotted";
+  }
+  EXPECT_EQ(TraceByName(figs, "beta_Hz")->at("yaxis"), TraceByName(figs, "gamma_Hz")->at("yaxis"));
+  EXPECT_NE(TraceByName(figs, "alpha")->at("yaxis"), TraceByName(figs, "beta_Hz")->at("yaxis"));
+  EXPECT_EQ(figs[0]["layout"]["xaxis2"]["title"]["text"], "sample [-]");
+  EXPECT_EQ(MaxOf(TraceByName(figs, "beta_Hz")->at("y")), 98.0);
+  EXPECT_NE(html.find("no summary.json"), std::string::npos);
+}
+
+TEST(HtmlReport, CrashedRunShowsItsStatusAndStillRenders) {
+  TimeSeriesLog log({"t_s", "n_m", "e_m", "h_m"});
+  for (int i = 0; i < 100; ++i) log.Append({0.1 * i, 0.0, 0.1 * i, 5.0 - 0.06 * i});
+  log.Append({10.0, std::nan(""), std::nan(""), std::nan("")});
+  const json summary = {{"status", "crashed"}, {"reason", "ground contact"}, {"crash_time_s", 9.9}};
+  const std::string html = arclmi::report::RenderHtmlReport(log, summary, summary);
+  EXPECT_NE(html.find("status: crashed (ground contact, at t = 9.9 s)"), std::string::npos);
+  const json figs = FiguresOf(html);
+  const json* end = TraceByName(figs, "crashed");
+  ASSERT_NE(end, nullptr) << "the last finite position is marked with the status";
+  EXPECT_NEAR((*end)["x"][0].get<double>(), 9.9, 1e-9);
+  const json* actual = TraceByName(figs, "actual");
+  ASSERT_NE(actual, nullptr);
+  EXPECT_TRUE(actual->at("x").back().is_null()) << "NaN is written as null (a gap), not as invalid JSON";
+}
+
+TEST(HtmlReport, WriteReportNamesTheMissingOrBrokenFile) {
+  const fs::path empty = FreshDir("empty");
+  try {
+    arclmi::report::WriteHtmlReport(empty);
+    FAIL() << "no log.csv must throw";
+  } catch (const arclmi::report::ReportIoError& e) {
+    EXPECT_NE(std::string(e.what()).find((empty / "log.csv").string()), std::string::npos) << e.what();
+  }
+  const fs::path bad = WriteRun("bad_summary", ManipulatorLog(), nullptr);
+  {
+    std::ofstream(bad / "summary.json") << "{\"status\": ";
+  }
+  EXPECT_THROW(arclmi::report::WriteHtmlReport(bad), arclmi::report::ReportInputError);
+  const fs::path ok = WriteRun("ok", ManipulatorLog(), {{"status", "completed"}});
+  const fs::path out = arclmi::report::WriteHtmlReport(ok);
+  EXPECT_EQ(out, ok / "report.html");
+  EXPECT_NE(ReadFile(out).find("<title>arclmi report: arclmi_html_report_test_ok</title>"), std::string::npos);
+}
+
+TEST(ReportCommand, RegeneratesTheReportAndUsesTheDocumentedExitCodes) {
+  const fs::path dir = WriteRun("cli", ManipulatorLog(), {{"status", "completed"}});
+  const std::string cli = ARCLMI_CLI_PATH;
+  const fs::path err = dir.parent_path() / "arclmi_html_report_test_cli.err";
+  auto run = [&](const std::string& args) {
+    const int status = std::system((cli + " report " + args + " >/dev/null 2>" + err.string()).c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  EXPECT_EQ(run(dir.string()), 0);
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  const fs::path empty = FreshDir("cli_empty");
+  EXPECT_EQ(run(empty.string()), 4);
+  const std::string msg = ReadFile(err);
+  EXPECT_NE(msg.find((empty / "log.csv").string()), std::string::npos) << msg;
+  EXPECT_EQ(std::count(msg.begin(), msg.end(), '\n'), 1) << "one line: " << msg;
+  {
+    std::ofstream(empty / "log.csv") << "t_s,x_m\n0,abc\n";
+  }
+  EXPECT_EQ(run(empty.string()), 3) << ReadFile(err);
+  EXPECT_EQ(run(""), 2) << "DIR is required";
+}
+
+// ---------------------------------------------------------------------------------------------
+// In the browser
+
+namespace {
+
+std::string FindOnPath(const std::string& exe) {
+  const char* path = std::getenv("PATH");
+  std::stringstream ss(path ? path : "");
+  std::string dir;
+  while (std::getline(ss, dir, ':')) {
+    const fs::path p = fs::path(dir) / exe;
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec) && access(p.c_str(), X_OK) == 0) return p.string();
+  }
+  return "";
+}
+
+// Renders `html` in headless Chromium; returns the checker's JSON (empty on failure to run).
+json RenderInChromium(const fs::path& html, const fs::path& png, int* exit_code) {
+  std::string chromium = std::getenv("ARCLMI_CHROMIUM") ? std::getenv("ARCLMI_CHROMIUM") : "";
+  if (chromium.empty()) chromium = FindOnPath("chromium");
+  if (chromium.empty()) chromium = FindOnPath("chromium-browser");
+  const std::string node = FindOnPath("node");
+  if (chromium.empty()) {
+    ADD_FAILURE() << "headless Chromium is not installed: install the Debian package with "
+                     "`apt-get install chromium` (scripts/test.sh does this), or set ARCLMI_CHROMIUM";
+    return nullptr;
+  }
+  if (node.empty()) {
+    ADD_FAILURE() << "node is not installed: run scripts/setup.sh (it installs nodejs and npm)";
+    return nullptr;
+  }
+  const fs::path script = fs::path(ARCLMI_SOURCE_DIR) / "tests/report/render_check.mjs";
+  const fs::path out = png.parent_path() / (png.stem().string() + ".json");
+  const std::string cmd = node + " " + script.string() + " " + chromium + " " + html.string() + " " +
+                          png.string() + " > " + out.string();
+  const int status = std::system(cmd.c_str());
+  *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  try {
+    return json::parse(ReadFile(out));
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "render_check.mjs printed no JSON (" << e.what() << "): " << ReadFile(out);
+    return nullptr;
+  }
+}
+
+void ExpectCleanRender(const fs::path& run_dir, const std::string& name, bool expect_3d) {
+  const fs::path html = arclmi::report::WriteHtmlReport(run_dir);
+  const std::size_t figures = FiguresOf(ReadFile(html)).size();
+  const fs::path png = ArtefactDir() / (name + ".png");
+  fs::remove(png);
+  int code = -1;
+  const json r = RenderInChromium(html, png, &code);
+  if (r.is_null()) return;
+  EXPECT_EQ(code, 0) << r.dump(1);
+  EXPECT_EQ(r["consoleErrors"], json::array()) << r.dump(1);
+  EXPECT_EQ(r["exceptions"], json::array()) << r.dump(1);
+  EXPECT_EQ(r["requests"], json::array()) << "the page must not touch the network";
+  EXPECT_EQ(r["failedLoads"], json::array());
+  EXPECT_TRUE(r["plotError"].is_null()) << r["plotError"];
+  EXPECT_EQ(r["rendered"], figures) << "every Plotly.newPlot promise resolved";
+  ASSERT_EQ(r["plots"].size(), figures);
+  bool saw_3d = false;
+  for (const auto& p : r["plots"]) {
+    EXPECT_TRUE(p["plotly"].get<bool>()) << p;
+    EXPECT_GE(p["traces"].get<int>(), 1) << p;
+    EXPECT_GE(p["svgs"].get<int>(), 1) << p;
+    EXPECT_FALSE(p["noWebgl"].get<bool>()) << p;
+    EXPECT_GT(p["heightPx"].get<double>(), 100.0) << p;
+    if (p["id"] == "fig-path") {
+      saw_3d = true;
+      EXPECT_TRUE(p["scene"].get<bool>()) << "the WebGL scene was created: " << p;
+      EXPECT_GE(p["canvases"].get<int>(), 1) << p;
+    } else {
+      EXPECT_GE(p["lines"].get<int>(), 1) << "line paths drawn: " << p;
+    }
+  }
+  EXPECT_EQ(saw_3d, expect_3d);
+  EXPECT_TRUE(fs::exists(png));
+  EXPECT_GT(fs::file_size(png), 20000u) << "a blank screenshot is tiny";
+  std::cout << "screenshot: " << png.string() << "\n";
+}
+
+}  // namespace
+
+TEST(HtmlReportInChromium, QuadrotorReportRendersWithoutConsoleErrors) {
+  ExpectCleanRender(WriteRun("browser_quad", QuadrotorLog(), QuadrotorSummary()), "report_quadrotor", true);
+}
+
+TEST(HtmlReportInChromium, ManipulatorReportRendersWithoutConsoleErrors) {
+  ExpectCleanRender(WriteRun("browser_manip", ManipulatorLog(), {{"scenario", "manipulator"}, {"status", "completed"}}),
+                    "report_manipulator", false);
+}
+
+TEST(HtmlReportInChromium, TheCheckerSeesAConsoleError) {
+  // The checker itself must be able to fail: a page that logs an error is reported as unclean.
+  const fs::path dir = FreshDir("browser_bad");
+  {
+    std::ofstream(dir / "bad.html") << "<!DOCTYPE html><html><body><div class=\"plot\"></div><script>"
+                                       "console.error('deliberate');"
+                                       "document.documentElement.setAttribute('data-plots-rendered','0');"
+                                       "</script></body></html>";
+  }
+  int code = -1;
+  const json r = RenderInChromium(dir / "bad.html", ArtefactDir() / "checker_self_test.png", &code);
+  if (r.is_null()) return;
+  EXPECT_EQ(code, 1);
+  ASSERT_EQ(r["consoleErrors"].size(), 1u) << r.dump(1);
+  EXPECT_EQ(r["consoleErrors"][0], "deliberate");
+}
