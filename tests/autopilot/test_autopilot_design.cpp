@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/vehicle/payload.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
 
 namespace arclmi::autopilot {
@@ -80,6 +81,46 @@ TEST(ChannelCoefficients, ChannelModelsEqualThePlantsRotationalDynamics) {
   }
 }
 
+TEST(ChannelCoefficients, EveryMissionPlantLiesInsideTheDefaultBounds) {
+  // Assumption 3.2.1 for the missions: the true coefficients of the plants flown (Table 3.1 with
+  // 0, 0.25 or 0.5 kg on board, and after the Table 3.2 release) lie inside the bounds the
+  // default design adapts within, or the guarantee is void (errata 10, 17).
+  const vehicle::QuadrotorParams base = vehicle::IrisTable31();
+  const Autopilot& ap = DefaultAutopilot();
+  vehicle::Payload half, quarter;
+  half.mass_kg = 0.5;
+  quarter.mass_kg = 0.25;
+  for (const vehicle::QuadrotorParams& plant :
+       {base, vehicle::ParamsWithPayload(base, half), vehicle::ParamsWithPayload(base, quarter),
+        vehicle::ParamsAfterRelease(base, half)}) {
+    SCOPED_TRACE(plant.mass_kg);
+    const ChannelCoefficients c = ComputeChannelCoefficients(plant);
+    const Eigen::Vector4d* coef[3] = {&c.roll, &c.pitch, &c.yaw};
+    for (int ch : {kRoll, kPitch, kYaw}) {
+      SCOPED_TRACE(ChannelName(ch));
+      const control::ArcChannelConfig& cfg = ap.design().channels[ch].config;
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_GE((*coef[ch])(i), cfg.theta_min(i)) << "c" << i + 1;
+        EXPECT_LE((*coef[ch])(i), cfg.theta_max(i)) << "c" << i + 1;
+      }
+      EXPECT_GE((*coef[ch])(3), cfg.theta_u_min);
+      EXPECT_LE((*coef[ch])(3), cfg.theta_u_max);
+    }
+    const control::ArcChannelConfig& alt = ap.design().channels[kAltitude].config;
+    EXPECT_GE(plant.k_u_kg_per_m / plant.mass_kg, alt.theta_min(0));
+    EXPECT_LE(plant.k_u_kg_per_m / plant.mass_kg, alt.theta_max(0));
+    EXPECT_GE(1.0 / plant.mass_kg, alt.theta_u_min);
+    EXPECT_LE(1.0 / plant.mass_kg, alt.theta_u_max);
+    for (int ch : {kNorth, kEast}) {
+      const control::ArcChannelConfig& pos = ap.design().channels[ch].config;
+      EXPECT_GE(plant.k_s_kg_per_m / plant.mass_kg, pos.theta_min(0));
+      EXPECT_LE(plant.k_s_kg_per_m / plant.mass_kg, pos.theta_max(0));
+      EXPECT_GE(1.0 / plant.mass_kg, pos.theta_u_min);
+      EXPECT_LE(1.0 / plant.mass_kg, pos.theta_u_max);
+    }
+  }
+}
+
 // ------------------------------------------------------------------ polytopes and LMI gains
 
 TEST(ChannelPolytope, RollAndYawHaveTheRateDirectionPitchAndAltitudeNone) {
@@ -119,6 +160,21 @@ TEST(AutopilotDesign, EveryLmiGainIsSynthesisedAndVerified) {
     EXPECT_TRUE(r.config.P.isApprox(Eigen::Matrix2d(r.synthesis.P), 1e-12));
     EXPECT_GT(r.certified_radius, 0.0);
   }
+}
+
+TEST(AutopilotDesign, PolytopeFreeGainsMatchTheIndependentPrototype) {
+  // The design notes' prototype (another SDP solver) printed K for pitch at alpha = 8 and for
+  // altitude at alpha = 2.5; without a polytope the problem is the same, so K must agree to the
+  // printed digits. (Roll and yaw depend on coefficient bounds the notes do not state exactly.)
+  AutopilotConfig cfg = DefaultAutopilotConfig();
+  cfg.pitch.alpha_per_s = 8.0;
+  const Autopilot ap = Autopilot::Build(cfg, vehicle::IrisTable31());
+  const Eigen::RowVector2d k_pitch = ap.design().channels[kPitch].config.K;
+  const Eigen::RowVector2d k_alt = ap.design().channels[kAltitude].config.K;
+  EXPECT_NEAR(k_pitch(0), -96.2, 0.05);
+  EXPECT_NEAR(k_pitch(1), -16.0, 0.05);
+  EXPECT_NEAR(k_alt(0), -9.59, 0.005);
+  EXPECT_NEAR(k_alt(1), -5.00, 0.005);
 }
 
 // Independent check of the decay: at every vertex of the channel's polytope,
