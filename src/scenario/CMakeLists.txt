@@ -1,4 +1,7 @@
-# Placeholder until the scenario domain has sources.
-add_library(arclmi_scenario INTERFACE)
-target_include_directories(arclmi_scenario INTERFACE ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(arclmi_scenario INTERFACE Eigen3::Eigen)
+# Thesis scenarios: the single-link manipulator (Section 2.3); the quadrotor missions are added here.
+add_library(arclmi_scenario STATIC
+  manipulator.cpp)
+target_include_directories(arclmi_scenario PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(arclmi_scenario
+  PUBLIC arclmi_control arclmi_lmi arclmi_sim arclmi_report arclmi_config Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json arclmi_warnings)

@@ -1,1 +1,5 @@
-# Tests of the scenario domain are added here.
+# Tests of the scenario domain.
+arclmi_add_test(test_manipulator SOURCES test_manipulator.cpp LIBS arclmi_scenario)
+arclmi_add_test(test_manipulator_cli SOURCES test_manipulator_cli.cpp LIBS arclmi_report
+  nlohmann_json::nlohmann_json)
+add_dependencies(test_manipulator_cli arclmi)

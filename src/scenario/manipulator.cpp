@@ -1,0 +1,416 @@
+#include "arclmi/scenario/manipulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "arclmi/control/channel_design.hpp"
+#include "arclmi/report/gnuplot.hpp"
+#include "arclmi/report/output_directory.hpp"
+#include "arclmi/sim/integrators.hpp"
+
+namespace arclmi::scenario {
+
+namespace {
+
+[[noreturn]] void Fail(const std::string& field, double value, const std::string& allowed) {
+  std::ostringstream s;
+  s << "manipulator option " << field << " = " << value << ": must be " << allowed;
+  throw std::invalid_argument(s.str());
+}
+
+void RequirePositive(const std::string& field, double value, const std::string& unit) {
+  if (!(value > 0.0) || !std::isfinite(value)) Fail(field, value, "> 0 and finite [" + unit + "]");
+}
+
+// name[i], appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on "[" + std::string.
+std::string Indexed(const char* name, int i) {
+  std::string s(name);
+  s += '[';
+  s += std::to_string(i);
+  s += ']';
+  return s;
+}
+
+struct Reference {
+  double x_d, xdot_d, xddot_d;  // [rad], [rad/s], [rad/s^2]
+};
+
+// x_d = 1 - cos(w t), x_d(0) = xdot_d(0) = 0 = x(0): trajectory initialisation, z(0) = 0.
+Reference DesiredTrajectory(const ManipulatorOptions& o, double t) {
+  const double w = 2.0 * std::numbers::pi / o.trajectory_period_s;
+  return {1.0 - std::cos(w * t), w * std::sin(w * t), w * w * std::cos(w * t)};
+}
+
+using State = Eigen::Vector2d;  // [x1 rad, x2 rad/s]
+
+// Plant (2.48) with J = 1 kg m^2: x1' = x2, x2' = theta1 sin x1 - theta2 x2 |x2| + d + u.
+State PlantDerivative(const ManipulatorOptions& o, const State& x, double u, double d) {
+  return State(x(1), o.theta(0) * std::sin(x(0)) - o.theta(1) * x(1) * std::abs(x(1)) + d + u);
+}
+
+}  // namespace
+
+void ManipulatorOptions::Validate() const {
+  RequirePositive("alpha_per_s", alpha_per_s, "1/s");
+  RequirePositive("epsilon", epsilon, "rad/s N m");
+  RequirePositive("dt_s", dt_s, "s");
+  if (dt_s > 1e-2) Fail("dt_s", dt_s, "<= 0.01 [s] (the disturbance switches every ~33 ms)");
+  RequirePositive("duration_s", duration_s, "s");
+  if (duration_s / dt_s > 1e8) Fail("duration_s / dt_s", duration_s / dt_s, "<= 1e8 steps");
+  if (log_every_steps < 1) Fail("log_every_steps", log_every_steps, ">= 1");
+  for (int i = 0; i < 2; ++i) {
+    if (!(theta_min(i) <= theta_max(i))) Fail(Indexed("theta_min", i), theta_min(i), "<= theta_max");
+    if (!(theta(i) >= theta_min(i) && theta(i) <= theta_max(i))) {
+      Fail(Indexed("theta", i), theta(i), "within [theta_min, theta_max] (Assumption 2.1.1)");
+    }
+    if (!(theta_hat0(i) >= theta_min(i) && theta_hat0(i) <= theta_max(i))) {
+      Fail(Indexed("theta_hat0", i), theta_hat0(i), "within [theta_min, theta_max]");
+    }
+    RequirePositive(Indexed("gamma", i), gamma(i), "adaptation gain");
+  }
+  if (!(delta_Nm >= 0.0) || !std::isfinite(delta_Nm)) Fail("delta_Nm", delta_Nm, ">= 0 [N m]");
+  if (!(std::abs(disturbance_amplitude_Nm) <= 1e6)) {
+    Fail("disturbance_amplitude_Nm", disturbance_amplitude_Nm, "finite [N m]");
+  }
+  if (!std::isfinite(disturbance_end_s)) Fail("disturbance_end_s", disturbance_end_s, "finite [s]");
+  RequirePositive("trajectory_period_s", trajectory_period_s, "s");
+  if (!std::isfinite(settle_window_start_s)) {
+    Fail("settle_window_start_s", settle_window_start_s, "finite [s]");
+  }
+}
+
+lmi::PolytopicSystem ManipulatorPolytope(const ManipulatorOptions& options) {
+  lmi::PolytopicSystem sys;
+  sys.A0 = (Eigen::Matrix2d() << 0.0, 1.0, 0.0, 0.0).finished();
+  sys.B0 = Eigen::Vector2d(0.0, 1.0);
+  // (2.52): psi1 = theta1_tilde (sin(z1 + x_d) - sin x_d) / z1; |theta1_tilde| <= theta1_max -
+  // theta1_min because both theta1 and its projected estimate lie in the bounds, and the
+  // difference quotient of sin lies in [-1, 1].
+  lmi::UncertainDirection psi1;
+  psi1.dA = (Eigen::Matrix2d() << 0.0, 0.0, 1.0, 0.0).finished();
+  psi1.dB = Eigen::Vector2d::Zero();
+  const double width = options.theta_max(0) - options.theta_min(0);
+  psi1.min = -width;
+  psi1.max = width;
+  sys.uncertain.push_back(psi1);
+  return sys;
+}
+
+control::ArcChannelConfig ManipulatorChannelBase(const ManipulatorOptions& options) {
+  control::ArcChannelConfig c;
+  c.epsilon = options.epsilon;
+  c.theta_min = options.theta_min;
+  c.theta_max = options.theta_max;
+  c.gamma = options.gamma;
+  c.robust_term = options.robust_term;
+  c.adaptation = options.adaptation;
+  return c;
+}
+
+double ManipulatorDisturbance(const ManipulatorOptions& options, double t_s) {
+  if (t_s > options.disturbance_end_s) return 0.0;
+  const long long k = std::llround(t_s * t_s);
+  return (k % 2 == 0 ? 1.0 : -1.0) * options.disturbance_amplitude_Nm;
+}
+
+std::vector<double> DisturbanceSwitchTimes(const ManipulatorOptions& options, double t0_s,
+                                           double t1_s) {
+  std::vector<double> out;
+  const double end = options.disturbance_end_s;
+  if (t1_s <= t0_s || t1_s <= 0.0) return out;
+  // round(t^2) changes at t^2 = k + 1/2.
+  const double a = std::max(t0_s, 0.0);
+  const double b = std::min(t1_s, end);
+  if (b > a) {
+    for (long long k = std::max(0LL, static_cast<long long>(std::floor(a * a - 0.5)));
+         static_cast<double>(k) + 0.5 <= b * b + 1.0; ++k) {
+      const double ts = std::sqrt(static_cast<double>(k) + 0.5);
+      if (ts > t0_s && ts < t1_s && ts <= end) out.push_back(ts);
+    }
+  }
+  if (end > t0_s && end < t1_s && (out.empty() || out.back() != end)) out.push_back(end);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::string> ManipulatorLogColumns() {
+  return {"t_s",        "x1_rad",       "x2_radps",     "x_d_rad",           "xdot_d_radps",
+          "z1_rad",     "z2_radps",     "norm_z",       "bound",             "zPz",
+          "zPz_bound",  "u_Nm",         "u_m_Nm",       "u_s_Nm",            "u_r_Nm",
+          "rho_Nm",     "eta",          "theta_hat_1_per_s2", "theta_hat_2_per_rad", "d_Nm"};
+}
+
+ManipulatorResult::ManipulatorResult() : log(ManipulatorLogColumns()) {}
+
+ManipulatorResult SimulateManipulator(const ManipulatorOptions& options,
+                                      const control::ArcChannelConfig& config) {
+  options.Validate();
+  config.Validate();
+  ManipulatorResult result;
+  result.options = options;
+  result.config = config;
+  ManipulatorSummary& s = result.summary;
+  s.certified_radius = std::sqrt(config.epsilon / (config.lambda_min_P * config.alpha));
+  if (options.settle_window_start_s > options.duration_s) {
+    s.max_abs_z1_after_disturbance_rad = std::nan("");  // empty window: no value (null in JSON)
+  }
+
+  const double dt = options.dt_s;
+  const long n_steps = static_cast<long>(std::ceil(options.duration_s / dt - 1e-9));
+  result.log.Reserve(static_cast<std::size_t>(n_steps / options.log_every_steps + 2));
+
+  State x = State::Zero();  // x(0) = [0, 0] = [x_d(0), xdot_d(0)]
+  control::ArcChannelState est;
+  est.theta_hat = options.theta_hat0;
+  s.theta_hat_min_seen = s.theta_hat_max_seen = est.theta_hat;
+
+  control::ArcChannelInput in;
+  in.phi_model.resize(2);
+  in.phi_adapt.resize(2);
+  in.delta = options.delta_Nm;
+  in.g_u = 1.0;  // J = 1 kg m^2 known
+  in.f_known = 0.0;
+
+  for (long k = 0; k <= n_steps; ++k) {
+    const double t = std::min(static_cast<double>(k) * dt, options.duration_s);
+    const Reference ref = DesiredTrajectory(options, t);
+    in.z1 = x(0) - ref.x_d;
+    in.z2 = x(1) - ref.xdot_d;
+    in.xdd_d = ref.xddot_d;
+    // (2.50): u_m uses the measured sin x1; (2.55): the adaptation and rho use sin x_d, the
+    // remainder theta1_tilde (sin x1 - sin x_d) is the polytopic term psi1 z1 that u_s handles.
+    in.phi_model << std::sin(x(0)), -x(1) * std::abs(x(1));
+    in.phi_adapt << std::sin(ref.x_d), -x(1) * std::abs(x(1));
+    const control::ArcChannelOutput out = control::EvaluateArcChannel(config, est, in);
+    s.all_outputs_valid = s.all_outputs_valid && out.valid;
+
+    const Eigen::Vector2d z(in.z1, in.z2);
+    const double norm_z = z.norm();
+    const double bound = control::ErrorBound(config, t);
+    const double zPz = z.dot(config.P * z);
+    const double zPz_bound = control::LyapunovLevelBound(config, t);
+    const double d = ManipulatorDisturbance(options, t);
+
+    s.max_error_norm = std::max(s.max_error_norm, norm_z);
+    if (t > 0.0) {
+      s.max_error_to_bound_ratio = std::max(s.max_error_to_bound_ratio, norm_z / bound);
+      s.max_lyapunov_to_bound_ratio = std::max(s.max_lyapunov_to_bound_ratio, zPz / zPz_bound);
+    }
+    s.max_abs_z1_rad = std::max(s.max_abs_z1_rad, std::abs(in.z1));
+    if (t >= options.settle_window_start_s) {
+      s.max_abs_z1_after_disturbance_rad =
+          std::max(s.max_abs_z1_after_disturbance_rad, std::abs(in.z1));
+    }
+    s.max_abs_u_Nm = std::max(s.max_abs_u_Nm, std::abs(out.u));
+    s.theta_hat_min_seen = s.theta_hat_min_seen.cwiseMin(est.theta_hat);
+    s.theta_hat_max_seen = s.theta_hat_max_seen.cwiseMax(est.theta_hat);
+
+    if (k % options.log_every_steps == 0 || k == n_steps) {
+      result.log.Append({t, x(0), x(1), ref.x_d, ref.xdot_d, in.z1, in.z2, norm_z, bound, zPz,
+                         zPz_bound, out.u, out.u_m, out.u_s, out.u_r, out.rho, out.eta,
+                         est.theta_hat(0), est.theta_hat(1), d});
+    }
+    if (!x.allFinite() || !std::isfinite(out.u)) {
+      result.status = "diverged";
+      result.reason = "non-finite state or control at t = " + std::to_string(t) + " s";
+      break;
+    }
+    if (k == n_steps) break;
+
+    // Plant over [t, t + h] with u held (ZOH).
+    const double t_next = std::min(static_cast<double>(k + 1) * dt, options.duration_s);
+    const double u = out.u;
+    if (options.locate_disturbance_switches) {
+      std::vector<double> cuts = DisturbanceSwitchTimes(options, t, t_next);
+      if (!cuts.empty()) ++s.located_switches;
+      cuts.push_back(t_next);
+      double a = t;
+      for (const double b : cuts) {
+        // d is constant on (a, b): take it at the midpoint.
+        const double d_piece = ManipulatorDisturbance(options, 0.5 * (a + b));
+        const auto f = [&](const State& xs, State& dxdt, double) {
+          dxdt = PlantDerivative(options, xs, u, d_piece);
+        };
+        x = sim::Rk4Step(f, x, a, b - a);
+        a = b;
+      }
+    } else {
+      const auto f = [&](const State& xs, State& dxdt, double ts) {
+        dxdt = PlantDerivative(options, xs, u, ManipulatorDisturbance(options, ts));
+      };
+      x = sim::Rk4Step(f, x, t, t_next - t);
+    }
+    est = control::AdvanceEstimates(config, est, out, t_next - t);
+    ++s.steps;
+  }
+  s.theta_hat_final = est.theta_hat;
+  return result;
+}
+
+ManipulatorResult RunManipulator(const ManipulatorOptions& options) {
+  options.Validate();
+  lmi::SynthesisOptions synth;
+  synth.alpha = options.alpha_per_s;
+  const control::ArcChannelDesign design = control::DesignArcChannel(
+      ManipulatorPolytope(options), synth, ManipulatorChannelBase(options));
+  if (!design.ok()) {
+    ManipulatorResult failed;
+    failed.options = options;
+    failed.synthesis = design.synthesis;
+    failed.config = design.config;
+    failed.status = "design_failed";
+    failed.reason = design.reason;
+    return failed;
+  }
+  ManipulatorResult result = SimulateManipulator(options, design.config);
+  result.synthesis = design.synthesis;
+  return result;
+}
+
+// ------------------------------------------------------------------------------- writer
+
+namespace {
+
+nlohmann::json MatrixJson(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json SummaryJson(const ManipulatorResult& r) {
+  const ManipulatorSummary& s = r.summary;
+  const ManipulatorOptions& o = r.options;
+  nlohmann::json j;
+  j["scenario"] = "manipulator (thesis Section 2.3)";
+  j["status"] = r.status;
+  j["reason"] = r.reason;
+  j["K"] = std::vector<double>{r.config.K(0), r.config.K(1)};
+  j["P"] = MatrixJson(r.config.P);
+  j["alpha"] = r.config.alpha;
+  j["epsilon"] = r.config.epsilon;
+  j["kappa"] = r.config.kappa;
+  j["lambda_min_P"] = r.config.lambda_min_P;
+  j["beta"] = r.synthesis.beta;
+  j["synthesis_status"] = lmi::ToString(r.synthesis.status);
+  j["synthesis_verified"] = r.synthesis.verification.passed;
+  j["dt"] = o.dt_s;
+  j["dt_unit"] = "s";
+  j["duration_s"] = o.duration_s;
+  j["locate_disturbance_switches"] = o.locate_disturbance_switches;
+  j["robust_term"] = o.robust_term;
+  j["adaptation"] = o.adaptation;
+  j["theta_true"] = std::vector<double>{o.theta(0), o.theta(1)};
+  j["theta_min"] = std::vector<double>{o.theta_min(0), o.theta_min(1)};
+  j["theta_max"] = std::vector<double>{o.theta_max(0), o.theta_max(1)};
+  j["theta_hat_initial"] = std::vector<double>{o.theta_hat0(0), o.theta_hat0(1)};
+  j["gamma"] = std::vector<double>{o.gamma(0), o.gamma(1)};
+  j["delta_Nm"] = o.delta_Nm;
+  j["max_error_norm"] = s.max_error_norm;
+  j["max_error_to_bound_ratio"] = s.max_error_to_bound_ratio;
+  j["max_lyapunov_to_bound_ratio"] = s.max_lyapunov_to_bound_ratio;
+  j["bound_respected"] = s.max_error_to_bound_ratio <= 1.0;
+  j["certified_radius"] = s.certified_radius;
+  j["max_abs_z1_rad"] = s.max_abs_z1_rad;
+  j["max_abs_z1_after_disturbance"] = s.max_abs_z1_after_disturbance_rad;
+  j["after_disturbance_window_s"] = std::vector<double>{o.settle_window_start_s, o.duration_s};
+  j["theta_hat_final"] = std::vector<double>{s.theta_hat_final(0), s.theta_hat_final(1)};
+  j["theta_hat_min_seen"] = std::vector<double>{s.theta_hat_min_seen(0), s.theta_hat_min_seen(1)};
+  j["theta_hat_max_seen"] = std::vector<double>{s.theta_hat_max_seen(0), s.theta_hat_max_seen(1)};
+  j["max_abs_u"] = s.max_abs_u_Nm;
+  j["max_abs_u_unit"] = "N m";
+  j["steps"] = s.steps;
+  j["located_switches"] = s.located_switches;
+  j["all_outputs_valid"] = s.all_outputs_valid;
+  return j;
+}
+
+// gnuplot column number (1-based) of a log column.
+std::string Col(const report::TimeSeriesLog& log, const char* name) {
+  return std::to_string(log.ColumnIndex(name) + 1);
+}
+
+std::string Figure22(const ManipulatorResult& r) {
+  const auto& L = r.log;
+  std::ostringstream g;
+  g << report::GnuplotPngPreamble("fig_2_2_tracking_error.png", 1000, 750)
+    << "set multiplot layout 2,1 title 'Figure 2.2: angle tracking error and error norm with "
+       "the bound (2.40)'\n"
+    << "set xlabel 't [s]'\nset ylabel 'z_1 = x_1 - x_d [rad]'\n"
+    << "plot 'log.csv' skip 1 using " << Col(L, "t_s") << ":" << Col(L, "z1_rad")
+    << " with lines lc rgb '#1f77b4' notitle\n"
+    << "set ylabel '||z||, z = [z_1 rad, z_2 rad/s]'\nset logscale y\nset format y '10^{%L}'\n"
+    << "set key inside left bottom opaque box\n"
+    << "plot 'log.csv' skip 1 using " << Col(L, "t_s") << ":" << Col(L, "norm_z")
+    << " with lines lc rgb '#1f77b4' title '||z||', \\\n"
+    << "     '' skip 1 using " << Col(L, "t_s") << ":" << Col(L, "bound")
+    << " with lines lc rgb '#d62728' dt 2 title 'bound sqrt(eps/(lambda_{min} alpha) "
+       "(1-e^{-2 alpha t}))'\n"
+    << "unset multiplot\n";
+  return g.str();
+}
+
+std::string Figure23(const ManipulatorResult& r) {
+  const auto& L = r.log;
+  const auto& o = r.options;
+  std::ostringstream g;
+  g.precision(17);
+  g << report::GnuplotPngPreamble("fig_2_3_parameter_errors.png", 1000, 500)
+    << "set title 'Figure 2.3: parameter estimation errors (theta_{hat} - theta) / theta'\n"
+    << "set key inside right top opaque box\n"
+    << "set xlabel 't [s]'\nset ylabel 'error [%]'\n"
+    << "plot 'log.csv' skip 1 using " << Col(L, "t_s") << ":(100*($"
+    << Col(L, "theta_hat_1_per_s2") << "-" << o.theta(0) << ")/" << o.theta(0)
+    << ") with lines lc rgb '#1f77b4' title 'theta_1', \\\n"
+    << "     '' skip 1 using " << Col(L, "t_s") << ":(100*($"
+    << Col(L, "theta_hat_2_per_rad") << "-" << o.theta(1) << ")/" << o.theta(1)
+    << ") with lines lc rgb '#ff7f0e' title 'theta_2'\n";
+  return g.str();
+}
+
+std::string Figure24(const ManipulatorResult& r) {
+  const auto& L = r.log;
+  std::ostringstream g;
+  g << report::GnuplotPngPreamble("fig_2_4_control_input.png", 1000, 750)
+    << "set multiplot layout 2,1 title 'Figure 2.4: control torque and disturbance'\n"
+    << "set xlabel 't [s]'\nset ylabel 'control torque u [N m]'\n"
+    << "plot 'log.csv' skip 1 using " << Col(L, "t_s") << ":" << Col(L, "u_Nm")
+    << " with lines lc rgb '#1f77b4' notitle\n"
+    << "set ylabel 'disturbance d [N m]'\nset yrange [-1.5:1.5]\n"
+    << "plot 'log.csv' skip 1 using " << Col(L, "t_s") << ":" << Col(L, "d_Nm")
+    << " with steps lc rgb '#2ca02c' notitle\n"
+    << "unset multiplot\n";
+  return g.str();
+}
+
+}  // namespace
+
+std::vector<std::string> WriteManipulatorRun(const ManipulatorResult& result,
+                                             const std::filesystem::path& out_dir,
+                                             const ManipulatorWriteOptions& write_options) {
+  std::vector<std::string> warnings;
+  report::StagedDirectory staged(out_dir);
+  result.log.WriteCsv(staged.path() / "log.csv");
+  report::WriteJsonFile(staged.path() / "summary.json", SummaryJson(result));
+  if (write_options.plots && result.log.rows() > 1) {
+    if (report::GnuplotAvailable()) {
+      report::RunGnuplot(Figure22(result), staged.path());
+      report::RunGnuplot(Figure23(result), staged.path());
+      report::RunGnuplot(Figure24(result), staged.path());
+    } else {
+      warnings.push_back("gnuplot not found on PATH: figures skipped");
+    }
+  }
+  staged.Commit();
+  return warnings;
+}
+
+}  // namespace arclmi::scenario
