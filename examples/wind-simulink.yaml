@@ -1,7 +1,8 @@
 # The Simulink blocks as MathWorks ships them, for comparison with a Simulink run: held noise with
 # Ts = 0.1 s and the block's default seeds 23341..23344, MIL-F-8785C, the (+q -r) variant, and the
 # distance-shaped Discrete Wind Gust Model (d = 80 m on w) with a second, cancelling block.
-# At hover the floored airspeed (1 m/s) makes an 80 m gust rise over 80 s (errata item 22).
+# At hover the floored airspeed (~1 m/s) would make the 80 m gust rise over 80 s, so by the cancelling
+# block at 12 s it has reached only ~0.13 m/s: why the thesis's gust cannot have been this (errata 22).
 wind:
   constant: {speed_mps: 1.0, from_deg: 315}
   turbulence:

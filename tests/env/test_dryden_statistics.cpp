@@ -108,6 +108,24 @@ void CheckVelocityStatistics(const DrydenOptions& o, double h_m, double v_mps, d
   }
 }
 
+// [(rad/s)^2] the integral of Phi_q = (w/V)^2/(1 + (4bw/(pi V))^2) Phi_w (§1.2), by Simpson on
+// omega = tan(theta) pi V/(4b): the spectral value the state-space q filter must reproduce.
+double PitchRateVariance(const DrydenScales& s, double v, double b) {
+  const auto phi_q = [&](double w) {
+    return (w / v) * (w / v) / (1.0 + std::pow(4 * b * w / (kPi * v), 2)) *
+           DrydenSpectrum(s, DrydenComponent::kW, w, v, b);
+  };
+  const int m = 20000;
+  const double scale = kPi * v / (4 * b);
+  double var_q = 0.0;
+  for (int i = 0; i <= m; ++i) {
+    const double th = std::min(i * (kPi / 2) / m, kPi / 2 - 1e-12);
+    const double f = phi_q(scale * std::tan(th)) * scale / std::pow(std::cos(th), 2);
+    var_q += f * (i == 0 || i == m ? 1.0 : (i % 2 ? 4.0 : 2.0));
+  }
+  return var_q * (kPi / 2) / m / 3.0;
+}
+
 DrydenOptions Exact(DrydenSpec spec, double w20, std::uint64_t seed) {
   DrydenOptions o;
   o.spec = spec;
@@ -203,21 +221,9 @@ TEST(DrydenStatistics, RollRateSigmaAndPitchRateVariance) {
   const double tau_w = s.l_w_m / v;
   EXPECT_NEAR(MeanProduct(rec.c[3], rec.c[2], 0) / (sigma_p * s.sigma_w_mps), 0.0,
               kSigmas * StandardErrorOfCross(LongitudinalRho(tau_p), TransverseRho(tau_w), dt, n));
-  // q: the variance is the integral of Phi_q (Simpson on omega = tan(theta)/tau_q).
+  // q: the variance is the integral of Phi_q.
   const double b = 0.55;
-  const auto phi_q = [&](double w) {
-    return (w / v) * (w / v) / (1.0 + std::pow(4 * b * w / (kPi * v), 2)) *
-           DrydenSpectrum(s, DrydenComponent::kW, w, v, b);
-  };
-  const int m = 20000;
-  const double scale = kPi * v / (4 * b);
-  double var_q = 0.0;
-  for (int i = 0; i <= m; ++i) {
-    const double th = std::min(i * (kPi / 2) / m, kPi / 2 - 1e-12);
-    const double f = phi_q(scale * std::tan(th)) * scale / std::pow(std::cos(th), 2);
-    var_q += f * (i == 0 || i == m ? 1.0 : (i % 2 ? 4.0 : 2.0));
-  }
-  var_q *= (kPi / 2) / m / 3.0;
+  const double var_q = PitchRateVariance(s, v, b);
   // q is a high-passed w followed by a low pass of time constant tau_q: its correlation time is at
   // most tau_w; bound its standard error with the w autocorrelation (conservative).
   const double se_q = StandardErrorOfVariance(TransverseRho(tau_w), dt, n);
@@ -230,6 +236,37 @@ TEST(DrydenStatistics, RollRateSigmaAndPitchRateVariance) {
     EXPECT_EQ(rec2.c[4][k], rec.c[4][k]);
     EXPECT_EQ(rec2.c[5][k], -rec.c[5][k]);
   }
+}
+
+TEST(DrydenStatistics, StationaryStartHasTheStationaryVarianceAtTimeZero) {
+  // Ensemble over seeds of the first sample: var / sigma^2 = 1 within 4 sqrt(2/M) (independent draws).
+  const int m = 4000;
+  DrydenOptions o = Exact(DrydenSpec::kMilF8785C, kLightW20Mps, 0);
+  o.rates = true;
+  const double h = 10.0, v = 2.0;
+  const DrydenScales s = LowAltitudeScales(h, o.w20_mps, o.spec);
+  double sum[5] = {0, 0, 0, 0, 0};
+  for (int k = 0; k < m; ++k) {
+    o.seed = 1000 + k;
+    DrydenTurbulence turb(o);
+    const DrydenOutput out = turb.Step(0.0, 0.01, h, v);
+    sum[0] += out.uvw_mps(0) * out.uvw_mps(0);
+    sum[1] += out.uvw_mps(1) * out.uvw_mps(1);
+    sum[2] += out.uvw_mps(2) * out.uvw_mps(2);
+    sum[3] += out.pqr_rps(0) * out.pqr_rps(0);
+    sum[4] += out.pqr_rps(1) * out.pqr_rps(1);
+  }
+  const double tol = kSigmas * std::sqrt(2.0 / m);
+  EXPECT_NEAR(sum[0] / m / (s.sigma_u_mps * s.sigma_u_mps), 1.0, tol);
+  EXPECT_NEAR(sum[1] / m / (s.sigma_v_mps * s.sigma_v_mps), 1.0, tol);
+  EXPECT_NEAR(sum[2] / m / (s.sigma_w_mps * s.sigma_w_mps), 1.0, tol);
+  const double sp = SigmaP(s, o.wingspan_m);
+  EXPECT_NEAR(sum[3] / m / (sp * sp), 1.0, tol);
+  EXPECT_NEAR(sum[4] / m / PitchRateVariance(s, v, o.wingspan_m), 1.0, tol);
+  // Without it the block starts at zero.
+  o.stationary_start = false;
+  DrydenTurbulence zero(o);
+  EXPECT_EQ(zero.Step(0.0, 0.01, h, v).uvw_mps.norm(), 0.0);
 }
 
 TEST(DrydenStatistics, RatesDoNotChangeTheVelocityRealisation) {
