@@ -5,7 +5,7 @@ function(arclmi_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark_main arclmi_warnings)
 endfunction()
 
-foreach(part lmi control vehicle sim autopilot)
+foreach(part lmi control vehicle sim autopilot scenario)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
   endif()

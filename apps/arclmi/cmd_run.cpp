@@ -11,6 +11,7 @@
 #include <string>
 
 #include "arclmi/scenario/manipulator.hpp"
+#include "arclmi/scenario/missions.hpp"
 #include "commands.hpp"
 
 namespace arclmi::app {
@@ -103,6 +104,49 @@ void AddManipulatorMission(CLI::App& run) {
   });
 }
 
+// ------------------------------------------------------------------ quadrotor missions (Section 3.3)
+// Rows of scenario::BuiltInMissions(): package-delivery, controller-comparison, building-inspection.
+
+void AddBuiltInMission(CLI::App& run, const scenario::BuiltInMission& mission) {
+  auto options = std::make_shared<scenario::MissionRunOptions>();
+  auto out = std::make_shared<std::string>();
+  auto no_plots = std::make_shared<bool>(false);
+  auto* cmd = run.add_subcommand(mission.name, mission.description +
+                                                   ". Writes log.csv, summary.json and figures "
+                                                   "into --out (docs/missions.md).");
+  cmd->add_option("--out", *out, "Output directory (replaced atomically) [path]")->required();
+  cmd->add_flag("--no-plots", *no_plots, "Skip the PNG figures (default: write them)");
+  if (mission.name == "building-inspection") {
+    cmd->add_option("--seed", options->seed, "Seed of the Dryden turbulence [-]")
+        ->default_val(scenario::kDefaultInspectionSeed);
+  }
+  const std::string name = mission.name;
+  const auto runner = mission.run;
+  cmd->callback([options, out, no_plots, name, runner] {
+    options->out_dir = *out;
+    options->plots = !*no_plots;
+    scenario::MissionRunReport report;
+    try {
+      report = runner(*options);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "arclmi run " << name << ": " << e.what() << "\n";
+      PendingExitCode() = kExitInternal;  // the built-in definitions are ours: a bug
+      return;
+    } catch (const std::exception& e) {
+      std::cerr << "arclmi run " << name << ": cannot write " << *out << ": " << e.what() << "\n";
+      PendingExitCode() = kExitIoError;
+      return;
+    }
+    (report.ok ? std::cout : std::cerr) << report.message;
+    PendingExitCode() = report.ok ? kExitOk : kExitRunFailed;
+  });
+}
+
+template <int kIndex>
+void AddQuadrotorMission(CLI::App& run) {
+  AddBuiltInMission(run, scenario::BuiltInMissions().at(kIndex));
+}
+
 // ------------------------------------------------------------------ the mission table
 
 struct Mission {
@@ -112,7 +156,9 @@ struct Mission {
 
 constexpr Mission kMissions[] = {
     {"manipulator", AddManipulatorMission},
-    // {"package-delivery", ...}, {"controller-comparison", ...}, {"building-inspection", ...}
+    {"package-delivery", AddQuadrotorMission<0>},
+    {"controller-comparison", AddQuadrotorMission<1>},
+    {"building-inspection", AddQuadrotorMission<2>},
 };
 
 }  // namespace

@@ -53,10 +53,10 @@ bool StateFinite(const vehicle::QuadrotorState& s) {
          s.w_B.allFinite() && s.omega_radps.allFinite();
 }
 
-// [deg] angle between z_B and down.
-double TiltDeg(const vehicle::QuadrotorState& s) {
-  const double c = s.q_NB.normalized().toRotationMatrix()(2, 2);
-  return std::acos(std::clamp(c, -1.0, 1.0)) * kRadToDeg;
+// cos of the angle between z_B and down: R_NB(2, 2) = 1 - 2 (x^2 + y^2) / |q|^2.
+double CosTilt(const vehicle::QuadrotorState& s) {
+  const Eigen::Quaterniond& q = s.q_NB;
+  return 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()) / q.squaredNorm();
 }
 
 // What the controller produced at one call; held by the loop until the next call.
@@ -265,27 +265,38 @@ FlightResult FlyMission(const FlightConfig& config) {
     return sim::StepPlantRk4(s, t_s, dt_s, {out.omega_cmd_radps, air.v_wind_N}, params);
   };
 
-  auto observer = [&](double t_s, const vehicle::QuadrotorState& s, const ControlOutput&) {
+  // Runs every plant step: keep it cheap (no streams unless the run stops).
+  const double min_cos_tilt = std::cos(config.max_tilt_deg / kRadToDeg);
+  double lowest_cos_tilt = 1.0;
+  auto stop = [&](FlightStatus status, double t_s, double value) {
     std::ostringstream why;
-    if (!StateFinite(s)) {
-      m.status = FlightStatus::kNonFiniteState;
-      why << "the plant state became non-finite at t = " << t_s << " s";
-    } else if (-s.p_N.z() <= config.ground_altitude_m) {
-      m.status = FlightStatus::kGroundContact;
-      why << "ground contact (h = " << -s.p_N.z() << " m) at t = " << t_s << " s";
-    } else {
-      const double tilt = TiltDeg(s);
-      m.max_tilt_deg = std::max(m.max_tilt_deg, tilt);
-      if (tilt > config.max_tilt_deg) {
-        m.status = FlightStatus::kAttitudeLimit;
-        why << "tilt " << tilt << " deg > " << config.max_tilt_deg << " deg at t = " << t_s << " s";
-      }
-      m.max_rotor_speed_ratio = std::max(m.max_rotor_speed_ratio, s.omega_radps.maxCoeff() / omega_max);
+    m.status = status;
+    switch (status) {
+      case FlightStatus::kNonFiniteState:
+        why << "the plant state became non-finite at t = " << t_s << " s";
+        break;
+      case FlightStatus::kGroundContact:
+        why << "ground contact (h = " << value << " m) at t = " << t_s << " s";
+        break;
+      default:
+        why << "tilt " << value << " deg > " << config.max_tilt_deg << " deg at t = " << t_s
+            << " s";
+        break;
     }
-    if (m.status != FlightStatus::kOk) {
-      m.reason = why.str();
-      return false;
+    m.reason = why.str();
+    return false;
+  };
+  auto observer = [&](double t_s, const vehicle::QuadrotorState& s, const ControlOutput&) {
+    if (!StateFinite(s)) return stop(FlightStatus::kNonFiniteState, t_s, kNaN);
+    if (-s.p_N.z() <= config.ground_altitude_m) {
+      return stop(FlightStatus::kGroundContact, t_s, -s.p_N.z());
     }
+    const double cos_tilt = CosTilt(s);
+    lowest_cos_tilt = std::min(lowest_cos_tilt, cos_tilt);
+    if (cos_tilt < min_cos_tilt) {
+      return stop(FlightStatus::kAttitudeLimit, t_s, std::acos(std::clamp(cos_tilt, -1.0, 1.0)) * kRadToDeg);
+    }
+    m.max_rotor_speed_ratio = std::max(m.max_rotor_speed_ratio, s.omega_radps.maxCoeff() / omega_max);
     return true;
   };
 
@@ -296,6 +307,7 @@ FlightResult FlyMission(const FlightConfig& config) {
   m.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
+  m.max_tilt_deg = std::acos(std::clamp(lowest_cos_tilt, -1.0, 1.0)) * kRadToDeg;
   m.sim_time_s = loop.t_s;
   m.stop_time_s = loop.t_s;
   m.rms_position_error_m = n_control > 0 ? std::sqrt(sum_sq_error / n_control) : 0.0;

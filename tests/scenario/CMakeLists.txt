@@ -3,3 +3,4 @@ arclmi_add_test(test_manipulator SOURCES test_manipulator.cpp LIBS arclmi_scenar
 arclmi_add_test(test_manipulator_cli SOURCES test_manipulator_cli.cpp LIBS arclmi_report
   nlohmann_json::nlohmann_json)
 add_dependencies(test_manipulator_cli arclmi)
+arclmi_add_test(mission_test SOURCES mission_test.cpp LIBS arclmi_scenario)
