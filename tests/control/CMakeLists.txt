@@ -1,2 +1,3 @@
 # Tests of the control domain.
 arclmi_add_test(test_arc_channel SOURCES test_arc_channel.cpp LIBS arclmi_control)
+arclmi_add_test(test_channel_design SOURCES test_channel_design.cpp LIBS arclmi_control)
