@@ -21,7 +21,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 /// (-pi, pi]
 double WrapPi(double a) {
-  a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
+  if (a > -kPi && a <= kPi) return a;  // the usual case, without a libm call
+  a = std::remainder(a, 2.0 * kPi);    // [-pi, pi]
   return a <= -kPi ? a + 2.0 * kPi : a;
 }
 
@@ -117,11 +118,11 @@ void FillTelemetry(const control::ArcChannelInput& in, const control::ArcChannel
   t->valid = out.valid;
 }
 
-/// One exact (zero-order-hold input) step of x'' = w^2 (u - x) - 2 w x' over dt.
-void AdvanceFilter(double u, double w, double dt, double* x, double* xdot) {
+/// One exact (zero-order-hold input) step of x'' = w^2 (u - x) - 2 w x' over dt, with
+/// decay = exp(-w dt).
+void AdvanceFilter(double u, double w, double dt, double decay, double* x, double* xdot) {
   const double e = *x - u, ed = *xdot;
   const double b = ed + w * e;
-  const double decay = std::exp(-w * dt);
   *x = u + (e + b * dt) * decay;
   *xdot = (ed - w * b * dt) * decay;
 }
@@ -413,10 +414,17 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     est[ch] = control::AdvanceEstimates(cfg[ch].config, est[ch], out[ch], dt_s);
   }
   if (fc.enabled) {
+    if (dt_s != state_.filter_dt_s) {  // the step is constant in a mission: one exp per change
+      state_.filter_dt_s = dt_s;
+      state_.filter_decay_roll_pitch = std::exp(-w_f[0] * dt_s);
+      state_.filter_decay_yaw = std::exp(-w_f[2] * dt_s);
+    }
     for (int i = 0; i < 3; ++i) {
       double target = cmd.euler_raw_cmd_rad(i);
       if (i == 2) target = state_.filter(i, 0) + WrapPi(target - state_.filter(i, 0));
-      AdvanceFilter(target, w_f[i], dt_s, &state_.filter(i, 0), &state_.filter(i, 1));
+      AdvanceFilter(target, w_f[i], dt_s,
+                    i == 2 ? state_.filter_decay_yaw : state_.filter_decay_roll_pitch,
+                    &state_.filter(i, 0), &state_.filter(i, 1));
     }
   }
   state_.tau_psi_prev_nm = out[kYaw].u;

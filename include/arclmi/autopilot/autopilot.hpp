@@ -248,6 +248,9 @@ struct AutopilotState {
   std::array<control::ArcChannelState, kChannelCount> estimates;
   Eigen::Matrix<double, 3, 2> filter = Eigen::Matrix<double, 3, 2>::Zero();  ///< (x, xdot) rows phi, theta, psi
   bool filter_initialized = false;
+  double filter_dt_s = 0.0;  ///< [s] the step the cached decays below belong to
+  double filter_decay_roll_pitch = 1.0;  ///< exp(-w dt) for phi, theta
+  double filter_decay_yaw = 1.0;         ///< exp(-w dt) for psi
   double tau_psi_prev_nm = 0.0;  ///< [N m] last yaw torque (roll's cross-term compensation)
   Command last_command;
   bool has_command = false;
