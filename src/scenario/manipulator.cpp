@@ -207,6 +207,10 @@ ManipulatorResult SimulateManipulator(const ManipulatorOptions& options,
           std::max(s.max_abs_z1_after_disturbance_rad, std::abs(in.z1));
     }
     s.max_abs_u_Nm = std::max(s.max_abs_u_Nm, std::abs(out.u));
+    if (config.robust_term) {
+      s.max_robust_gain_dt = std::max(s.max_robust_gain_dt, config.kappa * out.rho * out.rho *
+                                                                config.P(1, 1) / config.epsilon * dt);
+    }
     s.theta_hat_min_seen = s.theta_hat_min_seen.cwiseMin(est.theta_hat);
     s.theta_hat_max_seen = s.theta_hat_max_seen.cwiseMax(est.theta_hat);
 
@@ -319,6 +323,7 @@ nlohmann::json SummaryJson(const ManipulatorResult& r) {
   j["max_lyapunov_to_bound_ratio"] = s.max_lyapunov_to_bound_ratio;
   j["bound_respected"] = s.max_error_to_bound_ratio <= 1.0;
   j["certified_radius"] = s.certified_radius;
+  j["max_robust_gain_dt"] = s.max_robust_gain_dt;
   j["max_abs_z1_rad"] = s.max_abs_z1_rad;
   j["max_abs_z1_after_disturbance"] = s.max_abs_z1_after_disturbance_rad;
   j["after_disturbance_window_s"] = std::vector<double>{o.settle_window_start_s, o.duration_s};

@@ -96,6 +96,22 @@ TEST(ManipulatorRun, BoundHoldsForSmallEpsilonWhereItIsTight) {
   EXPECT_GT(r.summary.max_lyapunov_to_bound_ratio, 0.5);
 }
 
+TEST(ManipulatorRun, VerySmallEpsilonNeedsAShorterStep) {
+  // eps = 1e-6: the tanh layer's gain kappa rho^2 p22 / eps ~ 1.5e4 1/s. With dt = 0.1 ms the
+  // sampled loop still keeps the continuous-time bounds (at 1 ms it does not: see the
+  // max_robust_gain_dt diagnostic).
+  ManipulatorOptions o;
+  o.epsilon = 1e-6;
+  o.dt_s = 1e-4;
+  o.duration_s = 16.0;  // covers the whole disturbance
+  const ManipulatorResult r = RunManipulator(o);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_LE(r.summary.max_error_to_bound_ratio, 1.0);
+  EXPECT_LE(r.summary.max_lyapunov_to_bound_ratio, 1.0);
+  EXPECT_LT(r.summary.max_robust_gain_dt, 2.0);
+  EXPECT_LT(CachedRun(kDefaultEps, true, true).summary.max_robust_gain_dt, 0.01);
+}
+
 TEST(ManipulatorRun, NearAsymptoticTrackingAfterTheDisturbanceStops) {
   // Theorem 2.2.1 II: Delta = 0 after 15 s -> z -> 0; over 20-25 s |z1| <= 1e-3 rad.
   const ManipulatorResult& r = CachedRun(kDefaultEps, true, true);

@@ -76,6 +76,10 @@ struct ManipulatorSummary {
   double max_abs_z1_after_disturbance_rad = 0.0;
   double max_abs_u_Nm = 0.0;
   double certified_radius = 0.0;  ///< sqrt(eps / (lambda_min(P) alpha)), the t -> inf bound
+  /// max over the run of kappa rho^2 p22 / eps * dt: the per-step gain of u_r on z2 in its
+  /// linear (small eta) region. The sampled-data loop keeps the continuous-time bound only
+  /// while this is well below 1 (measured: eps = 1e-6 needs dt <= 0.2 ms, where it is ~3).
+  double max_robust_gain_dt = 0.0;
   Eigen::Vector2d theta_hat_final = Eigen::Vector2d::Zero();
   Eigen::Vector2d theta_hat_min_seen = Eigen::Vector2d::Zero();  ///< smallest estimate reached
   Eigen::Vector2d theta_hat_max_seen = Eigen::Vector2d::Zero();
