@@ -190,17 +190,16 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
       r.synthesis = d.synthesis;
       r.config = d.config;
       if (!d.ok()) {
-        r.reason = d.reason.empty() ? std::string(lmi::ToString(d.synthesis.status)) + ": " +
-                                          d.synthesis.reason
-                                    : d.reason;
+        r.reason = d.reason.empty()
+                       ? std::string(lmi::ToString(d.synthesis.status)) + ": " + d.synthesis.reason
+                       : d.reason;
       }
     } else {
       double a = 0.0;
       r.config = PositionConfig(ch == kNorth ? config.north : config.east, sw, &a);
     }
     if (r.ok()) {
-      r.certified_radius =
-          std::sqrt(r.config.epsilon / (r.config.lambda_min_P * r.config.alpha));
+      r.certified_radius = std::sqrt(r.config.epsilon / (r.config.lambda_min_P * r.config.alpha));
     } else if (report.ok) {
       report.ok = false;
       report.reason = r.name + " channel: " + r.reason;
@@ -245,13 +244,12 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
 void Autopilot::Reset() { state_ = initial_state_; }
 
 Command Autopilot::Update(const Measurement& meas, const Reference& ref, double dt_s) {
-  const bool finite = std::isfinite(meas.t_s) && meas.p_N_m.allFinite() &&
-                      meas.v_N_mps.allFinite() && meas.euler_rad.allFinite() &&
-                      meas.w_B_radps.allFinite() && meas.omega_radps.allFinite() &&
-                      ref.p_d_N_m.allFinite() && ref.v_d_N_mps.allFinite() &&
-                      ref.a_d_N_mps2.allFinite() && std::isfinite(ref.psi_d_rad) &&
-                      std::isfinite(ref.psi_dot_d_radps) && std::isfinite(ref.psi_ddot_d_radps2) &&
-                      std::isfinite(dt_s) && dt_s > 0.0;
+  const bool finite =
+      std::isfinite(meas.t_s) && meas.p_N_m.allFinite() && meas.v_N_mps.allFinite() &&
+      meas.euler_rad.allFinite() && meas.w_B_radps.allFinite() && meas.omega_radps.allFinite() &&
+      ref.p_d_N_m.allFinite() && ref.v_d_N_mps.allFinite() && ref.a_d_N_mps2.allFinite() &&
+      std::isfinite(ref.psi_d_rad) && std::isfinite(ref.psi_dot_d_radps) &&
+      std::isfinite(ref.psi_ddot_d_radps2) && std::isfinite(dt_s) && dt_s > 0.0;
   if (!design_.ok || !finite) {
     Command flagged = state_.last_command;
     flagged.valid = false;
@@ -334,7 +332,8 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     for (int i = 0; i < 3; ++i) {
       const double x = state_.filter(i, 0), xdot = state_.filter(i, 1);
       // Heading: the filter tracks the wrapped difference, so it turns the short way.
-      const double err = i == 2 ? WrapPi(cmd.euler_raw_cmd_rad(i) - x) : cmd.euler_raw_cmd_rad(i) - x;
+      const double err =
+          i == 2 ? WrapPi(cmd.euler_raw_cmd_rad(i) - x) : cmd.euler_raw_cmd_rad(i) - x;
       xd(i) = x;
       xd_dot(i) = xdot;
       xd_ddot(i) = w_f[i] * w_f[i] * err - 2.0 * w_f[i] * xdot;

@@ -64,7 +64,8 @@ void CheckMassRange(const std::string& name, double mass_min_kg, double mass_max
   if (!(spread < kMaxInputGainSpread)) {
     std::ostringstream r;
     r << "mass_max_kg / mass_min_kg - 1 < " << kMaxInputGainSpread
-      << " (closed form of rho, errata 9), i.e. value < " << (1.0 + kMaxInputGainSpread) * mass_min_kg;
+      << " (closed form of rho, errata 9), i.e. value < "
+      << (1.0 + kMaxInputGainSpread) * mass_min_kg;
     Fail(name + ".mass_max_kg", mass_max_kg, r.str(), "kg");
   }
 }
@@ -89,9 +90,12 @@ void CheckPosition(const std::string& name, const PositionChannelConfig& c) {
 
 const char* ToString(ControllerType type) {
   switch (type) {
-    case ControllerType::kArcLmi: return "arc-lmi";
-    case ControllerType::kDirectAdaptive: return "direct-adaptive";
-    case ControllerType::kDeterministicRobust: return "drc";
+    case ControllerType::kArcLmi:
+      return "arc-lmi";
+    case ControllerType::kDirectAdaptive:
+      return "direct-adaptive";
+    case ControllerType::kDeterministicRobust:
+      return "drc";
   }
   return "unknown";
 }
@@ -107,22 +111,32 @@ ControllerType ParseControllerType(std::string_view name) {
 
 ChannelSwitches SwitchesFor(ControllerType type) {
   switch (type) {
-    case ControllerType::kArcLmi: return {true, true};
-    case ControllerType::kDirectAdaptive: return {false, true};   // u_r = 0
-    case ControllerType::kDeterministicRobust: return {true, false};  // estimates frozen
+    case ControllerType::kArcLmi:
+      return {true, true};
+    case ControllerType::kDirectAdaptive:
+      return {false, true};  // u_r = 0
+    case ControllerType::kDeterministicRobust:
+      return {true, false};  // estimates frozen
   }
   return {true, true};
 }
 
 const char* ChannelName(int channel) {
   switch (channel) {
-    case kRoll: return "roll";
-    case kPitch: return "pitch";
-    case kYaw: return "yaw";
-    case kAltitude: return "altitude";
-    case kNorth: return "north";
-    case kEast: return "east";
-    default: return "unknown";
+    case kRoll:
+      return "roll";
+    case kPitch:
+      return "pitch";
+    case kYaw:
+      return "yaw";
+    case kAltitude:
+      return "altitude";
+    case kNorth:
+      return "north";
+    case kEast:
+      return "east";
+    default:
+      return "unknown";
   }
 }
 
@@ -236,8 +250,12 @@ lmi::PolytopicSystem ChannelPolytope(int channel, const AutopilotConfig& config,
     sys.uncertain.push_back(d);
   };
   switch (channel) {
-    case kRoll: add_rate_direction(c.roll(0), config.roll.coefficient_spread); break;
-    case kYaw: add_rate_direction(c.yaw(1), config.yaw.coefficient_spread); break;
+    case kRoll:
+      add_rate_direction(c.roll(0), config.roll.coefficient_spread);
+      break;
+    case kYaw:
+      add_rate_direction(c.yaw(1), config.yaw.coefficient_spread);
+      break;
     case kPitch:     // no term of (3.54) is q times a bounded function (errata 16)
     case kAltitude:  // (3.61)
       break;

@@ -20,8 +20,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 const Autopilot& DefaultAutopilot() {
-  static const Autopilot ap =
-      Autopilot::Build(DefaultAutopilotConfig(), vehicle::IrisTable31());
+  static const Autopilot ap = Autopilot::Build(DefaultAutopilotConfig(), vehicle::IrisTable31());
   return ap;
 }
 
@@ -69,8 +68,8 @@ TEST(ChannelCoefficients, ChannelModelsEqualThePlantsRotationalDynamics) {
     const Eigen::Vector3d tau = wr.tau_B;
     const double p_dot = c.roll(0) * p * q + c.roll(1) * q * r + c.roll(2) * om * q +
                          c.roll(3) * tau(0) + c.cross_per_kgm2 * tau(2);
-    const double q_dot = c.pitch(0) * p * r + c.pitch(1) * (r * r - p * p) -
-                         c.pitch(2) * om * p + c.pitch(3) * tau(1);
+    const double q_dot = c.pitch(0) * p * r + c.pitch(1) * (r * r - p * p) - c.pitch(2) * om * p +
+                         c.pitch(3) * tau(1);
     const double r_dot = c.yaw(0) * p * q + c.yaw(1) * q * r + c.yaw(2) * om * q +
                          c.yaw(3) * tau(2) + c.cross_per_kgm2 * tau(0);
     constexpr double kTol = 1e-9;  // rounding of terms of size ~1e2 rad/s^2
@@ -209,8 +208,8 @@ TEST(AutopilotDesign, LyapunovDecayHoldsAtEveryVertex) {
     SCOPED_TRACE(ChannelName(ch));
     const control::ArcChannelConfig& c = ap.design().channels[ch].config;
     EXPECT_FALSE(ap.design().channels[ch].uses_lmi);
-    EXPECT_DOUBLE_EQ(c.alpha, std::min(ap.config().north.k_position_per_s,
-                                       ap.config().north.k_velocity_per_s));
+    EXPECT_DOUBLE_EQ(
+        c.alpha, std::min(ap.config().north.k_position_per_s, ap.config().north.k_velocity_per_s));
     ExpectDecayAtVertices(nominal, c);
     // eta = k1 z1 + z2: the backstepping error z2 of (3.64).
     EXPECT_DOUBLE_EQ(c.P(1, 0), ap.config().north.k_position_per_s);

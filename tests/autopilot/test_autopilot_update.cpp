@@ -51,8 +51,7 @@ TEST(AutopilotHover, TrueModelAndZeroErrorsCommandTheTrim) {
     SCOPED_TRACE(payload_kg);
     vehicle::Payload pl;
     pl.mass_kg = payload_kg;
-    const vehicle::QuadrotorParams model =
-        vehicle::ParamsWithPayload(vehicle::IrisTable31(), pl);
+    const vehicle::QuadrotorParams model = vehicle::ParamsWithPayload(vehicle::IrisTable31(), pl);
     Autopilot ap = Autopilot::Build(DefaultAutopilotConfig(), model);
     ASSERT_TRUE(ap.design().ok) << ap.design().reason;
     const Measurement m = HoverMeasurement(model);

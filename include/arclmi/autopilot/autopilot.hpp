@@ -54,9 +54,9 @@ struct AttitudeChannelConfig {
   /// [1/s] LMI decay rate alpha. 16 for roll and pitch (the design notes' 8 leaves too little
   /// margin under Dryden turbulence, docs/autopilot.md), 3 for yaw.
   double alpha_per_s = 16.0;
-  double epsilon = 0.1;               ///< [rad^2/s^3] eps of (3.50) (bound on eta * smoothing loss)
-  double delta_radps2 = 2.0;          ///< [rad/s^2] bound on |Delta| (residuals, cross terms)
-  double coefficient_spread = 0.3;    ///< [-] relative half-width of the c1..c3 bounds
+  double epsilon = 0.1;             ///< [rad^2/s^3] eps of (3.50) (bound on eta * smoothing loss)
+  double delta_radps2 = 2.0;        ///< [rad/s^2] bound on |Delta| (residuals, cross terms)
+  double coefficient_spread = 0.3;  ///< [-] relative half-width of the c1..c3 bounds
   double input_gain_min_ratio = 0.85;  ///< [-] c4_min / c4_nominal
   double input_gain_max_ratio = 1.2;   ///< [-] c4_max / c4_nominal
   double gamma_coefficients = 1.0;     ///< [-] Gamma of the adapted c1..c3 (physical units)
@@ -84,12 +84,12 @@ struct PositionChannelConfig {
   /// [m/s^2] bound on |Delta_N|: the drag of the wind and its turbulence (0.8 covers ~1.5 m/s
   /// gusts on a 1 m/s mean wind; the design notes' 0.3 misses 0.2 m in Dryden turbulence).
   double delta_mps2 = 0.8;
-  double mass_min_kg = 1.2;       ///< [kg] c1 = 1/m <= 1/mass_min
-  double mass_max_kg = 2.0;       ///< [kg] c1 = 1/m >= 1/mass_max
-  double gamma_c1 = 2.0;          ///< [-] Gamma of c1
-  double c2_min_per_m = 0.05;     ///< [1/m] lower bound of c2 = k_s / m
-  double c2_max_per_m = 0.35;     ///< [1/m] upper bound of c2
-  double gamma_c2 = 2.0;          ///< [-] Gamma of c2
+  double mass_min_kg = 1.2;    ///< [kg] c1 = 1/m <= 1/mass_min
+  double mass_max_kg = 2.0;    ///< [kg] c1 = 1/m >= 1/mass_max
+  double gamma_c1 = 2.0;       ///< [-] Gamma of c1
+  double c2_min_per_m = 0.05;  ///< [1/m] lower bound of c2 = k_s / m
+  double c2_max_per_m = 0.35;  ///< [1/m] upper bound of c2
+  double gamma_c2 = 2.0;       ///< [-] Gamma of c2
   /// Add the -z1 term of standard backstepping to (3.70) (errata 18; the thesis omits it).
   bool backstepping_z1_term = true;
 };
@@ -136,9 +136,9 @@ struct AutopilotConfig {
 /// yaw    r_dot = c1 pq + c2 qr + c3 Omega_r q + c4 tau_psi + c_cross tau_phi        (3.55)
 /// with Omega_r = Omega1 - Omega2 + Omega3 - Omega4 (errata 10) and c_cross = I_xz / gamma.
 struct ChannelCoefficients {
-  Eigen::Vector4d roll;   ///< c1..c4 of (3.38)
-  Eigen::Vector4d pitch;  ///< c1q..c4q of (3.54)
-  Eigen::Vector4d yaw;    ///< c1r..c4r of (3.55), c1r per errata 11
+  Eigen::Vector4d roll;         ///< c1..c4 of (3.38)
+  Eigen::Vector4d pitch;        ///< c1q..c4q of (3.54)
+  Eigen::Vector4d yaw;          ///< c1r..c4r of (3.55), c1r per errata 11
   double cross_per_kgm2 = 0.0;  ///< [1/(kg m^2)] I_xz / gamma, the known tau cross coupling
 };
 [[nodiscard]] ChannelCoefficients ComputeChannelCoefficients(const vehicle::QuadrotorParams& model);
@@ -173,9 +173,9 @@ enum Channel : int { kRoll = 0, kPitch, kYaw, kAltitude, kNorth, kEast, kChannel
 /// Design result of one channel.
 struct ChannelDesignReport {
   std::string name;
-  bool uses_lmi = false;              ///< false for the backstepping position channels
-  lmi::SynthesisResult synthesis;     ///< the LMI result with its verification (LMI channels)
-  control::ArcChannelConfig config;   ///< the channel law's configuration as used
+  bool uses_lmi = false;             ///< false for the backstepping position channels
+  lmi::SynthesisResult synthesis;    ///< the LMI result with its verification (LMI channels)
+  control::ArcChannelConfig config;  ///< the channel law's configuration as used
   /// sqrt(eps / (lambda_min(P) alpha)): the radius (2.40) certifies for z(0) = 0.
   double certified_radius = 0.0;
   std::string reason;  ///< empty when the channel is designed
@@ -190,11 +190,11 @@ struct DesignReport {
 
 /// Plant measurements available to the controller at one step.
 struct Measurement {
-  double t_s = 0.0;                                    ///< [s]
-  Eigen::Vector3d p_N_m = Eigen::Vector3d::Zero();     ///< [m] position in N (h = -D)
-  Eigen::Vector3d v_N_mps = Eigen::Vector3d::Zero();   ///< [m/s] inertial velocity in N
-  Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();  ///< [rad] phi, theta, psi (ZYX)
-  Eigen::Vector3d w_B_radps = Eigen::Vector3d::Zero();  ///< [rad/s] body rates p, q, r
+  double t_s = 0.0;                                       ///< [s]
+  Eigen::Vector3d p_N_m = Eigen::Vector3d::Zero();        ///< [m] position in N (h = -D)
+  Eigen::Vector3d v_N_mps = Eigen::Vector3d::Zero();      ///< [m/s] inertial velocity in N
+  Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();    ///< [rad] phi, theta, psi (ZYX)
+  Eigen::Vector3d w_B_radps = Eigen::Vector3d::Zero();    ///< [rad/s] body rates p, q, r
   Eigen::Vector4d omega_radps = Eigen::Vector4d::Zero();  ///< [rad/s] rotor speeds, for Omega_r
 };
 
@@ -203,20 +203,20 @@ struct Reference {
   Eigen::Vector3d p_d_N_m = Eigen::Vector3d::Zero();     ///< [m]
   Eigen::Vector3d v_d_N_mps = Eigen::Vector3d::Zero();   ///< [m/s]
   Eigen::Vector3d a_d_N_mps2 = Eigen::Vector3d::Zero();  ///< [m/s^2]
-  double psi_d_rad = 0.0;          ///< [rad] desired heading
+  double psi_d_rad = 0.0;                                ///< [rad] desired heading
   double psi_dot_d_radps = 0.0;    ///< [rad/s] (used when the command filter is off)
   double psi_ddot_d_radps2 = 0.0;  ///< [rad/s^2] (used when the command filter is off)
 };
 
 /// Telemetry of one channel at one step.
 struct ChannelTelemetry {
-  double z1 = 0.0;    ///< tracking error [rad] or [m]
-  double z2 = 0.0;    ///< rate error [rad/s] or [m/s]
-  double eta = 0.0;   ///< p12 z1 + p22 z2 (k1 z1 + z2 for position)
+  double z1 = 0.0;   ///< tracking error [rad] or [m]
+  double z2 = 0.0;   ///< rate error [rad/s] or [m/s]
+  double eta = 0.0;  ///< p12 z1 + p22 z2 (k1 z1 + z2 for position)
   double u_m = 0.0, u_s = 0.0, u_r = 0.0, rho = 0.0;
-  double u = 0.0;     ///< the channel's output (torque, thrust or u2 / u4)
+  double u = 0.0;  ///< the channel's output (torque, thrust or u2 / u4)
   Eigen::Vector3d theta_hat = Eigen::Vector3d::Zero();  ///< estimates (unused entries 0)
-  double theta_u_hat = 0.0;  ///< input-gain estimate (c4, c_m or c1)
+  double theta_u_hat = 0.0;                             ///< input-gain estimate (c4, c_m or c1)
   bool valid = true;
 };
 
@@ -232,7 +232,7 @@ struct Command {
   /// [rad] the raw outer-loop command (3.77), (3.78) before the filter, and psi_d.
   Eigen::Vector3d euler_raw_cmd_rad = Eigen::Vector3d::Zero();
   Eigen::Vector2d u2_u4 = Eigen::Vector2d::Zero();  ///< [-] intermediate inputs of (3.69)
-  double mass_estimate_kg = 0.0;  ///< [kg] 1 / c_m_hat of the altitude channel
+  double mass_estimate_kg = 0.0;                    ///< [kg] 1 / c_m_hat of the altitude channel
   bool any_rotor_saturated = false;
   std::array<bool, 4> rotor_saturated{};
   bool tilt_saturated = false;  ///< (3.79) or an asin clamp was active
@@ -246,12 +246,13 @@ struct Command {
 /// Everything the autopilot carries between steps.
 struct AutopilotState {
   std::array<control::ArcChannelState, kChannelCount> estimates;
-  Eigen::Matrix<double, 3, 2> filter = Eigen::Matrix<double, 3, 2>::Zero();  ///< (x, xdot) rows phi, theta, psi
+  Eigen::Matrix<double, 3, 2> filter =
+      Eigen::Matrix<double, 3, 2>::Zero();  ///< (x, xdot) rows phi, theta, psi
   bool filter_initialized = false;
-  double filter_dt_s = 0.0;  ///< [s] the step the cached decays below belong to
+  double filter_dt_s = 0.0;              ///< [s] the step the cached decays below belong to
   double filter_decay_roll_pitch = 1.0;  ///< exp(-w dt) for phi, theta
   double filter_decay_yaw = 1.0;         ///< exp(-w dt) for psi
-  double tau_psi_prev_nm = 0.0;  ///< [N m] last yaw torque (roll's cross-term compensation)
+  double tau_psi_prev_nm = 0.0;          ///< [N m] last yaw torque (roll's cross-term compensation)
   Command last_command;
   bool has_command = false;
 };
