@@ -217,6 +217,26 @@ TEST(AutopilotDesign, LyapunovDecayHoldsAtEveryVertex) {
   }
 }
 
+TEST(AutopilotDesign, PositionLawWithoutTheZ1TermIsTheThesisLawAndStillDecays) {
+  AutopilotConfig cfg = DefaultAutopilotConfig();
+  cfg.north.backstepping_z1_term = false;  // (3.70) as printed
+  const Autopilot ap = Autopilot::Build(cfg, vehicle::IrisTable31());
+  const control::ArcChannelConfig& n = ap.design().channels[kNorth].config;
+  const control::ArcChannelConfig& e = ap.design().channels[kEast].config;
+  const double k1 = cfg.north.k_position_per_s, k2 = cfg.north.k_velocity_per_s;
+  // (3.70): u_bar = Ndd_d - k1 (Ndot - Ndot_d) - k2 (Ndot - alpha_N) + ...: K = [-k1 k2, -(k1 +
+  // k2)].
+  EXPECT_DOUBLE_EQ(n.K(0), -k1 * k2);
+  EXPECT_DOUBLE_EQ(n.K(1), -(k1 + k2));
+  EXPECT_DOUBLE_EQ(e.K(0), -(1.0 + k1 * k2));  // east keeps the default
+  EXPECT_LT(n.alpha, std::min(k1, k2));        // the uncancelled z1 z2 cross term costs decay
+  EXPECT_GT(n.alpha, 0.0);
+  lmi::PolytopicSystem nominal;
+  nominal.A0 = (Eigen::MatrixXd(2, 2) << 0, 1, 0, 0).finished();
+  nominal.B0 = (Eigen::MatrixXd(2, 1) << 0, 1).finished();
+  ExpectDecayAtVertices(nominal, n);
+}
+
 TEST(AutopilotDesign, DecayHoldsAlongRandomlySwitchingPolytopeTrajectories) {
   // z_dot = (A0 + psi(t) dA) z + B u_s with psi(t) switching at random inside its bounds:
   // V = z^T P z must satisfy V(t) <= V(0) exp(-2 alpha t) (Lemma 2.1.1).
