@@ -353,11 +353,11 @@ std::string Figure22(const ManipulatorResult& r) {
     << "plot 'log.csv' skip 1 using " << Col(L, "t_s") << ":" << Col(L, "z1_rad")
     << " with lines lc rgb '#1f77b4' notitle\n"
     << "set ylabel '||z||, z = [z_1 rad, z_2 rad/s]'\nset logscale y\nset format y '10^{%L}'\n"
-    << "set key inside left bottom opaque box\n"
+    << "set key inside left bottom Left reverse opaque box\n"
     << "plot 'log.csv' skip 1 using " << Col(L, "t_s") << ":" << Col(L, "norm_z")
     << " with lines lc rgb '#1f77b4' title '||z||', \\\n"
     << "     '' skip 1 using " << Col(L, "t_s") << ":" << Col(L, "bound")
-    << " with lines lc rgb '#d62728' dt 2 title 'bound sqrt(eps/(lambda_{min} alpha) "
+    << " with lines lc rgb '#d62728' dt 2 title 'bound (2.40): sqrt(eps/(lambda_{min} alpha) "
        "(1-e^{-2 alpha t}))'\n"
     << "unset multiplot\n";
   return g.str();
