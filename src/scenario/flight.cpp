@@ -59,6 +59,15 @@ double CosTilt(const vehicle::QuadrotorState& s) {
   return 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()) / q.squaredNorm();
 }
 
+// [m] distance from p (NED) to a box building (0 inside).
+double DistanceToBuilding(const Eigen::Vector3d& p_N, const Building& b) {
+  const double h = -p_N.z();
+  const double dn = std::max({b.north_min_m - p_N.x(), 0.0, p_N.x() - b.north_max_m});
+  const double de = std::max({b.east_min_m - p_N.y(), 0.0, p_N.y() - b.east_max_m});
+  const double dh = std::max({-h, 0.0, h - b.height_m});
+  return std::sqrt(dn * dn + de * de + dh * dh);
+}
+
 // What the controller produced at one call; held by the loop until the next call.
 struct ControlOutput {
   Eigen::Vector4d omega_cmd_radps = Eigen::Vector4d::Zero();
@@ -211,6 +220,9 @@ FlightResult FlyMission(const FlightConfig& config) {
       m.max_position_error_m = std::max(m.max_position_error_m, position_error);
       m.max_altitude_error_m = std::max(m.max_altitude_error_m, altitude_error);
       sum_sq_error += position_error * position_error;
+    }
+    for (const Building& b : config.buildings) {
+      m.min_building_clearance_m = std::min(m.min_building_clearance_m, DistanceToBuilding(s.p_N, b));
     }
     ++n_control;
     if (cmd.any_rotor_saturated) ++n_saturated;

@@ -1,4 +1,5 @@
 // Outputs of a mission run: CSV logs, summary.json and the figures (the I/O edge).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -80,13 +81,51 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
   std::ostringstream gp;
 
   // Figure 3.9 / 3.18: three-dimensional path with waypoints, release line and start.
+  // Equal scales on N and E, and a span of at least 6 m, so a straight leg looks straight.
+  const auto n = f.log.Column("n_m"), e = f.log.Column("e_m"), h = f.log.Column("h_m");
+  auto lo_hi = [](const std::vector<double>& v) {
+    double lo = v.front(), hi = v.front();
+    for (double x : v) {
+      if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+    }
+    return std::make_pair(lo, hi);
+  };
+  const auto [n_lo, n_hi] = lo_hi(n);
+  const auto [e_lo, e_hi] = lo_hi(e);
+  const auto [h_lo, h_hi] = lo_hi(h);
+  (void)h_lo;
+  const double span = std::max({n_hi - n_lo, e_hi - e_lo, 6.0}) + 2.0;
+  const double n_mid = 0.5 * (n_lo + n_hi), e_mid = 0.5 * (e_lo + e_hi);
   gp << report::GnuplotPngPreamble("path_3d.png", 1000, 800) << Title(f, "3-D trajectory")
      << "set xlabel 'East [m]'\nset ylabel 'North [m]'\nset zlabel 'h [m]' rotate parallel\n"
-     << "set view 60, 300\nset ticslevel 0\nset key outside right top\n"
+     << "set view 55, 135\nset ticslevel 0\nset key outside right top\nset view equal xy\n"
+     << "set xrange [" << e_mid - span / 2 << ":" << e_mid + span / 2 << "]\n"
+     << "set yrange [" << n_mid - span / 2 << ":" << n_mid + span / 2 << "]\n"
+     << "set zrange [0:" << std::ceil(h_hi + 1.0) << "]\n";
+  // Buildings: the walls' outlines at the ground, at flight height and at the top of the plot.
+  int obj = 1;
+  for (const Building& b : f.config.buildings) {
+    const double top = std::min(b.height_m, std::ceil(h_hi + 1.0));
+    const double x0 = std::max(b.east_min_m, e_mid - span / 2), x1 = std::min(b.east_max_m, e_mid + span / 2);
+    const double y0 = std::max(b.north_min_m, n_mid - span / 2), y1 = std::min(b.north_max_m, n_mid + span / 2);
+    for (double z : {0.0, top}) {
+      gp << "set arrow " << obj++ << " from " << x0 << "," << y1 << "," << z << " to " << x1 << ","
+         << y1 << "," << z << " nohead lc rgb '#8c564b' lw 2\n";
+      gp << "set arrow " << obj++ << " from " << x0 << "," << y0 << "," << z << " to " << x0 << ","
+         << y1 << "," << z << " nohead lc rgb '#8c564b' lw 2\n";
+    }
+    gp << "set arrow " << obj++ << " from " << x0 << "," << y1 << ",0 to " << x0 << "," << y1
+       << "," << top << " nohead lc rgb '#8c564b' lw 2\n";
+    gp << "set label " << obj++ << " 'building corner' at " << x0 + 0.3 << "," << y1 - 0.3 << ","
+       << top << " tc rgb '#8c564b'\n";
+  }
+  gp
      << "splot " << log << " using 'e_m':'n_m':'h_m' with lines lw 2 lc rgb '#1f4e9c' title 'flown', "
-     << log << " using 'e_d_m':'n_d_m':'h_d_m' with lines dt 2 lc rgb 'black' title 'desired'";
+     << log << " using 'e_d_m':'n_d_m':'h_d_m' with lines dt 2 lc rgb 'black' title 'desired', "
+     << log << " using 'e_m':'n_m':(0) with lines lc rgb '#bbbbbb' title 'ground track'";
   if (has_waypoints) {
-    gp << ", 'waypoints.csv' using 'e_m':'n_m':'h_m' with points pt 7 ps 2.5 lc rgb '#2ca02c' "
+    gp << ", 'waypoints.csv' using 'e_m':'n_m':'h_m' with impulses dt 3 lc rgb '#2ca02c' notitle"
+       << ", 'waypoints.csv' using 'e_m':'n_m':'h_m' with points pt 7 ps 2.5 lc rgb '#2ca02c' "
           "title 'waypoints'";
   }
   if (f.metrics.release_time_s) {
@@ -107,8 +146,10 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
 
   // Figure 3.11 / 3.19: error norm and altitude error, with the thesis's claim.
   gp.str("");
+  const double top = 1.25 * std::max(f.config.claimed_max_position_error_m,
+                                     f.metrics.max_position_error_m);
   gp << report::GnuplotPngPreamble("errors.png") << Title(f, "tracking errors")
-     << "set xlabel 't [s]'\nset ylabel 'error [m]'\n"
+     << "set xlabel 't [s]'\nset ylabel 'error [m]'\nset yrange [0:" << top << "]\n"
      << "plot " << log << " using 't_s':'position_error_m' with lines lw 2 lc rgb '#1f4e9c' "
         "title '||{/Symbol x}_e||', "
      << log << " using 't_s':'altitude_error_m' with lines lc rgb '#d62728' title '|h_e|'";
@@ -128,12 +169,12 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
                              {"theta_rad", "theta_cmd_rad", "{/Symbol q} [deg]"},
                              {"psi_rad", "psi_cmd_rad", "{/Symbol y} [deg]"}};
   for (int a = 0; a < 3; ++a) {
-    const char* const* n = names[a];
-    gp << "set ylabel '" << n[2] << "'\n"
+    const char* const* col = names[a];
+    gp << "set ylabel '" << col[2] << "'\n"
        << (a == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n") << "plot " << log
-       << " using 't_s':(column('" << n[0] << "')*d) with lines lw 2 lc rgb '#1f4e9c' title "
+       << " using 't_s':(column('" << col[0] << "')*d) with lines lw 2 lc rgb '#1f4e9c' title "
           "'flown', "
-       << log << " using 't_s':(column('" << n[1]
+       << log << " using 't_s':(column('" << col[1]
        << "')*d) with lines dt 2 lc rgb 'black' title 'command'\n";
   }
   gp << "unset multiplot\n";
@@ -184,6 +225,7 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   j["max_rotor_speed_ratio"] = m.max_rotor_speed_ratio;
   j["rotor_saturation_fraction"] = m.rotor_saturation_fraction;
   j["max_tilt_deg"] = m.max_tilt_deg;
+  if (!f.config.buildings.empty()) j["min_building_clearance_m"] = m.min_building_clearance_m;
   j["mass_estimate_final_kg"] = m.mass_estimate_final_kg;
   j["true_mass_final_kg"] = m.true_mass_final_kg;
   j["release_time_s"] = m.release_time_s ? nlohmann::json(*m.release_time_s) : nlohmann::json(nullptr);

@@ -171,6 +171,9 @@ FlightConfig BuildingInspectionConfig(std::uint64_t seed) {
       Waypoint{10.0, 10.0, 10.0, /*hold_s=*/5.0},
   };
   c.reference = plan;
+  // The building: its corner at (N, E) = (9, 1), 1 m from both legs of the path and sqrt(2) m
+  // from the corner waypoint; 20 m tall, so the vehicle flies along two of its walls.
+  c.buildings = {Building{-6.0, 9.0, 1.0, 16.0, 20.0}};
   // Dryden continuous turbulence, MIL-F-8785C, "light" low-altitude intensity W20 = 15 kt
   // (7.7 m/s; the thesis does not give W20), exact discretisation at the plant step, seeded.
   // No mean wind: the thesis names only turbulence and the gust for this example. The gust is

@@ -13,6 +13,7 @@
 /// The run stops early on a non-finite state, ground contact (h <= ground_altitude_m) or a tilt
 /// past max_tilt_deg (angle between z_B and down); FlightMetrics::status names the reason.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <variant>
@@ -33,6 +34,13 @@ namespace arclmi::scenario {
 struct WaypointPlan {
   guidance::GuidanceConfig config;
   std::vector<guidance::Waypoint> waypoints;
+};
+
+/// A box-shaped building standing on the ground (for the inspection's clearance and figure).
+struct Building {
+  double north_min_m = 0.0, north_max_m = 0.0;  ///< [m] extent along N
+  double east_min_m = 0.0, east_max_m = 0.0;    ///< [m] extent along E
+  double height_m = 0.0;                        ///< [m] roof height
 };
 
 /// Where the reference comes from.
@@ -68,6 +76,9 @@ struct FlightConfig {
   /// [s] start of the window of mean_altitude_error_after_m (the comparison's 15 s); none if empty.
   std::optional<double> late_window_start_s;
 
+  /// Buildings near the path: the runner reports the smallest distance flown from them.
+  std::vector<Building> buildings;
+
   /// [m] the thesis's claimed bound on ||xi_e|| (0.1 delivery, 0.2 inspection; 0 = none): drawn
   /// in the error figure and reported, not enforced.
   double claimed_max_position_error_m = 0.0;
@@ -100,6 +111,8 @@ struct FlightMetrics {
   double max_rotor_speed_ratio = 0.0;  ///< max Omega_i / Omega_max of the plant's rotors
   double rotor_saturation_fraction = 0.0;  ///< fraction of controller steps with a clamped rotor
   double max_tilt_deg = 0.0;           ///< [deg] largest tilt flown
+  /// [m] smallest distance from the vehicle's centre to any building (inf without buildings)
+  double min_building_clearance_m = std::numeric_limits<double>::infinity();
   double mass_estimate_final_kg = 0.0;  ///< [kg] autopilot's 1 / c_m_hat at the end
   double true_mass_final_kg = 0.0;      ///< [kg] plant mass at the end
   std::optional<double> release_time_s;  ///< [s] when the payload was released
