@@ -121,9 +121,9 @@ int RunWind(const WindArgs& a) {
     return kExitBadInput;
   }
   const bool rates = options.turbulence && options.turbulence->rates;
-  std::vector<std::string> cols = {"t_s",           "wind_n_mps",    "wind_e_mps",   "wind_d_mps",
-                                   "turb_n_mps",    "turb_e_mps",    "turb_d_mps",   "gust_n_mps",
-                                   "gust_e_mps",    "gust_d_mps",    "airspeed_mps"};
+  std::vector<std::string> cols = {"t_s",        "wind_n_mps", "wind_e_mps",  "wind_d_mps",
+                                   "turb_n_mps", "turb_e_mps", "turb_d_mps",  "gust_n_mps",
+                                   "gust_e_mps", "gust_d_mps", "airspeed_mps"};
   if (rates) {
     for (const char* c : {"turb_p_rps", "turb_q_rps", "turb_r_rps"}) cols.emplace_back(c);
   }
@@ -184,7 +184,8 @@ int RunWind(const WindArgs& a) {
     if (o.mode == env::DrydenMode::kZoh) j["noise_sample_time_s"] = o.noise_sample_time_s;
     if (o.rates) {
       j["wingspan_m"] = o.wingspan_m;
-      const auto& s = out.high_weight >= 1.0 ? t.HighScales(a.altitude_m) : t.LowScales(a.altitude_m);
+      const auto& s =
+          out.high_weight >= 1.0 ? t.HighScales(a.altitude_m) : t.LowScales(a.altitude_m);
       j["sigma_p_rps"] = env::SigmaP(s, o.wingspan_m);
     }
     // Theory for the N axes, outside the 1000-2000 ft blend: R(psi) [u v w].
@@ -231,9 +232,10 @@ void RegisterWindCommand(CLI::App& app) {
       "altitude meets; writes DIR/wind.csv (t_s, wind_n_mps, wind_e_mps, wind_d_mps = air velocity "
       "in NED, and its parts), DIR/summary.json (means, standard deviations, the L and sigma used) "
       "and DIR/wind.png");
-  cmd->add_option("file", args->file,
-                  "YAML file: a scenario with a top-level 'wind:' key, or a file that is just the "
-                  "wind section (keys constant, turbulence, gusts, airspeed_floor_mps; docs/wind.md)")
+  cmd->add_option(
+         "file", args->file,
+         "YAML file: a scenario with a top-level 'wind:' key, or a file that is just the "
+         "wind section (keys constant, turbulence, gusts, airspeed_floor_mps; docs/wind.md)")
       ->required();
   cmd->add_option("--out", args->out, "output directory (replaced as a whole when complete)")
       ->required();

@@ -24,8 +24,8 @@ env::ConstantWind ParseConstant(const YamlView& c) {
 }
 
 ExceedanceProbability ParsePoe(const YamlView& v) {
-  const std::string s =
-      v.AsEnum({"2e-1", "1e-1", "1e-2", "1e-3", "1e-4", "1e-5", "1e-6", "light", "moderate", "severe"});
+  const std::string s = v.AsEnum(
+      {"2e-1", "1e-1", "1e-2", "1e-3", "1e-4", "1e-5", "1e-6", "light", "moderate", "severe"});
   if (s == "2e-1") return ExceedanceProbability::k2e1;
   if (s == "1e-1") return ExceedanceProbability::k1e1;
   if (s == "1e-2" || s == "light") return ExceedanceProbability::k1e2Light;
@@ -63,13 +63,15 @@ std::optional<DrydenOptions> ParseTurbulence(const YamlView& t, double default_f
       t.Double("noise_sample_time_s", o.noise_sample_time_s, {0.0, 10.0, true, false, "s"});
   if (o.mode == DrydenMode::kExact && t.Has("noise_sample_time_s")) {
     throw t.Child("noise_sample_time_s")
-        .Error("noise_sample_time_s applies only to mode: zoh (the exact mode needs no held noise)");
+        .Error(
+            "noise_sample_time_s applies only to mode: zoh (the exact mode needs no held noise)");
   }
   o.stationary_start = t.Bool("stationary_start", false);
   if (o.stationary_start && o.mode == DrydenMode::kZoh) {
     throw t.Child("stationary_start")
-        .Error("stationary_start is available only with mode: exact (the Simulink block starts at "
-               "zero)");
+        .Error(
+            "stationary_start is available only with mode: exact (the Simulink block starts at "
+            "zero)");
   }
   o.rates = t.Bool("rates", false);
   if (const auto v = t.OptionalChild("rate_variant")) {

@@ -31,11 +31,13 @@ void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("Dryden option " + what);
 }
 
-// (1 - e^-r) / sqrt(r) and its companions: finite as r -> 0 (the held-noise gains scale as sqrt(r)).
+// (1 - e^-r) / sqrt(r) and its companions: finite as r -> 0 (the held-noise gains scale as
+// sqrt(r)).
 double OverSqrt(double value, double r) { return r > 0.0 ? value / std::sqrt(r) : 0.0; }
 
 // Augmented-state row for the q or r filter: z = [x1, x2, xq], xq' = (y - xq) / tau_q with y the
-// unit-sigma transverse output. Matrices per step (A dt), so V = 0 gives A dt = 0: no division by V.
+// unit-sigma transverse output. Matrices per step (A dt), so V = 0 gives A dt = 0: no division by
+// V.
 struct AugmentedRow {
   Eigen::RowVector3d phi;   // row 3 of the state transition
   Eigen::RowVector3d chol;  // exact mode: row 3 of the Cholesky factor (on eta1, eta2, eta3)
@@ -182,8 +184,8 @@ DrydenTurbulence::DrydenTurbulence(const DrydenOptions& o) : options_(o) {
 }
 
 double DrydenTurbulence::Normal(int channel) {
-  // Marsaglia polar on 53-bit uniforms: the same numbers on every platform (std::normal_distribution
-  // is implementation-defined).
+  // Marsaglia polar on 53-bit uniforms: the same numbers on every platform
+  // (std::normal_distribution is implementation-defined).
   auto& g = streams_[channel];
   double x = 0.0;
   double s = 0.0;
@@ -224,10 +226,10 @@ void DrydenTurbulence::Initialise(double h_m) {
     bank->p = p;
     if (options_.rates) {
       const double b = options_.wingspan_m;
-      const Eigen::Matrix3d pw = StationaryAugmentedCovariance(
-          TransverseLength8785(s.spec, s.l_w_m), kPi / (4.0 * b));
-      const Eigen::Matrix3d pv = StationaryAugmentedCovariance(
-          TransverseLength8785(s.spec, s.l_v_m), kPi / (3.0 * b));
+      const Eigen::Matrix3d pw =
+          StationaryAugmentedCovariance(TransverseLength8785(s.spec, s.l_w_m), kPi / (4.0 * b));
+      const Eigen::Matrix3d pv =
+          StationaryAugmentedCovariance(TransverseLength8785(s.spec, s.l_v_m), kPi / (3.0 * b));
       const Eigen::Vector3d zw = pw.llt().matrixL() * Eigen::Vector3d(w1, w2, eq);
       const Eigen::Vector3d zv = pv.llt().matrixL() * Eigen::Vector3d(v1, v2, er);
       bank->w = zw.head<2>();
@@ -246,8 +248,9 @@ DrydenOutput DrydenTurbulence::Step(double t_s, double dt_s, double h_m, double 
     throw std::invalid_argument("Dryden Step: dt_s = " + std::to_string(dt_s) +
                                 ": allowed value > 0 [s]");
   }
-  if (!std::isfinite(h_m)) h_m = 0.0;  // the flight path does not throw; a NaN state is caught
-                                       // by the plant's own checks
+  if (!std::isfinite(h_m))
+    h_m = 0.0;  // the flight path does not throw; a NaN state is caught
+                // by the plant's own checks
   if (!initialised_) Initialise(h_m);
   const DrydenOutput out = Output(h_m);
   const double v = std::max(std::isfinite(airspeed_mps) ? std::max(airspeed_mps, 0.0) : 0.0,
@@ -354,9 +357,10 @@ void DrydenTurbulence::AdvanceBankZoh(Bank& bank, const DrydenScales& s, double 
     // p: x+ = e^-rp x + g_p (1 - e^-rp) n, g_p = sqrt(0.8/V) (pi/(4b))^(1/6) Lw^(-1/3).
     const double r_p = dist * kPi / (4.0 * b);
     const double l_w = TransverseLength8785(s.spec, s.l_w_m);
-    const double gain = v_mps > 0.0 ? std::sqrt(0.8 / v_mps) * std::pow(kPi / (4.0 * b), 1.0 / 6.0) /
-                                          std::cbrt(l_w) * -std::expm1(-r_p)
-                                    : 0.0;
+    const double gain = v_mps > 0.0
+                            ? std::sqrt(0.8 / v_mps) * std::pow(kPi / (4.0 * b), 1.0 / 6.0) /
+                                  std::cbrt(l_w) * -std::expm1(-r_p)
+                            : 0.0;
     bank.p = std::exp(-r_p) * bank.p + gain * held_noise_(3);
   }
   bank.v = v_next;

@@ -18,8 +18,8 @@ void Validate(const TimeGust& g) {
   const auto bad = [](const std::string& m) { throw std::invalid_argument("time gust: " + m); };
   if (!std::isfinite(g.start_s)) bad("start_s must be finite [s]");
   if (std::isnan(g.end_s) || g.end_s < g.start_s) {
-    bad("end_s = " + std::to_string(g.end_s) + " must be >= start_s = " + std::to_string(g.start_s) +
-        " [s]");
+    bad("end_s = " + std::to_string(g.end_s) +
+        " must be >= start_s = " + std::to_string(g.start_s) + " [s]");
   }
   if (!std::isfinite(g.rise_s) || g.rise_s < 0.0) bad("rise_s: allowed value >= 0 [s]");
   if (!std::isfinite(g.fall_s) || g.fall_s < 0.0) bad("fall_s: allowed value >= 0 [s]");

@@ -10,9 +10,9 @@ namespace arclmi::env {
 WindField::WindField(const WindFieldOptions& options)
     : options_(options), v_constant_N_(ConstantWindN(options.constant)) {
   if (!std::isfinite(options.airspeed_floor_mps) || options.airspeed_floor_mps < 0.0) {
-    throw std::invalid_argument("wind airspeed_floor_mps = " +
-                                std::to_string(options.airspeed_floor_mps) +
-                                ": allowed value >= 0 [m/s]");
+    throw std::invalid_argument(
+        "wind airspeed_floor_mps = " + std::to_string(options.airspeed_floor_mps) +
+        ": allowed value >= 0 [m/s]");
   }
   if (options.turbulence) {
     DrydenOptions d = *options.turbulence;

@@ -90,7 +90,8 @@ struct BlockOde {
     d(2) = (s3 * tau_v * d(1) + x(1) - x(2)) / tau_v;
     d(3) = (std::sqrt(tau_w / kPi) * n(2) - x(3)) / tau_w;
     d(4) = (s3 * tau_w * d(3) + x(3) - x(4)) / tau_w;
-    d(5) = (std::sqrt(0.8 / v) * std::pow(kPi / (4 * b), 1.0 / 6.0) / std::cbrt(lw8785) * n(3) - x(5)) *
+    d(5) = (std::sqrt(0.8 / v) * std::pow(kPi / (4 * b), 1.0 / 6.0) / std::cbrt(lw8785) * n(3) -
+            x(5)) *
            (kPi * v / (4 * b));
     d(6) = (x(4) / v - x(6)) * (kPi * v / (4 * b));
     d(7) = (x(2) / v - x(7)) * (kPi * v / (3 * b));

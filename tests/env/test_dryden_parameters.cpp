@@ -1,4 +1,5 @@
-// MIL-F-8785C / MIL-HDBK-1797 scale lengths, intensities and spectra (wind-models.md §1.2, §1.5, §1.9).
+// MIL-F-8785C / MIL-HDBK-1797 scale lengths, intensities and spectra (wind-models.md §1.2, §1.5,
+// §1.9).
 #include <cmath>
 #include <numbers>
 
@@ -42,14 +43,11 @@ TEST(DrydenParameters, LowAltitudeTableOfTheSpecification) {
   struct Row {
     double h_m, l_u_m, l_w_m, ratio, sigma_u_mps;
   };
-  const Row rows[] = {{1.0, 23.055, 3.048, 1.986921, 1.533241},
-                      {3.0, 23.055, 3.048, 1.963528, 1.515189},
-                      {5.0, 36.567, 5.000, 1.941071, 1.497860},
-                      {10.0, 67.366, 10.000, 1.888630, 1.457393},
-                      {20.0, 116.062, 20.000, 1.797021, 1.386701},
-                      {50.0, 202.290, 50.000, 1.593436, 1.229601},
-                      {100.0, 262.794, 100.000, 1.379977, 1.064882},
-                      {304.8, 304.800, 304.800, 1.000000, 0.771667}};
+  const Row rows[] = {
+      {1.0, 23.055, 3.048, 1.986921, 1.533241},      {3.0, 23.055, 3.048, 1.963528, 1.515189},
+      {5.0, 36.567, 5.000, 1.941071, 1.497860},      {10.0, 67.366, 10.000, 1.888630, 1.457393},
+      {20.0, 116.062, 20.000, 1.797021, 1.386701},   {50.0, 202.290, 50.000, 1.593436, 1.229601},
+      {100.0, 262.794, 100.000, 1.379977, 1.064882}, {304.8, 304.800, 304.800, 1.000000, 0.771667}};
   for (const Row& r : rows) {
     SCOPED_TRACE("h = " + std::to_string(r.h_m) + " m");
     const DrydenScales s = LowAltitudeScales(r.h_m, kLightW20Mps, DrydenSpec::kMilF8785C);
@@ -147,10 +145,12 @@ TEST(DrydenParameters, SigmaPClosedForm) {
   for (DrydenSpec spec : {DrydenSpec::kMilF8785C, DrydenSpec::kMilHdbk1797}) {
     const DrydenScales s = LowAltitudeScales(10.0, kLightW20Mps, spec);
     const double b = 0.55;
-    ExpectRel(SigmaP(s, b), c * 0.771667 / std::cbrt(10.0 * b * b), 1e-6);  // sigma_w printed to 1e-6
+    ExpectRel(SigmaP(s, b), c * 0.771667 / std::cbrt(10.0 * b * b),
+              1e-6);  // sigma_w printed to 1e-6
   }
   // §1.10: b = 0.5 m, h = 10 m, W20 = 15 kt gives about 0.54 rad/s.
-  EXPECT_NEAR(SigmaP(LowAltitudeScales(10.0, kLightW20Mps, DrydenSpec::kMilF8785C), 0.5), 0.54, 0.005);
+  EXPECT_NEAR(SigmaP(LowAltitudeScales(10.0, kLightW20Mps, DrydenSpec::kMilF8785C), 0.5), 0.54,
+              0.005);
 }
 
 // Simpson's rule over omega = V/L * tan(theta), theta in [0, pi/2): the integral of a one-sided
@@ -190,7 +190,8 @@ TEST(DrydenParameters, BothSpecsGiveTheSameSpectraAndTheirIntegralIsSigmaSquared
         }
       }
       const auto integral = [&](DrydenComponent comp, double len) {
-        return IntegrateSpectrum([&](double w) { return DrydenSpectrum(c, comp, w, v, b); }, v / len);
+        return IntegrateSpectrum([&](double w) { return DrydenSpectrum(c, comp, w, v, b); },
+                                 v / len);
       };
       ExpectRel(integral(DrydenComponent::kU, c.l_u_m), c.sigma_u_mps * c.sigma_u_mps, kQuadTol);
       ExpectRel(integral(DrydenComponent::kV, c.l_v_m), c.sigma_v_mps * c.sigma_v_mps, kQuadTol);

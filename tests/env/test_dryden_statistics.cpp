@@ -139,7 +139,8 @@ DrydenOptions Exact(DrydenSpec spec, double w20, std::uint64_t seed) {
 // Records are T = N dt >> tau (T/tau_u ~ 1e4): standard errors of 1-1.5 %.
 TEST(DrydenStatistics, LowAltitude50mLightAirspeed10) {
   const DrydenOptions o = Exact(DrydenSpec::kMilF8785C, kLightW20Mps, 1);
-  CheckVelocityStatistics(o, 50.0, 10.0, 0.5, 400000, LowAltitudeScales(50.0, kLightW20Mps, o.spec));
+  CheckVelocityStatistics(o, 50.0, 10.0, 0.5, 400000,
+                          LowAltitudeScales(50.0, kLightW20Mps, o.spec));
 }
 
 TEST(DrydenStatistics, LowAltitude5mHoverAirspeed1Hdbk1797) {
@@ -177,7 +178,7 @@ TEST(DrydenStatistics, HeldNoiseModeVarianceWithTheHoldDeficit) {
   o.airspeed_floor_mps = 0.0;
   const double h = 50.0, v = 50.0;
   const DrydenScales s = LowAltitudeScales(h, o.w20_mps, o.spec);
-  const double tau_w = s.l_w_m / v;  // 1 s; tau_u = 4 s
+  const double tau_w = s.l_w_m / v;       // 1 s; tau_u = 4 s
   o.noise_sample_time_s = tau_w / 100.0;  // Ts <= tau/100 (§6.2)
   const double dt = o.noise_sample_time_s;
   const std::size_t n = 1500000;
@@ -197,8 +198,7 @@ TEST(DrydenStatistics, HeldNoiseModeVarianceWithTheHoldDeficit) {
     const Rho rho = i == 0 ? LongitudinalRho(tau[i]) : TransverseRho(tau[i]);
     const double se = StandardErrorOfVariance(rho, dt, n);
     const double deficit = o.noise_sample_time_s / (3.0 * tau[i]);  // §6.2, at most 0.33 %
-    EXPECT_NEAR(MeanProduct(rec.c[i], rec.c[i], 0) / (sig[i] * sig[i]), 1.0,
-                kSigmas * se + deficit)
+    EXPECT_NEAR(MeanProduct(rec.c[i], rec.c[i], 0) / (sig[i] * sig[i]), 1.0, kSigmas * se + deficit)
         << "component " << i;
   }
 }
@@ -239,7 +239,8 @@ TEST(DrydenStatistics, RollRateSigmaAndPitchRateVariance) {
 }
 
 TEST(DrydenStatistics, StationaryStartHasTheStationaryVarianceAtTimeZero) {
-  // Ensemble over seeds of the first sample: var / sigma^2 = 1 within 4 sqrt(2/M) (independent draws).
+  // Ensemble over seeds of the first sample: var / sigma^2 = 1 within 4 sqrt(2/M) (independent
+  // draws).
   const int m = 4000;
   DrydenOptions o = Exact(DrydenSpec::kMilF8785C, kLightW20Mps, 0);
   o.rates = true;

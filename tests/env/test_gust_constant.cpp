@@ -11,8 +11,8 @@
 namespace arclmi::env {
 namespace {
 
-constexpr double kTol = 1e-12;        // exact formulas, a few roundings
-constexpr double kPrinted = 5e-5;     // reference values printed with 4 decimals
+constexpr double kTol = 1e-12;     // exact formulas, a few roundings
+constexpr double kPrinted = 5e-5;  // reference values printed with 4 decimals
 
 TEST(ConstantWind, FromConventionNed) {
   const Eigen::Vector3d north = ConstantWindN({1.0, 0.0});
@@ -50,15 +50,30 @@ TEST(DistanceGust, ReferenceShapeAtConstantAirspeed) {
     const Eigen::Vector3d v = g.Step(t, dt, 1.0);
     EXPECT_EQ(v(0), 0.0);  // disabled axes stay zero
     EXPECT_EQ(v(1), 0.0);
-    if (t < 5.0) { EXPECT_EQ(v(2), 0.0); }
-    const double exact = 3.5 * (1.0 - std::cos(std::numbers::pi * std::min(std::max(t - 5.0, 0.0), 80.0) / 80.0));
+    if (t < 5.0) {
+      EXPECT_EQ(v(2), 0.0);
+    }
+    const double exact =
+        3.5 * (1.0 - std::cos(std::numbers::pi * std::min(std::max(t - 5.0, 0.0), 80.0) / 80.0));
     EXPECT_NEAR(v(2), exact, 1e-9) << "t = " << t;
-    if (k == 500) { EXPECT_NEAR(v(2), 0.0, kPrinted); }
-    if (k == 2500) { EXPECT_NEAR(v(2), 1.0251, kPrinted); }
-    if (k == 4500) { EXPECT_NEAR(v(2), 3.5, kPrinted); }
-    if (k == 6500) { EXPECT_NEAR(v(2), 5.9749, kPrinted); }
-    if (k == 8500) { EXPECT_NEAR(v(2), 7.0, kPrinted); }
-    if (t > 85.0) { EXPECT_DOUBLE_EQ(v(2), 7.0); }  // holds at v after d, never decays
+    if (k == 500) {
+      EXPECT_NEAR(v(2), 0.0, kPrinted);
+    }
+    if (k == 2500) {
+      EXPECT_NEAR(v(2), 1.0251, kPrinted);
+    }
+    if (k == 4500) {
+      EXPECT_NEAR(v(2), 3.5, kPrinted);
+    }
+    if (k == 6500) {
+      EXPECT_NEAR(v(2), 5.9749, kPrinted);
+    }
+    if (k == 8500) {
+      EXPECT_NEAR(v(2), 7.0, kPrinted);
+    }
+    if (t > 85.0) {
+      EXPECT_DOUBLE_EQ(v(2), 7.0);
+    }  // holds at v after d, never decays
   }
 }
 
@@ -82,10 +97,15 @@ TEST(DistanceGust, CancellingSecondBlockEndsIt) {
   for (int k = 0; k < 2000; ++k) {
     const double t = k * 0.01;
     const Eigen::Vector3d v = g.Step(t, 0.01, v_air);
-    const double f = OneMinusCosineRamp(v_air * (t - 6.0), 4.0) - OneMinusCosineRamp(v_air * (t - 12.0), 4.0);
+    const double f =
+        OneMinusCosineRamp(v_air * (t - 6.0), 4.0) - OneMinusCosineRamp(v_air * (t - 12.0), 4.0);
     EXPECT_NEAR((v - f * spec.peak_N).norm(), 0.0, 1e-9) << "t = " << t;
-    if (t >= 14.0 + 1e-9) { EXPECT_NEAR(v.norm(), 0.0, 1e-12); }
-    if (t >= 8.0 && t <= 12.0) { EXPECT_NEAR((v - spec.peak_N).norm(), 0.0, 1e-12); }
+    if (t >= 14.0 + 1e-9) {
+      EXPECT_NEAR(v.norm(), 0.0, 1e-12);
+    }
+    if (t >= 8.0 && t <= 12.0) {
+      EXPECT_NEAR((v - spec.peak_N).norm(), 0.0, 1e-12);
+    }
   }
 }
 

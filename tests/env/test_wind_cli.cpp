@@ -51,8 +51,9 @@ class WindCli : public ::testing::Test {
 TEST_F(WindCli, WritesCsvAndSummary) {
   const std::string example = std::string(ARCLMI_SOURCE_DIR) + "/examples/wind-example2.yaml";
   const fs::path out = dir_ / "out";
-  const Result r = RunWindCli(Quote(example) + " --duration-s 20 --dt-s 0.05 --altitude-m 10 --out " +
-                              Quote(out) + " --no-plots");
+  const Result r =
+      RunWindCli(Quote(example) + " --duration-s 20 --dt-s 0.05 --altitude-m 10 --out " +
+                 Quote(out) + " --no-plots");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto log = arclmi::report::TimeSeriesLog::ReadCsv(out / "wind.csv");
   ASSERT_GE(log.columns().size(), 4U);
@@ -66,7 +67,7 @@ TEST_F(WindCli, WritesCsvAndSummary) {
   const auto gust = log.Column("gust_d_mps");
   EXPECT_DOUBLE_EQ(gust[200], 7.0);  // t = 10 s
   EXPECT_DOUBLE_EQ(gust[0], 0.0);
-  EXPECT_NE(d[200], gust[200]);      // turbulence on top
+  EXPECT_NE(d[200], gust[200]);  // turbulence on top
   nlohmann::json summary;
   std::ifstream(out / "summary.json") >> summary;
   EXPECT_EQ(summary["samples"], 401);
@@ -78,7 +79,8 @@ TEST_F(WindCli, WritesCsvAndSummary) {
 
 TEST_F(WindCli, BadFilesAndFlags) {
   const fs::path bad = dir_ / "bad.yaml";
-  std::ofstream(bad) << "wind:\n  constant: {speed_mps: 1}\n  turbulence: {model: dryden, w20_mp: 7}\n";
+  std::ofstream(bad)
+      << "wind:\n  constant: {speed_mps: 1}\n  turbulence: {model: dryden, w20_mp: 7}\n";
   const std::string out = Quote(dir_ / "o");
   Result r = RunWindCli(Quote(bad) + " --out " + out);
   EXPECT_EQ(r.code, 3);

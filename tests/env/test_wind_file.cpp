@@ -91,12 +91,13 @@ TEST(WindFile, ErrorsNameTheFieldTheRangeAndThePlace) {
   const std::string range = ErrorOf("wind:\n  constant: {speed_mps: -1}\n");
   EXPECT_NE(range.find("wind.constant.speed_mps"), std::string::npos) << range;
   EXPECT_NE(range.find("[m/s]"), std::string::npos) << range;
-  const std::string order =
-      ErrorOf("wind:\n  gusts:\n    - {start_s: 6, end_s: 5, peak_ned_mps: [0, 0, 7], rise_s: 1}\n");
+  const std::string order = ErrorOf(
+      "wind:\n  gusts:\n    - {start_s: 6, end_s: 5, peak_ned_mps: [0, 0, 7], rise_s: 1}\n");
   EXPECT_NE(order.find("end_s"), std::string::npos) << order;
   EXPECT_NE(order.find("test.yaml:3:"), std::string::npos) << order;
-  EXPECT_NE(ErrorOf("wind:\n  gusts:\n    - {start_s: 6, peak_ned_mps: [0, 0, 7]}\n").find("rise_s"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf("wind:\n  gusts:\n    - {start_s: 6, peak_ned_mps: [0, 0, 7]}\n").find("rise_s"),
+      std::string::npos);
   EXPECT_NE(ErrorOf("wind:\n  gusts:\n    - {start_s: 6, peak_ned_mps: [0, 0, 7], rise_s: 1, "
                     "length_m: 3}\n")
                 .find("not both"),
@@ -107,8 +108,7 @@ TEST(WindFile, ErrorsNameTheFieldTheRangeAndThePlace) {
   EXPECT_NE(ErrorOf("wind:\n  turbulence: {model: dryden, mode: zoh, stationary_start: true}\n")
                 .find("stationary_start"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("wind:\n  turbulence: {model: dryden, noise_sample_time_s: 0.1}\n")
-                .find("zoh"),
+  EXPECT_NE(ErrorOf("wind:\n  turbulence: {model: dryden, noise_sample_time_s: 0.1}\n").find("zoh"),
             std::string::npos);
   EXPECT_NE(ErrorOf("wind:\n  turbulence: {model: dryden, spec: mil-f-8785}\n")
                 .find("did you mean 'mil-f-8785c'"),
@@ -124,8 +124,8 @@ TEST(WindFile, ScenarioFileOrBareSection) {
   const auto dir = std::filesystem::temp_directory_path() / "arclmi_wind_file_test";
   std::filesystem::create_directories(dir);
   {
-    std::ofstream(dir / "scenario.yaml")
-        << "vehicle: iris\nmission: {anything: 1}\nwind:\n  constant: {speed_mps: 2, from_deg: 90}\n";
+    std::ofstream(dir / "scenario.yaml") << "vehicle: iris\nmission: {anything: 1}\nwind:\n  "
+                                            "constant: {speed_mps: 2, from_deg: 90}\n";
     std::ofstream(dir / "bare.yaml") << "constant: {speed_mps: 3, from_deg: 0}\n";
   }
   EXPECT_EQ(LoadWindFile(dir / "scenario.yaml").constant.speed_mps, 2.0);

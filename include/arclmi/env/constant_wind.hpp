@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The Horizontal Wind Model (wind-models.md §3.1): constant speed and the direction the wind comes FROM.
+/// The Horizontal Wind Model (wind-models.md §3.1): constant speed and the direction the wind comes
+/// FROM.
 
 #include <Eigen/Core>
 

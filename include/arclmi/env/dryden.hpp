@@ -1,19 +1,22 @@
 #pragma once
 /// @file
-/// Dryden continuous turbulence (MIL-F-8785C / MIL-HDBK-1797), a fixed-step, seeded re-implementation
-/// of the Simulink "Dryden Wind Turbulence Model (Continuous)" block (wind-models.md §1, §5).
+/// Dryden continuous turbulence (MIL-F-8785C / MIL-HDBK-1797), a fixed-step, seeded
+/// re-implementation of the Simulink "Dryden Wind Turbulence Model (Continuous)" block
+/// (wind-models.md §1, §5).
 ///
-/// Two filter banks run side by side on the same noise, as in the block (§1.6-1.7): the low-altitude
-/// bank (scales from W20, h clamped to 1000 ft) and the medium/high-altitude bank (L_high,
-/// sigma_high(h, POE)); the output is the low bank below 1000 ft, the high bank above 2000 ft and the
-/// linear blend of the two outputs in between. The filter states are normalised and sigma multiplies
-/// them at the output, so altitude and airspeed may change every step without transients.
+/// Two filter banks run side by side on the same noise, as in the block (§1.6-1.7): the
+/// low-altitude bank (scales from W20, h clamped to 1000 ft) and the medium/high-altitude bank
+/// (L_high, sigma_high(h, POE)); the output is the low bank below 1000 ft, the high bank above 2000
+/// ft and the linear blend of the two outputs in between. The filter states are normalised and
+/// sigma multiplies them at the output, so altitude and airspeed may change every step without
+/// transients.
 ///
 /// Frames: the block's low-altitude axes are u along the horizontal direction of the 6 m wind, v
-/// horizontal to its right, w down (Earth axes), turned into body axes by the DCM. Our plant takes the
-/// air velocity in N, so we output v_N = R(psi) [u v w] without a DCM. The high-altitude bank, which
-/// the block expresses in body axes, is put in the same R(psi) axes (a hovering quadrotor's body x
-/// axis is not its flight direction, and this keeps the statistics independent of yaw); docs/wind.md.
+/// horizontal to its right, w down (Earth axes), turned into body axes by the DCM. Our plant takes
+/// the air velocity in N, so we output v_N = R(psi) [u v w] without a DCM. The high-altitude bank,
+/// which the block expresses in body axes, is put in the same R(psi) axes (a hovering quadrotor's
+/// body x axis is not its flight direction, and this keeps the statistics independent of yaw);
+/// docs/wind.md.
 
 #include <cstdint>
 #include <random>
@@ -40,16 +43,16 @@ enum class RateSignVariant { kPlusQMinusR, kPlusQPlusR, kMinusQPlusR };
 struct DrydenOptions {
   DrydenSpec spec = DrydenSpec::kMilF8785C;
   double w20_mps = kLightW20Mps;  ///< [m/s] wind speed at 20 ft: the low-altitude intensity, >= 0
-  double from_deg = 0.0;          ///< [deg] 6 m wind direction (from, clockwise from north): low axes
+  double from_deg = 0.0;  ///< [deg] 6 m wind direction (from, clockwise from north): low axes
   ExceedanceProbability poe = ExceedanceProbability::k1e2Light;  ///< high-altitude intensity row
   double l_high_m = FeetToMeters(kDefaultHighScaleLengthFt);     ///< [m] Lu at medium/high altitude
-  double wingspan_m = 0.55;       ///< [m] b of the rate filters (IRIS motor-to-motor diagonal)
+  double wingspan_m = 0.55;  ///< [m] b of the rate filters (IRIS motor-to-motor diagonal)
   DrydenMode mode = DrydenMode::kExact;
   double noise_sample_time_s = 0.1;  ///< [s] Ts of the held noise (kZoh only), > 0
-  std::uint64_t seed = 42;        ///< kExact: seeds the streams; kZoh: block seeds seed .. seed+3
-  double airspeed_floor_mps = 1.0;   ///< [m/s] the filters see max(V, floor), >= 0 (§1.10)
-  bool stationary_start = false;  ///< kExact only: start from the stationary distribution, not 0
-  bool rates = false;             ///< also compute the turbulence angular rates p, q, r
+  std::uint64_t seed = 42;          ///< kExact: seeds the streams; kZoh: block seeds seed .. seed+3
+  double airspeed_floor_mps = 1.0;  ///< [m/s] the filters see max(V, floor), >= 0 (§1.10)
+  bool stationary_start = false;    ///< kExact only: start from the stationary distribution, not 0
+  bool rates = false;               ///< also compute the turbulence angular rates p, q, r
   RateSignVariant variant = RateSignVariant::kPlusQMinusR;
 };
 
@@ -59,7 +62,8 @@ struct DrydenOutput {
   Eigen::Vector3d w_N = Eigen::Vector3d::Zero();  ///< [rad/s] turbulence rates [p q r] in R(psi)
                                                   ///< axes expressed in N; zero if rates are off
   Eigen::Vector3d uvw_mps = Eigen::Vector3d::Zero();  ///< [m/s] blended [u v w] in turbulence axes
-  Eigen::Vector3d pqr_rps = Eigen::Vector3d::Zero();  ///< [rad/s] blended [p q r] in turbulence axes
+  Eigen::Vector3d pqr_rps =
+      Eigen::Vector3d::Zero();  ///< [rad/s] blended [p q r] in turbulence axes
   Eigen::Vector3d uvw_low_mps = Eigen::Vector3d::Zero();   ///< [m/s] the low bank alone
   Eigen::Vector3d uvw_high_mps = Eigen::Vector3d::Zero();  ///< [m/s] the high bank alone
   double high_weight = 0.0;  ///< weight of the high bank in the blend, 0 .. 1

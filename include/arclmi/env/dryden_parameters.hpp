@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// Dryden scale lengths and intensities against altitude (MIL-F-8785C / MIL-HDBK-1797, wind-models.md
-/// §1.5, §1.9) and the spectra they define (§1.2). The MIL formulas work in feet and ft/s; these
-/// functions take and return SI and convert inside.
+/// Dryden scale lengths and intensities against altitude (MIL-F-8785C / MIL-HDBK-1797,
+/// wind-models.md §1.5, §1.9) and the spectra they define (§1.2). The MIL formulas work in feet and
+/// ft/s; these functions take and return SI and convert inside.
 
 #include <array>
 #include <string_view>
@@ -19,16 +19,16 @@ enum class ExceedanceProbability { k2e1, k1e1, k1e2Light, k1e3Moderate, k1e4, k1
 /// Scale lengths and intensities, lengths in the notation of `spec`.
 struct DrydenScales {
   DrydenSpec spec = DrydenSpec::kMilF8785C;
-  double l_u_m = 0.0;          ///< [m] longitudinal scale length Lu
-  double l_v_m = 0.0;          ///< [m] lateral scale length Lv (spec notation)
-  double l_w_m = 0.0;          ///< [m] vertical scale length Lw (spec notation)
-  double sigma_u_mps = 0.0;    ///< [m/s] intensity of u
-  double sigma_v_mps = 0.0;    ///< [m/s] intensity of v
-  double sigma_w_mps = 0.0;    ///< [m/s] intensity of w
+  double l_u_m = 0.0;        ///< [m] longitudinal scale length Lu
+  double l_v_m = 0.0;        ///< [m] lateral scale length Lv (spec notation)
+  double l_w_m = 0.0;        ///< [m] vertical scale length Lw (spec notation)
+  double sigma_u_mps = 0.0;  ///< [m/s] intensity of u
+  double sigma_v_mps = 0.0;  ///< [m/s] intensity of v
+  double sigma_w_mps = 0.0;  ///< [m/s] intensity of w
 };
 
-inline constexpr double kLowAltitudeCeilingFt = 1000.0;   ///< [ft] h <= this: low-altitude model
-inline constexpr double kHighAltitudeFloorFt = 2000.0;    ///< [ft] h >= this: medium/high altitude
+inline constexpr double kLowAltitudeCeilingFt = 1000.0;  ///< [ft] h <= this: low-altitude model
+inline constexpr double kHighAltitudeFloorFt = 2000.0;   ///< [ft] h >= this: medium/high altitude
 inline constexpr double kDefaultHighScaleLengthFt = 1750.0;  ///< [ft] MIL L at medium/high altitude
 /// [m/s] 15 kt, the "light" W20 and the MathWorks block default.
 inline constexpr double kLightW20Mps = 15.0 * 1852.0 / 3600.0;

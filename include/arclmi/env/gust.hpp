@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// 1-cosine discrete gusts (MIL-F-8785C; the Simulink "Discrete Wind Gust Model", wind-models.md §2),
-/// in any direction of N, shaped over time or over the distance flown through the air.
+/// 1-cosine discrete gusts (MIL-F-8785C; the Simulink "Discrete Wind Gust Model", wind-models.md
+/// §2), in any direction of N, shaped over time or over the distance flown through the air.
 
 #include <limits>
 
@@ -15,10 +15,10 @@ inline constexpr double kNever = std::numeric_limits<double>::infinity();
 /// fall over fall_s from end_s. This is exactly the thesis's two-block construction in time: a gust
 /// (+v, start_s) plus a cancelling gust (-v, end_s), so an end_s inside the rise cuts the peak.
 struct TimeGust {
-  double start_s = 0.0;       ///< [s] the rise begins
-  double end_s = kNever;      ///< [s] the fall begins (kNever: the gust holds for ever)
-  double rise_s = 1.0;        ///< [s] rise duration, >= 0 (0: a step)
-  double fall_s = 1.0;        ///< [s] fall duration, >= 0 (0: a step)
+  double start_s = 0.0;   ///< [s] the rise begins
+  double end_s = kNever;  ///< [s] the fall begins (kNever: the gust holds for ever)
+  double rise_s = 1.0;    ///< [s] rise duration, >= 0 (0: a step)
+  double fall_s = 1.0;    ///< [s] fall duration, >= 0 (0: a step)
   Eigen::Vector3d peak_N = Eigen::Vector3d::Zero();  ///< [m/s] peak air velocity in N
 };
 
@@ -35,8 +35,8 @@ void Validate(const TimeGust& gust);
 /// (peak_i/2)(1 - cos(pi x_i / length_i)). It never decays by itself; with end_s a second,
 /// cancelling gust (-peak, end_s) is added, as the thesis does with a second block.
 struct DistanceGustSpec {
-  double start_s = 0.0;       ///< [s] t_0 of the block
-  double end_s = kNever;      ///< [s] t_0 of the cancelling block (kNever: none)
+  double start_s = 0.0;   ///< [s] t_0 of the block
+  double end_s = kNever;  ///< [s] t_0 of the cancelling block (kNever: none)
   Eigen::Vector3d length_m = Eigen::Vector3d::Constant(120.0);  ///< [m] gust length d per axis, > 0
   Eigen::Vector3d peak_N = Eigen::Vector3d::Zero();             ///< [m/s] amplitude per axis of N
 };
@@ -55,7 +55,7 @@ class DistanceGust {
   Eigen::Vector3d Step(double t_s, double dt_s, double airspeed_mps);
 
   [[nodiscard]] const DistanceGustSpec& spec() const { return spec_; }
-  [[nodiscard]] double distance_m() const { return x_on_m_; }   ///< [m] flown since start_s
+  [[nodiscard]] double distance_m() const { return x_on_m_; }       ///< [m] flown since start_s
   [[nodiscard]] double distance_off_m() const { return x_off_m_; }  ///< [m] flown since end_s
 
  private:

@@ -21,10 +21,10 @@ namespace arclmi::env {
 
 /// Everything that defines the air. Value type, built from a scenario's `wind:` section.
 struct WindFieldOptions {
-  ConstantWind constant;                        ///< mean horizontal wind
-  std::optional<DrydenOptions> turbulence;      ///< Dryden turbulence, if any
-  std::vector<TimeGust> time_gusts;             ///< gusts shaped over time
-  std::vector<DistanceGustSpec> distance_gusts; ///< gusts shaped over distance flown
+  ConstantWind constant;                         ///< mean horizontal wind
+  std::optional<DrydenOptions> turbulence;       ///< Dryden turbulence, if any
+  std::vector<TimeGust> time_gusts;              ///< gusts shaped over time
+  std::vector<DistanceGustSpec> distance_gusts;  ///< gusts shaped over distance flown
   /// [m/s] floor of the airspeed fed to the turbulence and to distance gusts (§1.10), >= 0.
   double airspeed_floor_mps = 1.0;
 };
