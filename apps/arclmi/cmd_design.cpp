@@ -32,7 +32,9 @@ nlohmann::ordered_json MatrixJson(const Eigen::MatrixXd& m) {
 }
 
 // A number for JSON; NaN/Inf (e.g. no design) become null.
-nlohmann::ordered_json Number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+nlohmann::ordered_json Number(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
 
 std::string Fmt(double v, int precision = 6) {
   std::ostringstream os;
@@ -59,7 +61,7 @@ double BoundFactor(const lmi::SynthesisResult& r) {
 }
 
 nlohmann::ordered_json ResultJson(const config::PolytopeFile& file, const std::string& path,
-                          const lmi::SynthesisResult& r) {
+                                  const lmi::SynthesisResult& r) {
   const lmi::Verification& v = r.verification;
   const bool designed = r.K.size() > 0;
   nlohmann::ordered_json j;
@@ -85,8 +87,9 @@ nlohmann::ordered_json ResultJson(const config::PolytopeFile& file, const std::s
   j["csdp_return_code"] = r.csdp_return_code;
   j["solver_scale"] = r.solver_scale;
   j["csdp_solves"] = r.csdp_solves;
-  j["infeasibility_radius"] =
-      r.status == lmi::SynthesisStatus::kInfeasible ? Number(r.infeasibility_radius) : nlohmann::ordered_json();
+  j["infeasibility_radius"] = r.status == lmi::SynthesisStatus::kInfeasible
+                                  ? Number(r.infeasibility_radius)
+                                  : nlohmann::ordered_json();
   nlohmann::ordered_json jv;
   jv["passed"] = v.passed;
   jv["failure"] = v.failure;
@@ -121,8 +124,7 @@ void PrintText(const config::PolytopeFile& file, const std::string& path,
     o << "  K           " << MatrixText(r.K, ind) << "  (u = K x, thesis sign)\n";
     o << "  P = S^-1    " << MatrixText(r.P, ind) << "\n";
     o << "  beta        " << Fmt(r.beta, 8)
-      << "  (minimal bound on lambda_max(K S K^T); ||K||^2 = " << Fmt(r.K.squaredNorm())
-      << ")\n";
+      << "  (minimal bound on lambda_max(K S K^T); ||K||^2 = " << Fmt(r.K.squaredNorm()) << ")\n";
     o << "  lambda_min(P)  " << Fmt(r.lambda_min_P) << "\n";
     o << "  bound factor   1/sqrt(lambda_min(P) alpha) = " << Fmt(BoundFactor(r), 4)
       << " s^1/2  (||z|| <= factor sqrt(eps), (2.40) with errata 4)\n";
@@ -138,7 +140,8 @@ void PrintText(const config::PolytopeFile& file, const std::string& path,
     line("min eig S - I", v.min_s_minus_identity_eigenvalue, "need >= 0 (to tol)");
     line("min eig [[beta I, L], [L', S]]", v.min_schur_block_eigenvalue, "need >= 0 (to tol)");
     line("max Re eig(A_j + B_j K) [1/s]", v.max_closed_loop_real_part, "need <= -alpha (to tol)");
-    line("max eig P Acl + Acl'P + 2 alpha P", v.max_lyapunov_decay_eigenvalue, "need <= 0 (to tol)");
+    line("max eig P Acl + Acl'P + 2 alpha P", v.max_lyapunov_decay_eigenvalue,
+         "need <= 0 (to tol)");
     line("lambda_max(K S K') / beta", v.k_s_kt_over_beta, "need <= 1 (to tol)");
   }
   o << "  solve time  " << Fmt(r.solve_time_s * 1e3, 3) << " ms  (" << r.csdp_solves
@@ -166,7 +169,8 @@ int RunDesign(const DesignArgs& args) {
     }
     std::ifstream probe(path);
     if (!probe) {
-      std::cerr << "arclmi design: cannot read " << args.file << ": permission denied or I/O error\n";
+      std::cerr << "arclmi design: cannot read " << args.file
+                << ": permission denied or I/O error\n";
       return kExitIoError;
     }
   }
@@ -204,8 +208,7 @@ void RegisterDesignCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "design",
       "State-feedback synthesis (thesis Lemma 2.1.1) for a polytope file: K, P, beta, verified");
-  cmd->add_option("file", args->file, "polytope file (YAML: alpha, A0, B0, uncertain)")
-      ->required();
+  cmd->add_option("file", args->file, "polytope file (YAML: alpha, A0, B0, uncertain)")->required();
   cmd->add_flag("--json", args->json, "print one JSON object instead of the text report");
   cmd->callback([args] { PendingExitCode() = RunDesign(*args); });
 }

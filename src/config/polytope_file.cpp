@@ -16,8 +16,8 @@ Eigen::MatrixXd ReadSizedMatrix(const YamlView& v, Eigen::Index rows, Eigen::Ind
                                 const std::string& why) {
   const Eigen::MatrixXd m = v.AsMatrix();
   if (m.rows() != rows || m.cols() != cols) {
-    throw v.Error("is " + Dims(m.rows(), m.cols()) + ", expected " + Dims(rows, cols) + " (" +
-                  why + ")");
+    throw v.Error("is " + Dims(m.rows(), m.cols()) + ", expected " + Dims(rows, cols) + " (" + why +
+                  ")");
   }
   return m;
 }
@@ -29,10 +29,9 @@ PolytopeFile ReadPolytope(const YamlView& node) {
   PolytopeFile out;
   out.name = node.String("name", "");
   out.options.alpha = node.Double("alpha", Range::Positive("1/s"));
-  out.options.alpha_margin =
-      node.Double("alpha_margin", 0.0, Range{0.0, 1.0, false, false, ""});
-  out.options.verify_tolerance =
-      node.Double("verify_tolerance", out.options.verify_tolerance, Range{0.0, 1e-2, true, false, ""});
+  out.options.alpha_margin = node.Double("alpha_margin", 0.0, Range{0.0, 1.0, false, false, ""});
+  out.options.verify_tolerance = node.Double("verify_tolerance", out.options.verify_tolerance,
+                                             Range{0.0, 1e-2, true, false, ""});
 
   const YamlView a0 = node.Child("A0");
   out.system.A0 = a0.AsMatrix();
@@ -45,8 +44,7 @@ PolytopeFile ReadPolytope(const YamlView& node) {
   out.system.B0 = b0.AsMatrix();
   if (out.system.B0.rows() != n) {
     throw b0.Error("has " + std::to_string(out.system.B0.rows()) + " rows, expected " +
-                   std::to_string(n) + " (B0 is n x m, n = " + std::to_string(n) +
-                   " from A0)");
+                   std::to_string(n) + " (B0 is n x m, n = " + std::to_string(n) + " from A0)");
   }
   const Eigen::Index m = out.system.B0.cols();
 
@@ -54,8 +52,8 @@ PolytopeFile ReadPolytope(const YamlView& node) {
     const bool empty = !uncertain->node() || uncertain->node().IsNull();
     if (!empty) {
       const std::string dims_a = "n x n with n = " + std::to_string(n) + " from A0";
-      const std::string dims_b = "n x m with n = " + std::to_string(n) + ", m = " +
-                                 std::to_string(m) + " from B0";
+      const std::string dims_b =
+          "n x m with n = " + std::to_string(n) + ", m = " + std::to_string(m) + " from B0";
       for (const YamlView& e : uncertain->Elements()) {
         e.CheckKeys({"name", "dA", "dB", "min", "max"});
         lmi::UncertainDirection d;
@@ -69,11 +67,9 @@ PolytopeFile ReadPolytope(const YamlView& node) {
         d.max = max_node.AsDouble(Range::Any(""));
         if (d.min > d.max) {
           throw e.Child("min").Error("min = " + e.Child("min").AsString() +
-                                     " exceeds max = " + max_node.AsString() +
-                                     "; need min <= max");
+                                     " exceeds max = " + max_node.AsString() + "; need min <= max");
         }
-        out.psi_names.push_back(
-            e.String("name", "psi" + std::to_string(out.psi_names.size() + 1)));
+        out.psi_names.push_back(e.String("name", "psi" + std::to_string(out.psi_names.size() + 1)));
         out.system.uncertain.push_back(std::move(d));
       }
     }

@@ -113,17 +113,28 @@ Eigen::MatrixXd ReadBlock(const blockmatrix& m, int b) {
 
 std::string DescribeCsdpCode(int code) {
   switch (code) {
-    case 0: return "solved to full accuracy";
-    case 1: return "primal infeasible (the objective is unbounded below)";
-    case 2: return "dual infeasible: the LMIs have no solution (CSDP returned a certificate)";
-    case 3: return "solved only to reduced accuracy";
-    case 4: return "iteration limit reached";
-    case 5: return "stuck at the edge of primal feasibility";
-    case 6: return "stuck at the edge of dual feasibility";
-    case 7: return "lack of progress";
-    case 8: return "X, Z or O was singular";
-    case 9: return "detected NaN or Inf values";
-    default: return "unknown CSDP return code " + std::to_string(code);
+    case 0:
+      return "solved to full accuracy";
+    case 1:
+      return "primal infeasible (the objective is unbounded below)";
+    case 2:
+      return "dual infeasible: the LMIs have no solution (CSDP returned a certificate)";
+    case 3:
+      return "solved only to reduced accuracy";
+    case 4:
+      return "iteration limit reached";
+    case 5:
+      return "stuck at the edge of primal feasibility";
+    case 6:
+      return "stuck at the edge of dual feasibility";
+    case 7:
+      return "lack of progress";
+    case 8:
+      return "X, Z or O was singular";
+    case 9:
+      return "detected NaN or Inf values";
+    default:
+      return "unknown CSDP return code " + std::to_string(code);
   }
 }
 
@@ -204,8 +215,7 @@ CsdpOutcome SolveWithCsdp(const DualLmiProblem& problem) {
   // The set-up easy_sdp() performs before sdp(), without its printing and param.csdp.
   paramstruc params = DefaultParameters();
   const int printlevel = 0;
-  blockmatrix work1{}, work2{}, work3{}, bestx{}, bestz{}, Zi{}, dZ{}, dX{}, cholxinv{},
-      cholzinv{};
+  blockmatrix work1{}, work2{}, work3{}, bestx{}, bestz{}, Zi{}, dZ{}, dX{}, cholxinv{}, cholzinv{};
   alloc_mat(C, &work1);
   alloc_mat(C, &work2);
   alloc_mat(C, &work3);
@@ -271,9 +281,8 @@ CsdpOutcome SolveWithCsdp(const DualLmiProblem& problem) {
   double dobj = 0.0;
   const int ret = sdp(n_total, k, C, a, 0.0, constraints, byblocks, fill, X, y, Z, cholxinv,
                       cholzinv, &pobj, &dobj, work1, work2, work3, workvec[0], workvec[1],
-                      workvec[2], workvec[3], workvec[4], workvec[5], workvec[6], workvec[7],
-                      diagO, bestx, besty, bestz, Zi, O, rhs, dZ, dX, dy, dy1, Fp, printlevel,
-                      params);
+                      workvec[2], workvec[3], workvec[4], workvec[5], workvec[6], workvec[7], diagO,
+                      bestx, besty, bestz, Zi, O, rhs, dZ, dX, dy, dy1, Fp, printlevel, params);
 
   CsdpOutcome out;
   out.return_code = ret;

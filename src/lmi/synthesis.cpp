@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <iomanip>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -32,7 +32,8 @@ void RequireShape(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols
                                 std::to_string(rows) + " x " + std::to_string(cols));
   }
   if (!m.allFinite()) {
-    throw std::invalid_argument("PolytopicSystem: " + field + " has a non-finite entry (NaN or Inf)");
+    throw std::invalid_argument("PolytopicSystem: " + field +
+                                " has a non-finite entry (NaN or Inf)");
   }
 }
 
@@ -126,8 +127,7 @@ internal::DualLmiProblem BuildProblem(
   // [[beta I_m, L], [L^T, S]] >= 0 (errata item 1).
   {
     const int size = m + n;
-    std::vector<Eigen::MatrixXd> f(static_cast<std::size_t>(k),
-                                   Eigen::MatrixXd::Zero(size, size));
+    std::vector<Eigen::MatrixXd> f(static_cast<std::size_t>(k), Eigen::MatrixXd::Zero(size, size));
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i <= j; ++i) {
         f[static_cast<std::size_t>(vars.S(i, j))].bottomRightCorner(n, n) = s_basis(i, j);
@@ -217,10 +217,14 @@ std::vector<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> PolytopicSystem::Vertic
 
 const char* ToString(SynthesisStatus status) {
   switch (status) {
-    case SynthesisStatus::kOptimal: return "optimal";
-    case SynthesisStatus::kInfeasible: return "infeasible";
-    case SynthesisStatus::kNumericalTrouble: return "numerical_trouble";
-    case SynthesisStatus::kVerificationFailed: return "verification_failed";
+    case SynthesisStatus::kOptimal:
+      return "optimal";
+    case SynthesisStatus::kInfeasible:
+      return "infeasible";
+    case SynthesisStatus::kNumericalTrouble:
+      return "numerical_trouble";
+    case SynthesisStatus::kVerificationFailed:
+      return "verification_failed";
   }
   return "unknown";
 }
@@ -273,8 +277,7 @@ Verification VerifySynthesis(const PolytopicSystem& system, double alpha, const 
   const Eigen::MatrixXd P = Sym(s_llt.solve(Eigen::MatrixXd::Identity(n, n)));
   // beta is 0 when K = 0 is optimal (the open loop already decays at alpha): divide by a
   // floor of tol so that 0 / 0 reads as satisfied.
-  v.k_s_kt_over_beta =
-      MaxEigenvalue(Sym(K * Ss * K.transpose())) / std::max(beta, tolerance);
+  v.k_s_kt_over_beta = MaxEigenvalue(Sym(K * Ss * K.transpose())) / std::max(beta, tolerance);
   if (!(v.k_s_kt_over_beta <= 1.0 + tolerance)) {
     fail("lambda_max(K S K^T) / beta = " + Num(v.k_s_kt_over_beta) + " > 1 + " + Num(tolerance));
   }
@@ -331,8 +334,8 @@ Verification VerifySynthesis(const PolytopicSystem& system, double alpha, const 
          " > " + Num(lyap_allowed));
   }
   if (v.certified_decay_rate < alpha * (1.0 - tolerance)) {
-    fail("certified decay rate " + Num(v.certified_decay_rate) + " 1/s < alpha (1 - tol) = " +
-         Num(alpha * (1.0 - tolerance)) + " 1/s");
+    fail("certified decay rate " + Num(v.certified_decay_rate) +
+         " 1/s < alpha (1 - tol) = " + Num(alpha * (1.0 - tolerance)) + " 1/s");
   }
   const double cl_allowed = -alpha * (1.0 - tolerance) + cl_slack;
   if (v.max_closed_loop_real_part > cl_allowed) {
@@ -459,8 +462,7 @@ SynthesisResult SynthesizeStateFeedback(const PolytopicSystem& system,
   const bool automatic = options.solver_scale == 0.0;
   const Attempt& first = solve(automatic ? 1.0 : options.solver_scale);
   const double first_beta = first.out.y(vars.Beta());
-  const bool first_good =
-      first.out.return_code == 0 && first_beta >= 1e-3 && first_beta <= 1e5;
+  const bool first_good = first.out.return_code == 0 && first_beta >= 1e-3 && first_beta <= 1e5;
   if (automatic && !first_good) {
     double beta_estimate = Usable(first.out.return_code) ? first_beta : -1.0;
     if (!Usable(first.out.return_code)) {

@@ -170,8 +170,6 @@ TEST_F(DesignCli, UnreadableFileExitsFour) {
   EXPECT_EQ(Design("'" + dir_.string() + "'").exit_code, 4);
 }
 
-TEST_F(DesignCli, MissingArgumentIsAUsageError) {
-  EXPECT_EQ(Design("").exit_code, 2);
-}
+TEST_F(DesignCli, MissingArgumentIsAUsageError) { EXPECT_EQ(Design("").exit_code, 2); }
 
 }  // namespace

@@ -2,8 +2,8 @@
 // reference values of thesis-errata.md item 1 and the figures of item 5.
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "arclmi/lmi/synthesis.hpp"
 #include "test_support.hpp"

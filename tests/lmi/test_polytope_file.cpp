@@ -24,9 +24,8 @@ void ExpectError(const std::string& text, int line, int column, const std::strin
     EXPECT_EQ(e.column(), column) << e.what();
     EXPECT_EQ(e.key_path(), key_path) << e.what();
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    EXPECT_EQ(std::string(e.what()).rfind("test.yaml:" + std::to_string(line) + ":" +
-                                              std::to_string(column) + ": ",
-                                          0),
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  "test.yaml:" + std::to_string(line) + ":" + std::to_string(column) + ": ", 0),
               0U)
         << e.what();
   }
@@ -133,8 +132,7 @@ uncertain:
     dA: [[0, 0, 0], [1, 0, 0]]
 )",
               7, 9, "uncertain[0].dA", "is 2 x 3, expected 2 x 2");
-  ExpectError("alpha: 1\nA0: [[0, 1], [0]]\nB0: [[1], [1]]\n", 2, 14, "A0[1]",
-              "row has 1 entries");
+  ExpectError("alpha: 1\nA0: [[0, 1], [0]]\nB0: [[1], [1]]\n", 2, 14, "A0[1]", "row has 1 entries");
 }
 
 TEST(PolytopeFileErrors, ValuesOutOfRange) {

@@ -16,8 +16,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "arclmi/lmi/synthesis.hpp"
@@ -274,8 +274,8 @@ RandomCase MakeRandomCase(std::mt19937& rng) {
     // random dB can reverse the input direction), which proves nothing about the solver.
     const MatrixXd R = random(m, n, 1.0);
     const MatrixXd D = random(m, m, 0.1);
-    c.system.uncertain.push_back({c.system.B0 * R + random(n, n, 0.05), c.system.B0 * D,
-                                  -unit(rng), unit(rng)});
+    c.system.uncertain.push_back(
+        {c.system.B0 * R + random(n, n, 0.05), c.system.B0 * D, -unit(rng), unit(rng)});
   }
   c.alpha = 0.2 + 2.8 * unit(rng);
   return c;
@@ -309,8 +309,8 @@ TEST(RandomPolytopes, AllVerifiedAndDecayInsideThePolytope) {
   for (int c = 0; c < kCases; ++c) {
     const RandomCase rc = MakeRandomCase(rng);
     const PolytopicSystem& s = rc.system;
-    SCOPED_TRACE("case " + std::to_string(c) + ": n = " + std::to_string(s.n()) + ", m = " +
-                 std::to_string(s.m()) + ", l = " + std::to_string(s.uncertain.size()) +
+    SCOPED_TRACE("case " + std::to_string(c) + ": n = " + std::to_string(s.n()) +
+                 ", m = " + std::to_string(s.m()) + ", l = " + std::to_string(s.uncertain.size()) +
                  ", alpha = " + std::to_string(rc.alpha));
     const SynthesisResult r = Solve(s, rc.alpha);
     if (r.status == SynthesisStatus::kInfeasible) {
@@ -509,8 +509,8 @@ TEST(Silence, NoOutputAndParamFileIgnored) {
   ASSERT_TRUE(reference.ok());
 
   // A param.csdp that would make CSDP chatty and stop it after one iteration.
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("arclmi_lmi_param_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("arclmi_lmi_param_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   {
     std::ofstream p(dir / "param.csdp");

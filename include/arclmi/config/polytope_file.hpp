@@ -30,10 +30,10 @@
 namespace arclmi::config {
 
 struct PolytopeFile {
-  std::string name;                     ///< "" if the file has none
-  lmi::PolytopicSystem system;          ///< validated
-  std::vector<std::string> psi_names;   ///< one per uncertain direction ("psi1", ... by default)
-  lmi::SynthesisOptions options;        ///< alpha [1/s] and the optional tolerances
+  std::string name;                    ///< "" if the file has none
+  lmi::PolytopicSystem system;         ///< validated
+  std::vector<std::string> psi_names;  ///< one per uncertain direction ("psi1", ... by default)
+  lmi::SynthesisOptions options;       ///< alpha [1/s] and the optional tolerances
 };
 
 /// Reads a polytope from a mapping node. Throws ConfigError.

@@ -2,7 +2,8 @@
 /// @file
 /// Polytopic state-feedback synthesis, Lemma 2.1.1 of the thesis (with the Schur block of
 /// errata item 1): minimise beta over S, L subject to, at every vertex (A_j, B_j),
-///   A_j S + B_j L + S A_j^T + L^T B_j^T + 2 alpha S <= 0,   S >= I,   [[beta I_m, L], [L^T, S]] >= 0,
+///   A_j S + B_j L + S A_j^T + L^T B_j^T + 2 alpha S <= 0,   S >= I,   [[beta I_m, L], [L^T, S]] >=
+///   0,
 /// then K = L S^-1 and P = S^-1, so that u = K x gives V = x^T P x decay rate alpha.
 
 #include <string>
@@ -50,41 +51,49 @@ struct SynthesisOptions {
 };
 
 enum class SynthesisStatus {
-  kOptimal,           ///< solved and verified
-  kInfeasible,        ///< no (S, L) satisfies the LMIs; reason says which certificate
-  kNumericalTrouble,  ///< the solver stopped without a trustworthy answer
-  kVerificationFailed ///< the solver claimed success but the eigenvalue check failed
+  kOptimal,            ///< solved and verified
+  kInfeasible,         ///< no (S, L) satisfies the LMIs; reason says which certificate
+  kNumericalTrouble,   ///< the solver stopped without a trustworthy answer
+  kVerificationFailed  ///< the solver claimed success but the eigenvalue check failed
 };
 
 /// Independent check of a result with Eigen; every number is the worst case over vertices.
+/// tol is the relative tolerance; the decisive, scale-free check is certified_decay_rate, and
+/// the raw eigenvalues are held to what it implies (docs/lmi.md).
 struct Verification {
   bool passed = false;
-  double max_vertex_lmi_eigenvalue = 0.0;  ///< of A_j S + B_j L + (.)^T + 2 alpha S; must be <= tol
+  /// of A_j S + B_j L + (.)^T + 2 alpha S; must be <= 2 alpha tol lambda_max(S)
+  double max_vertex_lmi_eigenvalue = 0.0;
   double min_s_minus_identity_eigenvalue = 0.0;  ///< of S - I; must be >= -tol
-  double min_schur_block_eigenvalue = 0.0;       ///< of [[beta I, L], [L^T, S]]; must be >= -tol
-  double max_closed_loop_real_part = 0.0;        ///< of eig(A_j + B_j K); must be <= -alpha + tol
-  double max_lyapunov_decay_eigenvalue = 0.0;    ///< of P Acl_j + Acl_j^T P + 2 alpha P; <= tol*scale
-  double k_s_kt_over_beta = 0.0;                 ///< lambda_max(K S K^T) / beta; must be <= 1 + tol
+  /// of [[beta I, L], [L^T, S]]; must be >= -tol max(1, beta, lambda_max(S))
+  double min_schur_block_eigenvalue = 0.0;
+  /// [1/s] of eig(A_j + B_j K); must be <= -alpha (1 - tol) + sqrt(machine eps) ||Acl_j||_F
+  /// (eigenvalues of a non-normal matrix carry that much rounding)
+  double max_closed_loop_real_part = 0.0;
+  /// of P Acl_j + Acl_j^T P + 2 alpha P; must be <= 2 alpha tol lambda_max(P)
+  double max_lyapunov_decay_eigenvalue = 0.0;
+  /// lambda_max(K S K^T) / max(beta, tol); must be <= 1 + tol (beta = 0 when K = 0 is optimal)
+  double k_s_kt_over_beta = 0.0;
   /// [1/s] the largest a with P Acl_j + Acl_j^T P <= -2 a P at every vertex (generalised
   /// eigenvalues of (P Acl_j + Acl_j^T P, P)); must be >= alpha (1 - tol). This is the
   /// guarantee of Lemma 2.1.1 actually delivered by the numbers.
   double certified_decay_rate = 0.0;
-  double tolerance = 0.0;                        ///< the relative tolerance used
-  std::string failure;                           ///< which check failed, empty if passed
+  double tolerance = 0.0;  ///< the relative tolerance used
+  std::string failure;     ///< which check failed, empty if passed
 };
 
 struct SynthesisResult {
   SynthesisStatus status = SynthesisStatus::kNumericalTrouble;
-  std::string reason;  ///< human-readable; set for every status other than kOptimal
-  double alpha = 0.0;  ///< [1/s]
+  std::string reason;          ///< human-readable; set for every status other than kOptimal
+  double alpha = 0.0;          ///< [1/s]
   Eigen::MatrixXd S, L, K, P;  ///< K = L S^-1 (m x n), P = S^-1 (n x n)
   double beta = 0.0;           ///< minimal bound on K S K^T (not ||K||^2; errata item 2)
   double lambda_min_P = 0.0;   ///< smallest eigenvalue of P, for the bound (2.40)
   Verification verification;
-  double solve_time_s = 0.0;   ///< [s] wall time of the SDP solve (set-up + CSDP)
-  int csdp_return_code = -1;   ///< CSDP's raw code (0 solved, 1/2 infeasible, 3 reduced, ...)
-  double solver_scale = 0.0;   ///< the c of S >= c I used by the solve that was kept
-  int csdp_solves = 0;         ///< CSDP calls made (1 unless the automatic scale search ran)
+  double solve_time_s = 0.0;  ///< [s] wall time of the SDP solve (set-up + CSDP)
+  int csdp_return_code = -1;  ///< CSDP's raw code (0 solved, 1/2 infeasible, 3 reduced, ...)
+  double solver_scale = 0.0;  ///< the c of S >= c I used by the solve that was kept
+  int csdp_solves = 0;        ///< CSDP calls made (1 unless the automatic scale search ran)
   /// kInfeasible only: CSDP's Farkas certificate, checked with Eigen, proves that no solution
   /// has ||(S upper triangle, L, beta)||_2 below this (inf: exact certificate; 0: none).
   double infeasibility_radius = 0.0;
@@ -93,15 +102,21 @@ struct SynthesisResult {
 
 [[nodiscard]] const char* ToString(SynthesisStatus status);
 
-/// Solves Lemma 2.1.1 with CSDP. Never prints and never reads files. CSDP keeps static
-/// work arrays, so solves are serialised behind one process-wide mutex: safe to call from
-/// several threads, but they do not run in parallel.
+/// Solves Lemma 2.1.1 with CSDP (docs/lmi.md). Never prints and never reads files (CSDP's
+/// param.csdp is ignored: parameters are set in code). CSDP keeps static work arrays, so
+/// solves are serialised behind one process-wide mutex: safe to call from several threads,
+/// but they do not run in parallel. With solver_scale = 0 it may call CSDP up to 6 times
+/// (scale search); the result always carries the Verification of the answer it kept.
+/// kInfeasible comes with CSDP's certificate checked by Eigen (infeasibility_radius).
 /// Throws std::invalid_argument for a malformed problem (see PolytopicSystem::Validate,
-/// alpha <= 0 or not finite); an infeasible problem is a result, not an exception.
+/// alpha <= 0 or not finite, options out of range); an infeasible problem is a result, not
+/// an exception.
 [[nodiscard]] SynthesisResult SynthesizeStateFeedback(const PolytopicSystem& system,
                                                       const SynthesisOptions& options);
 
-/// Runs the eigenvalue checks of Verification on any (S, L, beta) for `system`.
+/// Runs the eigenvalue checks of Verification on any (S, L, beta) for `system`, with the
+/// relative `tolerance` (see Verification). Throws std::invalid_argument for a malformed
+/// system or S, L of the wrong size; never throws for a bad design (passed = false).
 [[nodiscard]] Verification VerifySynthesis(const PolytopicSystem& system, double alpha,
                                            const Eigen::MatrixXd& S, const Eigen::MatrixXd& L,
                                            double beta, double tolerance);
