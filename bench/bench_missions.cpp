@@ -1,7 +1,8 @@
 // Simulated seconds per wall second of the whole closed loop (plant RK4 at 1 ms, wind, ARC-LMI
 // autopilot, guidance, metrics and the 100 Hz log) on the thesis missions. The iteration time
 // is the simulation loop's own wall time (FlightMetrics::wall_time_s): the LMI design done once
-// in Autopilot::Build() is excluded. Target (issue 4): >= 2000 on package-delivery at 1 ms.
+// in Autopilot::Build() is excluded. On a shared machine sim_s_per_cpu_s (thread CPU time) is the
+// figure to compare. Target (issue 4): >= 2000 on package-delivery at 1 ms.
 #include <benchmark/benchmark.h>
 
 #include "arclmi/scenario/missions.hpp"
@@ -12,7 +13,7 @@ using arclmi::scenario::FlightConfig;
 
 void Fly(benchmark::State& state, FlightConfig config) {
   config.controller_rate_hz = static_cast<double>(state.range(0));
-  double sim_s = 0.0, wall_s = 0.0;
+  double sim_s = 0.0, wall_s = 0.0, cpu_s = 0.0;
   for (auto _ : state) {
     const arclmi::scenario::FlightResult f = arclmi::scenario::FlyMission(config);
     benchmark::DoNotOptimize(f.metrics.max_position_error_m);
@@ -20,9 +21,12 @@ void Fly(benchmark::State& state, FlightConfig config) {
     state.SetIterationTime(f.metrics.wall_time_s);
     sim_s += f.metrics.sim_time_s;
     wall_s += f.metrics.wall_time_s;
+    cpu_s += f.metrics.cpu_time_s;
   }
   // A plain value (kIsRate would divide by CPU time, not by the loop's wall time).
   state.counters["sim_s_per_wall_s"] = wall_s > 0.0 ? sim_s / wall_s : 0.0;
+  // The same per second of this thread's CPU time: what an unloaded core would give.
+  state.counters["sim_s_per_cpu_s"] = cpu_s > 0.0 ? sim_s / cpu_s : 0.0;
 }
 
 void BM_PackageDelivery(benchmark::State& state) {

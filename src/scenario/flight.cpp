@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -66,6 +67,12 @@ double DistanceToBuilding(const Eigen::Vector3d& p_N, const Building& b) {
   const double de = std::max({b.east_min_m - p_N.y(), 0.0, p_N.y() - b.east_max_m});
   const double dh = std::max({-h, 0.0, h - b.height_m});
   return std::sqrt(dn * dn + de * de + dh * dh);
+}
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 // What the controller produced at one call; held by the loop until the next call.
@@ -314,10 +321,12 @@ FlightResult FlyMission(const FlightConfig& config) {
 
   result.log.Reserve(static_cast<std::size_t>(config.duration_s / config.log_period_s) + 2);
   const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = ThreadCpuSeconds();
   const auto loop = sim::RunZeroOrderHoldLoop(s0, 0.0, config.duration_s, timing, controller, step,
                                               observer);
   m.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  m.cpu_time_s = ThreadCpuSeconds() - cpu_start;
 
   m.max_tilt_deg = std::acos(std::clamp(lowest_cos_tilt, -1.0, 1.0)) * kRadToDeg;
   m.sim_time_s = loop.t_s;

@@ -238,6 +238,7 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   j["waypoints_total"] = m.waypoints_total;
   j["sim_time_s"] = m.sim_time_s;
   j["wall_time_s"] = m.wall_time_s;
+  j["cpu_time_s"] = m.cpu_time_s;
   j["plant_dt_s"] = f.config.plant_dt_s;
   j["controller_rate_hz"] = f.config.controller_rate_hz;
   j["rotor_speed_limit_radps"] = f.config.plant.omega_max_radps;

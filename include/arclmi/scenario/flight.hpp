@@ -123,6 +123,8 @@ struct FlightMetrics {
   double mean_altitude_error_after_m = 0.0;     ///< from late_window_start_s (0 if none)
   double sim_time_s = 0.0;   ///< [s] simulated
   double wall_time_s = 0.0;  ///< [s] wall-clock time of the simulation loop
+  /// [s] CPU time of this thread in the loop (on a shared machine wall time overstates the cost)
+  double cpu_time_s = 0.0;
   std::size_t waypoints_reached = 0;
   std::size_t waypoints_total = 0;
 };
