@@ -49,8 +49,16 @@ const std::map<std::string, std::string>& Units() {
   return kUnits;
 }
 
+// "per_<unit>" (e.g. theta_hat_1_per_s2) is the reciprocal unit.
+const std::map<std::string, std::string>& PerUnits() {
+  static const std::map<std::string, std::string> kPer = {
+      {"s", "1/s"}, {"s2", "1/s²"}, {"rad", "1/rad"}, {"m", "1/m"}, {"kg", "1/kg"}};
+  return kPer;
+}
+
 std::string UnitLabel(const std::string& unit) {
   if (unit.empty()) return "-";
+  if (unit.rfind("per_", 0) == 0) return PerUnits().at(unit.substr(4));
   return Units().at(unit);
 }
 
@@ -68,7 +76,10 @@ ColumnName ParseColumn(const std::string& name) {
   while (std::getline(ss, tok, '_')) {
     if (!tok.empty()) raw.push_back(tok);
   }
-  if (raw.size() >= 2 && Units().count(raw.back()) != 0) {
+  if (raw.size() >= 3 && raw[raw.size() - 2] == "per" && PerUnits().count(raw.back()) != 0) {
+    c.unit = "per_" + raw.back();
+    raw.resize(raw.size() - 2);
+  } else if (raw.size() >= 2 && Units().count(raw.back()) != 0) {
     c.unit = raw.back();
     raw.pop_back();
   }
@@ -165,6 +176,7 @@ struct Panel {
   std::string y_title;
   std::vector<Trace> traces;
   std::optional<double> limit;  // drawn as a red dashed horizontal line
+  std::string limit_label = "limit";
 };
 
 enum class Kind {
@@ -229,14 +241,25 @@ Placement Classify(const ColumnName& c) {
   };
   const Style desired_style = IsDesired(c) ? Style::kDashed : Style::kSolid;
   if (auto p = AsPosition(c)) {
-    const std::string axis(1, static_cast<char>(std::toupper(p->axis == 'd' ? 'h' : p->axis)));
-    return Placement{Kind::kPosition, axis, axis, p->desired ? Style::kDashed : Style::kSolid};
+    const std::string key(1, static_cast<char>(std::toupper(p->axis == 'd' ? 'h' : p->axis)));
+    const std::string title = key == "H" ? "h" : key;
+    return Placement{Kind::kPosition, key, title, p->desired ? Style::kDashed : Style::kSolid};
   }
-  if (Has(c, {"err", "error", "errors", "norm", "tilde", "bound"}) || FirstMatches(c, "[ze][0-9]+") ||
+  const bool error_word = Has(c, {"err", "error", "errors", "norm", "tilde", "bound"});
+  // A qualified altitude (e.g. h_arc_lmi_m, one per controller in a comparison) joins the h panel.
+  if (unit == "m" && !error_word && FirstIs(c, {"h", "alt", "altitude", "height"})) {
+    return Placement{Kind::kPosition, "H", "h", desired_style};
+  }
+  if (Has(c, {"zpz", "lyapunov"})) {
+    return Placement{Kind::kErrors, "lyapunov", "Lyapunov zᵀPz", Has(c, {"bound"}) ? Style::kLimit : Style::kSolid};
+  }
+  if (error_word || FirstMatches(c, "[ze][0-9]+") ||
       (FirstIs(c, {"e"}) && c.tokens.size() >= 2)) {
     return by_unit(Kind::kErrors, Has(c, {"bound"}) ? Style::kLimit : Style::kSolid);
   }
-  if (FirstIs(c, {"v", "vel", "velocity"})) return by_unit(Kind::kVelocity, desired_style);
+  if (FirstIs(c, {"v", "vel", "velocity"}) || (Has(c, {"dot"}) && (unit == "mps" || unit == "m"))) {
+    return by_unit(Kind::kVelocity, desired_style);
+  }
   const bool angle = Has(c, {"phi", "theta", "psi", "roll", "pitch", "yaw", "heading"});
   if (angle && (unit == "rad" || unit == "deg")) {
     const std::string name = AngleName(c);
@@ -259,11 +282,11 @@ Placement Classify(const ColumnName& c) {
     // One panel per estimate: their scales differ by orders of magnitude.
     return Placement{Kind::kEstimates, c.name, c.name, Style::kSolid};
   }
-  if (FirstIs(c, {"u", "tau", "torque", "thrust", "force", "f"})) return by_unit(Kind::kControl, desired_style);
+  if (FirstIs(c, {"u", "tau", "torque", "thrust", "force", "f", "rho"})) return by_unit(Kind::kControl, desired_style);
   if ((FirstIs(c, {"d", "dist", "disturbance", "delta"}) && unit != "m") || Has(c, {"disturbance"})) {
     return by_unit(Kind::kDisturbance);
   }
-  if (FirstMatches(c, "[xq][0-9]*")) return by_unit(Kind::kStates, desired_style);
+  if (FirstMatches(c, "[xq][0-9]*(dot)?")) return by_unit(Kind::kStates, desired_style);
   return by_unit(Kind::kOther, desired_style);
 }
 
@@ -450,7 +473,15 @@ std::vector<TimedEvent> Releases(const json& scene) {
       }
     }
   }
-  return out;
+  // The same release may be in the summary and in the event list: keep the first.
+  std::vector<TimedEvent> unique;
+  for (const auto& e : out) {
+    const bool dup = std::any_of(unique.begin(), unique.end(), [&](const TimedEvent& u) {
+      return e.t_s && u.t_s && std::abs(*e.t_s - *u.t_s) < 1e-9;
+    });
+    if (!dup) unique.push_back(e);
+  }
+  return unique;
 }
 
 std::optional<Box> Building(const json& scene, std::string& note) {
@@ -519,7 +550,10 @@ const char* kLimitColor = "#d62728";
 
 json Line(Style s) {
   json line = {{"width", 1.6}};
-  if (s == Style::kDashed) line["dash"] = "dash";
+  if (s == Style::kDashed) {  // desired / commanded: black dashes, as in the thesis's figures
+    line["dash"] = "dash";
+    line["color"] = "#222222";
+  }
   if (s == Style::kLimit) {
     line["dash"] = "dash";
     line["color"] = kLimitColor;
@@ -583,7 +617,7 @@ Figure TimeFigure(const std::string& id, const std::vector<Panel>& panels, const
                              {"yref", "y" + sfx},
                              {"y", *panels[i].limit},
                              {"yanchor", "bottom"},
-                             {"text", "limit " + FormatNumber(*panels[i].limit)},
+                             {"text", panels[i].limit_label + " " + FormatNumber(*panels[i].limit)},
                              {"showarrow", false},
                              {"font", {{"color", kLimitColor}, {"size", 11}}}});
     }
@@ -664,6 +698,9 @@ json Markers3d(const std::vector<Marker>& m, const std::string& name, const std:
 
 bool IsScalar(const json& j) { return !j.is_object() && !j.is_array(); }
 
+// Statuses of a run that ended as planned.
+bool IsGoodStatus(const std::string& s) { return s == "completed" || s == "ok" || s == "success"; }
+
 std::string ScalarText(const json& j) {
   if (j.is_string()) return HtmlEscape(j.get<std::string>());
   if (j.is_number_float()) return FormatNumber(j.get<double>());
@@ -691,13 +728,21 @@ std::string ValueHtml(const json& v, int depth) {
 // reads best as a matrix: a row per metric, a column per member.
 bool IsMatrix(const json& j) {
   if (!j.is_object() || j.size() < 2) return false;
+  std::map<std::string, std::size_t> count;
+  std::size_t keys = 0;
   for (const auto& [k, v] : j.items()) {
     if (!v.is_object() || v.empty()) return false;
     for (const auto& [k2, v2] : v.items()) {
-      if (!IsScalar(v2)) return false;
+      ++count[k2];
+      ++keys;
     }
   }
-  return true;
+  // Mostly the same keys in every member.
+  std::size_t shared = 0;
+  for (const auto& [k, n] : count) {
+    if (n == j.size()) shared += n;
+  }
+  return 2 * shared >= keys;
 }
 
 std::string JsonTable(const json& j, int depth) {
@@ -718,18 +763,37 @@ std::string JsonTable(const json& j, int depth) {
       o << "<tr><td class=\"k\">" << HtmlEscape(r) << "</td>";
       for (const auto& [k, v] : j.items()) {
         auto it = v.find(r);
-        o << "<td>" << (it == v.end() ? "" : ScalarText(*it)) << "</td>";
+        std::string cell;
+        if (it != v.end() && it->is_object()) {
+          cell = "<details><summary>" + std::to_string(it->size()) + " keys</summary>" + JsonTable(*it, depth + 1) +
+                 "</details>";
+        } else if (it != v.end()) {
+          cell = ValueHtml(*it, depth + 1);
+        }
+        o << "<td>" << cell << "</td>";
       }
       o << "</tr>";
     }
     o << "</table>";
     return o.str();
   }
+  // Scalars first (the metrics a reader looks for), then lists and nested objects, collapsed.
   o << "<table class=\"kv\">";
-  for (const auto& [k, v] : j.items()) {
-    std::string cls = "";
-    if (k == "status" && v.is_string()) cls = v.get<std::string>() == "completed" ? " class=\"ok\"" : " class=\"bad\"";
-    o << "<tr><td class=\"k\">" << HtmlEscape(k) << "</td><td" << cls << ">" << ValueHtml(v, depth) << "</td></tr>";
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& [k, v] : j.items()) {
+      const bool simple = IsScalar(v) || (v.is_array() && v.size() <= 12 && std::all_of(v.begin(), v.end(), IsScalar));
+      if (simple != (pass == 0)) continue;
+      std::string cls = "";
+      if (k == "status" && v.is_string()) cls = IsGoodStatus(v.get<std::string>()) ? " class=\"ok\"" : " class=\"bad\"";
+      std::string cell;
+      if (v.is_object() && !IsMatrix(v)) {
+        cell = "<details><summary>" + std::to_string(v.size()) + " keys</summary>" + JsonTable(v, depth + 1) +
+               "</details>";
+      } else {
+        cell = ValueHtml(v, depth);
+      }
+      o << "<tr><td class=\"k\">" << HtmlEscape(k) << "</td><td" << cls << ">" << cell << "</td></tr>";
+    }
   }
   o << "</table>";
   return o.str();
@@ -753,7 +817,8 @@ nav a { margin-right: 12px; color: #1f5fa8; text-decoration: none; }
 .banner.ok { background: #e8f5e9; color: var(--ok); border: 1px solid #b7dfb9; }
 .top { display: grid; grid-template-columns: minmax(320px, 1fr) 2.2fr; gap: 18px; align-items: start; }
 .top.single { grid-template-columns: 1fr; }
-.card { background: #fff; border: 1px solid var(--line); border-radius: 6px; padding: 8px 10px; }
+.card { background: #fff; border: 1px solid var(--line); border-radius: 6px; padding: 8px 10px; overflow: auto; }
+details > summary { cursor: pointer; color: #1f5fa8; }
 table.kv { border-collapse: collapse; font-size: 13px; width: 100%; }
 table.kv td, table.kv th { border-bottom: 1px solid #eef0f2; padding: 3px 6px; text-align: left; vertical-align: top; }
 table.kv td.k { color: var(--muted); white-space: nowrap; }
@@ -801,6 +866,46 @@ std::size_t TimeColumn(const std::vector<ColumnName>& cols, bool& found) {
   }
   found = false;
   return 0;
+}
+
+// Rows of a small CSV side file as objects (numbers where a cell parses, strings otherwise); empty
+// if the file is absent. Rows with the wrong number of cells are skipped: these files only add
+// markers to the page.
+json ReadSimpleCsv(const fs::path& path) {
+  json rows = json::array();
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return rows;
+  std::ifstream in(path);
+  std::string line;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::stringstream ss(l);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (!l.empty() && l.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  if (!std::getline(in, line)) return rows;
+  const std::vector<std::string> header = split(line);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size()) continue;
+    json row = json::object();
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      double v = 0;
+      const auto r = std::from_chars(cells[k].data(), cells[k].data() + cells[k].size(), v);
+      if (cells[k].empty()) {
+        row[header[k]] = nullptr;
+      } else if (r.ec == std::errc() && r.ptr == cells[k].data() + cells[k].size()) {
+        row[header[k]] = v;
+      } else {
+        row[header[k]] = cells[k];
+      }
+    }
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 }  // namespace
@@ -900,6 +1005,31 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
       if (p.key == "radps") p.limit = *lim;
     }
   }
+  // A panel with few traces is titled by their columns (e.g. "z1 [rad]", "norm_z, bound [-]").
+  for (auto& [kind, panels] : sections) {
+    if (kind == Kind::kPosition || kind == Kind::kAttitude) continue;
+    for (auto& p : panels) {
+      if (p.traces.size() > 3) continue;
+      std::string names;
+      std::string unit;
+      for (const auto& tr : p.traces) {
+        const ColumnName c = ParseColumn(tr.label);
+        unit = c.unit;
+        names += (names.empty() ? "" : ", ") + c.name.substr(0, c.name.size() - (c.unit.empty() ? 0 : c.unit.size() + 1));
+      }
+      if (names.size() <= 32) p.y_title = names + " [" + UnitLabel(unit) + "]";
+    }
+  }
+  // The thesis's claimed bound on the position error, where the summary gives one.
+  if (auto bound = Number(FindDeep(summary, {"thesis_max_position_error_m", "claimed_max_position_error_m"}));
+      bound && sections.count(Kind::kErrors) != 0) {
+    for (auto& p : sections[Kind::kErrors]) {
+      if (p.key == "m") {
+        p.limit = *bound;
+        p.limit_label = "thesis bound";
+      }
+    }
+  }
   // Position panels in N, E, h order.
   if (sections.count(Kind::kPosition) != 0) {
     auto& p = sections[Kind::kPosition];
@@ -983,7 +1113,7 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
     if (rows > 0) {
       std::vector<Marker> ends = {{{n.front(), e.front(), h.front()}, "start"}};
       f.data.push_back(Markers3d(ends, "start", "circle", "#2ca02c", 5, false));
-      const bool crashed = !status.empty() && status != "completed";
+      const bool crashed = !status.empty() && !IsGoodStatus(status);
       // The last finite sample: a diverged run may end in NaN.
       std::size_t last = rows - 1;
       while (last > 0 && !(std::isfinite(n[last]) && std::isfinite(e[last]) && std::isfinite(h[last]))) --last;
@@ -994,18 +1124,61 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
     if (!waypoints.empty()) f.data.push_back(Markers3d(waypoints, "waypoints", "diamond-open", "#9467bd", 6, true));
     if (!release_markers.empty()) {
       f.data.push_back(Markers3d(release_markers, "payload release", "diamond", "#d62728", 7, false));
+      // The package's fall line to the ground (as Figure 3.9).
+      json x = json::array(), y = json::array(), z = json::array();
+      for (const auto& m : release_markers) {
+        x.insert(x.end(), {Round7(m.p.e), Round7(m.p.e), nullptr});
+        y.insert(y.end(), {Round7(m.p.n), Round7(m.p.n), nullptr});
+        z.insert(z.end(), {Round7(m.p.h), 0.0, nullptr});
+      }
+      f.data.push_back({{"type", "scatter3d"}, {"mode", "lines"}, {"name", "package drop"}, {"x", x}, {"y", y},
+                        {"z", z}, {"hoverinfo", "skip"},
+                        {"line", {{"color", "#d62728"}, {"dash", "dash"}, {"width", 3}}}});
     }
     if (building) f.data.push_back(Box3d(*building));
+    // Equal scale on every axis, except that an axis the path barely uses (a climb straight up, a
+    // flight along one line) still gets a third of the widest span, so the scene never collapses.
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (const auto& tr : f.data) {
+      const char* keys[3] = {"x", "y", "z"};
+      for (int a = 0; a < 3; ++a) {
+        for (const auto& v : tr[keys[a]]) {
+          if (!v.is_number()) continue;
+          lo[a] = std::min(lo[a], v.get<double>());
+          hi[a] = std::max(hi[a], v.get<double>());
+        }
+      }
+    }
+    double span[3], widest = 0;
+    for (int a = 0; a < 3; ++a) {
+      if (lo[a] > hi[a]) lo[a] = hi[a] = 0;
+      span[a] = hi[a] - lo[a];
+      widest = std::max(widest, span[a]);
+    }
+    if (widest <= 0) widest = 1;
+    json ranges = json::array(), ratio = json::object();
+    double padded[3], widest_padded = 0;
+    for (int a = 0; a < 3; ++a) {
+      padded[a] = 1.08 * std::max(span[a], widest / 3.0);
+      widest_padded = std::max(widest_padded, padded[a]);
+    }
+    const char* names[3] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) {
+      const double mid = 0.5 * (lo[a] + hi[a]);
+      ranges.push_back({Round7(mid - padded[a] / 2), Round7(mid + padded[a] / 2)});
+      ratio[names[a]] = Round7(padded[a] / widest_padded);
+    }
     f.height_px = 620;
     f.layout = {{"height", f.height_px},
                 {"margin", {{"l", 0}, {"r", 0}, {"t", 10}, {"b", 0}}},
                 {"legend", {{"x", 0}, {"y", 1}}},
                 {"scene",
-                 {{"aspectmode", "data"},
-                  {"xaxis", {{"title", {{"text", "E [m]"}}}}},
-                  {"yaxis", {{"title", {{"text", "N [m]"}}}}},
-                  {"zaxis", {{"title", {{"text", "h [m]"}}}}},
-                  {"camera", {{"eye", {{"x", -1.4}, {"y", -1.6}, {"z", 0.9}}}}}}}};
+                 {{"aspectmode", "manual"},
+                  {"aspectratio", ratio},
+                  {"xaxis", {{"title", {{"text", "E [m]"}}}, {"zeroline", false}, {"range", ranges[0]}}},
+                  {"yaxis", {{"title", {{"text", "N [m]"}}}, {"zeroline", false}, {"range", ranges[1]}}},
+                  {"zaxis", {{"title", {{"text", "h [m]"}}}, {"zeroline", false}, {"range", ranges[2]}}},
+                  {"camera", {{"eye", {{"x", -1.25}, {"y", -1.5}, {"z", 0.8}}}}}}}};
     figures.push_back(f);
     path_html = "<div class=\"plot\" id=\"fig-path\" style=\"height:" + FormatNumber(f.height_px) + "px\"></div>";
     if (!building_note.empty()) path_html += "<p class=\"note\">" + HtmlEscape(building_note) + "</p>";
@@ -1080,10 +1253,10 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
       why = r->is_string() ? r->get<std::string>() : r->dump();
     }
     if (auto ts = Number(Find(summary, {"crash_time_s", "stop_time_s", "end_time_s", "time_s"}));
-        ts && status != "completed") {
+        ts && !IsGoodStatus(status)) {
       why += (why.empty() ? "" : ", ") + std::string("at t = ") + FormatNumber(*ts) + " s";
     }
-    o << "<div class=\"banner " << (status == "completed" ? "ok" : "bad") << "\">status: " << HtmlEscape(status)
+    o << "<div class=\"banner " << (IsGoodStatus(status) ? "ok" : "bad") << "\">status: " << HtmlEscape(status)
       << (why.empty() ? "" : " (" + HtmlEscape(why) + ")") << "</div>\n";
   }
   o << "<nav><a href=\"#summary\">summary</a>";
@@ -1100,7 +1273,16 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
   if (has_path) {
     o << "<section id=\"path\"><h2>Flight path (x = E, y = N, z = h; drag to rotate)</h2>" << path_html << "</section>\n";
   }
-  o << "</div>\n" << body.str();
+  o << "</div>\n";
+  if (const json* subs = Find(scene, {"sub_runs"}); subs != nullptr && subs->is_array() && !subs->empty()) {
+    o << "<section id=\"runs\"><h2>Runs in this directory</h2><p>";
+    for (const auto& sr : *subs) {
+      const std::string name = sr.is_string() ? sr.get<std::string>() : sr.dump();
+      o << "<a href=\"" << HtmlEscape(name) << "/report.html\">" << HtmlEscape(name) << "</a> ";
+    }
+    o << "</p></section>\n";
+  }
+  o << body.str();
   o << "<section id=\"columns\"><h2>Columns</h2><details open><summary class=\"note\">every column of log.csv"
        "</summary>"
     << stats.str() << "</details></section>\n";
@@ -1148,6 +1330,33 @@ fs::path WriteHtmlReport(const fs::path& run_dir, const HtmlReportOptions& optio
       scene["events"] = j;
     }
   }
+  // The mission runner's side files: waypoints.csv (index,n_m,e_m,h_m,hold_s,release_payload) and
+  // events.csv (t_s,event,...).
+  const json wp_rows = ReadSimpleCsv(run_dir / "waypoints.csv");
+  if (!wp_rows.empty() && !scene.contains("waypoints")) {
+    json wps = json::array();
+    for (json w : wp_rows) {
+      const std::string index = w.contains("index") && w["index"].is_number()
+                                    ? std::to_string(std::llround(w["index"].get<double>()))
+                                    : std::to_string(wps.size());
+      w["name"] = "WP" + index + (w.value("release_payload", 0.0) == 1.0 ? " (release)" : "");
+      wps.push_back(w);
+    }
+    scene["waypoints"] = wps;
+  }
+  for (const json& e : ReadSimpleCsv(run_dir / "events.csv")) {
+    if (!scene.contains("events") || !scene["events"].is_array()) scene["events"] = json::array();
+    scene["events"].push_back(e);
+  }
+  // Sub-runs (a comparison keeps one run directory per controller).
+  std::vector<std::string> subs;
+  for (const auto& entry : fs::directory_iterator(run_dir, ec)) {
+    if (entry.is_directory(ec) && fs::is_regular_file(entry.path() / "log.csv", ec)) {
+      subs.push_back(entry.path().filename().string());
+    }
+  }
+  std::sort(subs.begin(), subs.end());
+  if (!subs.empty()) scene["sub_runs"] = subs;
   HtmlReportOptions opts = options;
   if (opts.title.empty()) {
     // A staged run directory is ".<name>.partial": title it by <name>.

@@ -382,6 +382,64 @@ TEST(HtmlReport, CrashedRunShowsItsStatusAndStillRenders) {
   EXPECT_TRUE(actual->at("x").back().is_null()) << "NaN is written as null (a gap), not as invalid JSON";
 }
 
+TEST(HtmlReport, ReadsTheMissionRunnersWaypointAndEventFiles) {
+  // As `arclmi run package-delivery` writes them: waypoints.csv, events.csv (with strings), and the
+  // release time also in summary.json (it must give one marker, not two).
+  const TimeSeriesLog log = QuadrotorLog();
+  const fs::path dir = WriteRun("side_files", log, {{"mission", "side"}, {"status", "ok"}, {"release_time_s", kReleaseTime_s}});
+  std::ofstream(dir / "waypoints.csv") << "index,n_m,e_m,h_m,hold_s,release_payload\n0,5,0,7.5,0,0\n1,10,0,5,4,1\n";
+  std::ofstream(dir / "events.csv") << "t_s,event,waypoint,error_before_restart_m\n9.8,reached,0,0.017\n"
+                                    << kReleaseTime_s << ",payload-released,,\n";
+  const json figs = FiguresOf(ReadFile(arclmi::report::WriteHtmlReport(dir)));
+  const json* wp = TraceByName(figs, "waypoints");
+  ASSERT_NE(wp, nullptr);
+  EXPECT_EQ((*wp)["text"], json({"WP0", "WP1 (release)"}));
+  EXPECT_EQ((*wp)["y"], json({5, 10}));
+  EXPECT_EQ((*wp)["z"], json({7.5, 5}));
+  const json* rel = TraceByName(figs, "payload release");
+  ASSERT_NE(rel, nullptr);
+  EXPECT_EQ((*rel)["x"].size(), 1u) << "one release, however many files mention it";
+  const json* drop = TraceByName(figs, "package drop");
+  ASSERT_NE(drop, nullptr);
+  EXPECT_EQ((*drop)["z"][1], 0.0) << "the fall line reaches the ground";
+  EXPECT_NE(ReadFile(dir / "report.html").find("banner ok"), std::string::npos) << "status ok is a success";
+}
+
+TEST(HtmlReport, ThesisManipulatorAndComparisonColumnsAreRecognised) {
+  // Columns as the manipulator scenario and the controller comparison write them.
+  TimeSeriesLog manip({"t_s", "xdot_d_radps", "zPz", "zPz_bound", "rho_Nm", "theta_hat_1_per_s2"});
+  TimeSeriesLog comp({"t_s", "h_d_m", "h_arc_lmi_m", "h_drc_m", "altitude_error_arc_lmi_m", "mass_estimate_drc_kg"});
+  for (int i = 0; i < 20; ++i) {
+    manip.Append({0.1 * i, 1.0, 0.5, 1.0, 2.0, 3.0});
+    comp.Append({0.1 * i, 1.0, 1.1, 0.9, 0.1, 1.5});
+  }
+  const json m = FiguresOf(arclmi::report::RenderHtmlReport(manip, nullptr, nullptr));
+  std::string id;
+  TraceByName(m, "xdot_d_radps", &id);
+  EXPECT_EQ(id, "fig-states");
+  TraceByName(m, "zPz", &id);
+  EXPECT_EQ(id, "fig-errors");
+  EXPECT_EQ(TraceByName(m, "zPz")->at("yaxis"), TraceByName(m, "zPz_bound")->at("yaxis"));
+  EXPECT_EQ(TraceByName(m, "zPz_bound")->at("line").value("color", ""), "#d62728");
+  TraceByName(m, "rho_Nm", &id);
+  EXPECT_EQ(id, "fig-control");
+  TraceByName(m, "theta_hat_1_per_s2", &id);
+  ASSERT_EQ(id, "fig-estimates");
+  EXPECT_EQ(FigureById(m, "fig-estimates")->at("layout")["yaxis"]["title"]["text"], "theta_hat_1 [1/s²]");
+
+  const json c = FiguresOf(arclmi::report::RenderHtmlReport(comp, nullptr, nullptr));
+  for (const char* h : {"h_d_m", "h_arc_lmi_m", "h_drc_m"}) {
+    TraceByName(c, h, &id);
+    EXPECT_EQ(id, "fig-position") << h;
+  }
+  EXPECT_EQ(TraceByName(c, "h_arc_lmi_m")->at("yaxis"), TraceByName(c, "h_d_m")->at("yaxis"));
+  TraceByName(c, "altitude_error_arc_lmi_m", &id);
+  EXPECT_EQ(id, "fig-errors");
+  TraceByName(c, "mass_estimate_drc_kg", &id);
+  EXPECT_EQ(id, "fig-mass");
+  EXPECT_EQ(FigureById(c, "fig-path"), nullptr) << "altitude alone is no flight path";
+}
+
 TEST(HtmlReport, WriteReportNamesTheMissingOrBrokenFile) {
   const fs::path empty = FreshDir("empty");
   try {

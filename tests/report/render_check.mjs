@@ -4,14 +4,16 @@
 // saves a screenshot. Prints one JSON object on stdout; exit 0 if the page is clean, 1 if not,
 // 2 if the browser could not be driven.
 //
-//   node render_check.mjs CHROMIUM REPORT.html SCREENSHOT.png [TIMEOUT_MS]
+//   node render_check.mjs CHROMIUM REPORT.html SCREENSHOT.png [TIMEOUT_MS] [full]
+// (`full`: the screenshot is the whole page, not the first 1400x1000 pixels; `#id`: the
+// viewport scrolled to that element)
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 
-const [chromium, htmlPath, pngPath, timeoutArg] = process.argv.slice(2);
+const [chromium, htmlPath, pngPath, timeoutArg, fullPage] = process.argv.slice(2);
 if (!chromium || !htmlPath || !pngPath) {
   console.error('usage: node render_check.mjs CHROMIUM REPORT.html SCREENSHOT.png [TIMEOUT_MS]');
   process.exit(2);
@@ -133,7 +135,16 @@ async function main() {
       heightPx: d.getBoundingClientRect().height,
     }))`);
   result.title = await evaluate('document.title');
-  const shot = await send('Page.captureScreenshot', { format: 'png' }, sessionId);
+  const shotParams = { format: 'png' };
+  if (fullPage && fullPage.startsWith('#')) {  // a viewport shot scrolled to an element
+    await evaluate(`document.querySelector('${fullPage}').scrollIntoView(); 0`);
+    await sleep(300);
+  } else if (fullPage === 'full') {
+    const h = await evaluate('document.documentElement.scrollHeight');
+    shotParams.clip = { x: 0, y: 0, width, height: h, scale: 1 };
+    shotParams.captureBeyondViewport = true;
+  }
+  const shot = await send('Page.captureScreenshot', shotParams, sessionId);
   writeFileSync(pngPath, Buffer.from(shot.data, 'base64'));
   result.screenshot = resolve(pngPath);
   await send('Browser.close').catch(() => {});
