@@ -1108,7 +1108,7 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
                         {"x", Values(ed, idd)},
                         {"y", Values(nd, idd)},
                         {"z", Values(hd, idd)},
-                        {"line", {{"width", 3}, {"color", "#ff7f0e"}, {"dash", "dash"}}}});
+                        {"line", {{"width", 3}, {"color", "#222222"}, {"dash", "dash"}}}});
     }
     if (rows > 0) {
       std::vector<Marker> ends = {{{n.front(), e.front(), h.front()}, "start"}};
@@ -1178,7 +1178,7 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
                   {"xaxis", {{"title", {{"text", "E [m]"}}}, {"zeroline", false}, {"range", ranges[0]}}},
                   {"yaxis", {{"title", {{"text", "N [m]"}}}, {"zeroline", false}, {"range", ranges[1]}}},
                   {"zaxis", {{"title", {{"text", "h [m]"}}}, {"zeroline", false}, {"range", ranges[2]}}},
-                  {"camera", {{"eye", {{"x", -1.25}, {"y", -1.5}, {"z", 0.8}}}}}}}};
+                  {"camera", {{"eye", {{"x", -1.0}, {"y", -1.2}, {"z", 0.65}}}}}}}};
     figures.push_back(f);
     path_html = "<div class=\"plot\" id=\"fig-path\" style=\"height:" + FormatNumber(f.height_px) + "px\"></div>";
     if (!building_note.empty()) path_html += "<p class=\"note\">" + HtmlEscape(building_note) + "</p>";

@@ -18,7 +18,7 @@ if (!chromium || !htmlPath || !pngPath) {
   console.error('usage: node render_check.mjs CHROMIUM REPORT.html SCREENSHOT.png [TIMEOUT_MS]');
   process.exit(2);
 }
-const timeoutMs = Number(timeoutArg || 90000);
+const timeoutMs = Number(timeoutArg || 240000);  // generous: CI runs tests in parallel on 2 cores
 const width = 1400;
 const height = 1000;
 
