@@ -37,7 +37,11 @@ void BM_BuildingInspection(benchmark::State& state) {
 }
 
 // Argument: controller rate [Hz] over the 1 ms plant (1000 = controller every plant step).
-BENCHMARK(BM_PackageDelivery)->Arg(1000)->Arg(500)->Arg(250)->UseManualTime()
+BENCHMARK(BM_PackageDelivery)
+    ->Arg(1000)
+    ->Arg(500)
+    ->Arg(250)
+    ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildingInspection)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 

@@ -18,8 +18,7 @@ HeadingProfile::HeadingProfile(double psi_i_rad, double dpsi_rad, double a_per_s
     : psi_i_(psi_i_rad), dpsi_(dpsi_rad), a_(a_per_s) {
   if (!std::isfinite(psi_i_rad) || !std::isfinite(dpsi_rad)) {
     std::ostringstream msg;
-    msg << "heading psi_i = " << psi_i_rad << " rad, dpsi = " << dpsi_rad
-        << " rad: must be finite";
+    msg << "heading psi_i = " << psi_i_rad << " rad, dpsi = " << dpsi_rad << " rad: must be finite";
     throw std::invalid_argument(msg.str());
   }
   if (!std::isfinite(a_per_s) || a_per_s <= 0.0) {

@@ -36,9 +36,9 @@ AxisSample AxisTrajectory::Evaluate(double t_s) const {
   const double move = x_f_ - x_i_;
   const double e = std::exp(-a * t);
   AxisSample s;
-  s.x = x_f_ - move * (1.0 + a * t) * e + x_dot_i_ * t * e;                      // (3.81)
-  s.x_dot = e * (x_dot_i_ + a * t * (move * a - x_dot_i_));                       // (3.82)
-  s.x_ddot = -a * e * (move * a * (a * t - 1.0) + x_dot_i_ * (2.0 - a * t));      // (3.83)
+  s.x = x_f_ - move * (1.0 + a * t) * e + x_dot_i_ * t * e;                   // (3.81)
+  s.x_dot = e * (x_dot_i_ + a * t * (move * a - x_dot_i_));                   // (3.82)
+  s.x_ddot = -a * e * (move * a * (a * t - 1.0) + x_dot_i_ * (2.0 - a * t));  // (3.83)
   return s;
 }
 
@@ -50,9 +50,8 @@ double InitialDesiredAcceleration(double move_m, double x_dot_i_mps, double a_pe
   return move_m * a_per_s * a_per_s - 2.0 * x_dot_i_mps * a_per_s;  // (3.84)
 }
 
-ParameterResult OptimalTrajectoryParameter(double move_m, double x_dot_i_mps,
-                                           double x_ddot_i_mps2, double a_min_per_s,
-                                           double a_max_per_s) {
+ParameterResult OptimalTrajectoryParameter(double move_m, double x_dot_i_mps, double x_ddot_i_mps2,
+                                           double a_min_per_s, double a_max_per_s) {
   RequireFinite(move_m, "move x_f - x_i", "m");
   RequireFinite(x_dot_i_mps, "x_dot_i", "m/s");
   RequireFinite(x_ddot_i_mps2, "x_ddot_i", "m/s^2");
@@ -118,7 +117,8 @@ void TrajectoryParameterConfig::Validate() const {
   };
   if (!std::isfinite(fixed_a_per_s) || fixed_a_per_s <= 0.0)
     fail("fixed_a_per_s", fixed_a_per_s, "(0, inf)");
-  if (!std::isfinite(a_min_per_s) || a_min_per_s <= 0.0) fail("a_min_per_s", a_min_per_s, "(0, inf)");
+  if (!std::isfinite(a_min_per_s) || a_min_per_s <= 0.0)
+    fail("a_min_per_s", a_min_per_s, "(0, inf)");
   if (!std::isfinite(a_max_per_s) || a_max_per_s < a_min_per_s)
     fail("a_max_per_s", a_max_per_s, "[a_min_per_s, inf)");
 }

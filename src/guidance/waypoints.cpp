@@ -26,10 +26,14 @@ std::string WaypointActionName(WaypointAction action) {
 
 std::string GuidanceEventName(GuidanceEvent::Kind kind) {
   switch (kind) {
-    case GuidanceEvent::Kind::kReached: return "reached";
-    case GuidanceEvent::Kind::kHoldDone: return "hold-done";
-    case GuidanceEvent::Kind::kAction: return "action";
-    case GuidanceEvent::Kind::kComplete: return "complete";
+    case GuidanceEvent::Kind::kReached:
+      return "reached";
+    case GuidanceEvent::Kind::kHoldDone:
+      return "hold-done";
+    case GuidanceEvent::Kind::kAction:
+      return "action";
+    case GuidanceEvent::Kind::kComplete:
+      return "complete";
   }
   return "unknown";
 }
@@ -56,13 +60,15 @@ WaypointGuidance::WaypointGuidance(const GuidanceConfig& config, std::vector<Way
     if (!std::isfinite(w.north_m)) FailField(at + "north_m", w.north_m, "m", "finite");
     if (!std::isfinite(w.east_m)) FailField(at + "east_m", w.east_m, "m", "finite");
     if (!std::isfinite(w.altitude_m)) FailField(at + "altitude_m", w.altitude_m, "m", "finite");
-    if (!std::isfinite(w.hold_s) || w.hold_s < 0.0) FailField(at + "hold_s", w.hold_s, "s", "[0, inf)");
+    if (!std::isfinite(w.hold_s) || w.hold_s < 0.0)
+      FailField(at + "hold_s", w.hold_s, "s", "[0, inf)");
     if (!std::isfinite(w.action_delay_s) || w.action_delay_s < 0.0 || w.action_delay_s > w.hold_s)
       FailField(at + "action_delay_s", w.action_delay_s, "s",
                 "[0, hold_s = " + std::to_string(w.hold_s) + "]");
   }
   if (!std::isfinite(t0_s) || !AllFinite(p_N_m) || !AllFinite(v_N_mps) || !std::isfinite(psi0_rad))
-    throw std::invalid_argument("WaypointGuidance: initial time, position, velocity and heading must be finite");
+    throw std::invalid_argument(
+        "WaypointGuidance: initial time, position, velocity and heading must be finite");
   heading_ = HeadingProfile(psi0_rad, 0.0, config_.heading_a_per_s);
   t_start_ = t0_s;
   Restart(t0_s, p_N_m, v_N_mps, Eigen::Vector3d::Zero(), /*turn=*/true);
@@ -117,8 +123,8 @@ Reference WaypointGuidance::Update(double t_s, const Eigen::Vector3d& p_N_m,
   };
   if (!std::isfinite(t_s)) return finish(last_);
   if (!AllFinite(p_N_m) || !AllFinite(v_N_mps)) return finish(Evaluate(t_s));
-  const Eigen::Vector3d acc = AllFinite(a_estimate_N_mps2) ? a_estimate_N_mps2
-                                                           : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d acc =
+      AllFinite(a_estimate_N_mps2) ? a_estimate_N_mps2 : Eigen::Vector3d::Zero();
   auto error_now = [&] { return (Evaluate(t_s).p_d_N_m - p_N_m).norm(); };
   auto push = [&](GuidanceEvent::Kind kind, double err) {
     GuidanceEvent e;
@@ -166,7 +172,9 @@ Reference WaypointGuidance::Update(double t_s, const Eigen::Vector3d& p_N_m,
     fire_action_if_due();
     if (t_s >= hold_start_s_ + waypoints_[index_].hold_s) {
       const bool last = index_ + 1 >= waypoints_.size();
-      if (t_s > hold_start_s_) push(GuidanceEvent::Kind::kHoldDone, last ? std::numeric_limits<double>::quiet_NaN() : error_now());
+      if (t_s > hold_start_s_)
+        push(GuidanceEvent::Kind::kHoldDone,
+             last ? std::numeric_limits<double>::quiet_NaN() : error_now());
       advance();
     }
   }

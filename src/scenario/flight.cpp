@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -84,11 +84,16 @@ struct ControlOutput {
 
 const char* ToString(FlightStatus status) {
   switch (status) {
-    case FlightStatus::kOk: return "ok";
-    case FlightStatus::kNonFiniteState: return "non-finite-state";
-    case FlightStatus::kGroundContact: return "ground-contact";
-    case FlightStatus::kAttitudeLimit: return "attitude-limit";
-    case FlightStatus::kDesignFailed: return "design-failed";
+    case FlightStatus::kOk:
+      return "ok";
+    case FlightStatus::kNonFiniteState:
+      return "non-finite-state";
+    case FlightStatus::kGroundContact:
+      return "ground-contact";
+    case FlightStatus::kAttitudeLimit:
+      return "attitude-limit";
+    case FlightStatus::kDesignFailed:
+      return "design-failed";
   }
   return "unknown";
 }
@@ -98,7 +103,8 @@ void FlightConfig::Validate() const {
   controller_model.Validate();
   autopilot.Validate();
   if (payload) payload->Validate();
-  if (!std::isfinite(duration_s) || duration_s <= 0.0) Fail("duration_s", duration_s, "(0, inf)", "s");
+  if (!std::isfinite(duration_s) || duration_s <= 0.0)
+    Fail("duration_s", duration_s, "(0, inf)", "s");
   if (!std::isfinite(plant_dt_s) || plant_dt_s <= 0.0 || plant_dt_s > 0.01)
     Fail("plant_dt_s", plant_dt_s, "(0, 0.01]", "s");
   (void)sim::LoopTiming::FromRates(plant_dt_s, controller_rate_hz);  // throws with its message
@@ -106,29 +112,58 @@ void FlightConfig::Validate() const {
     Fail("log_period_s", log_period_s, "(0, inf)", "s");
   if (!std::isfinite(max_tilt_deg) || max_tilt_deg <= 0.0 || max_tilt_deg > 180.0)
     Fail("max_tilt_deg", max_tilt_deg, "(0, 180]", "deg");
-  if (!std::isfinite(ground_altitude_m)) Fail("ground_altitude_m", ground_altitude_m, "finite", "m");
+  if (!std::isfinite(ground_altitude_m))
+    Fail("ground_altitude_m", ground_altitude_m, "finite", "m");
   if (!initial_p_N_m.allFinite() || !initial_v_N_mps.allFinite() || !std::isfinite(initial_psi_rad))
-    throw std::invalid_argument("flight.initial_*: the initial position, velocity and heading must be finite");
+    throw std::invalid_argument(
+        "flight.initial_*: the initial position, velocity and heading must be finite");
   if (-initial_p_N_m.z() <= ground_altitude_m)
     Fail("initial altitude", -initial_p_N_m.z(), "> ground_altitude_m", "m");
   if (const auto* plan = std::get_if<WaypointPlan>(&reference)) {
     plan->config.Validate();
-    if (plan->waypoints.empty()) throw std::invalid_argument("flight.waypoints: empty list (need >= 1)");
+    if (plan->waypoints.empty())
+      throw std::invalid_argument("flight.waypoints: empty list (need >= 1)");
   }
   if (gust_window_s && !(gust_window_s->second >= gust_window_s->first))
     Fail("gust_window_s.end", gust_window_s->second, ">= start", "s");
 }
 
 std::vector<std::string> FlightLogColumns() {
-  return {"t_s",          "n_m",          "e_m",          "h_m",
-          "n_d_m",        "e_d_m",        "h_d_m",        "v_n_mps",
-          "v_e_mps",      "h_dot_mps",    "phi_rad",      "theta_rad",
-          "psi_rad",      "phi_cmd_rad",  "theta_cmd_rad", "psi_cmd_rad",
-          "omega1_radps", "omega2_radps", "omega3_radps", "omega4_radps",
-          "omega1_ratio", "omega2_ratio", "omega3_ratio", "omega4_ratio",
-          "thrust_newton", "wind_n_mps",  "wind_e_mps",   "wind_d_mps",
-          "mass_true_kg", "mass_estimate_kg", "position_error_m", "altitude_error_m",
-          "rotor_saturated", "waypoint_index", "payload_on_board"};
+  return {"t_s",
+          "n_m",
+          "e_m",
+          "h_m",
+          "n_d_m",
+          "e_d_m",
+          "h_d_m",
+          "v_n_mps",
+          "v_e_mps",
+          "h_dot_mps",
+          "phi_rad",
+          "theta_rad",
+          "psi_rad",
+          "phi_cmd_rad",
+          "theta_cmd_rad",
+          "psi_cmd_rad",
+          "omega1_radps",
+          "omega2_radps",
+          "omega3_radps",
+          "omega4_radps",
+          "omega1_ratio",
+          "omega2_ratio",
+          "omega3_ratio",
+          "omega4_ratio",
+          "thrust_newton",
+          "wind_n_mps",
+          "wind_e_mps",
+          "wind_d_mps",
+          "mass_true_kg",
+          "mass_estimate_kg",
+          "position_error_m",
+          "altitude_error_m",
+          "rotor_saturated",
+          "waypoint_index",
+          "payload_on_board"};
 }
 
 FlightResult FlyMission(const FlightConfig& config) {
@@ -171,7 +206,8 @@ FlightResult FlyMission(const FlightConfig& config) {
     m.waypoints_total = plan->waypoints.size();
   }
 
-  const sim::LoopTiming timing = sim::LoopTiming::FromRates(config.plant_dt_s, config.controller_rate_hz);
+  const sim::LoopTiming timing =
+      sim::LoopTiming::FromRates(config.plant_dt_s, config.controller_rate_hz);
   const double control_dt = timing.ControlPeriodS();
   const double omega_max = base.omega_max_radps;
 
@@ -229,7 +265,8 @@ FlightResult FlyMission(const FlightConfig& config) {
       sum_sq_error += position_error * position_error;
     }
     for (const Building& b : config.buildings) {
-      m.min_building_clearance_m = std::min(m.min_building_clearance_m, DistanceToBuilding(s.p_N, b));
+      m.min_building_clearance_m =
+          std::min(m.min_building_clearance_m, DistanceToBuilding(s.p_N, b));
     }
     ++n_control;
     if (cmd.any_rotor_saturated) ++n_saturated;
@@ -242,7 +279,8 @@ FlightResult FlyMission(const FlightConfig& config) {
       ++n_late;
     }
     if (m.release_time_s && !after_release_recorded && t_s >= *m.release_time_s + 5.0) {
-      m.mass_error_5s_after_release = std::abs(cmd.mass_estimate_kg - params.mass_kg) / params.mass_kg;
+      m.mass_error_5s_after_release =
+          std::abs(cmd.mass_estimate_kg - params.mass_kg) / params.mass_kg;
       after_release_recorded = true;
     }
 
@@ -313,17 +351,19 @@ FlightResult FlyMission(const FlightConfig& config) {
     const double cos_tilt = CosTilt(s);
     lowest_cos_tilt = std::min(lowest_cos_tilt, cos_tilt);
     if (cos_tilt < min_cos_tilt) {
-      return stop(FlightStatus::kAttitudeLimit, t_s, std::acos(std::clamp(cos_tilt, -1.0, 1.0)) * kRadToDeg);
+      return stop(FlightStatus::kAttitudeLimit, t_s,
+                  std::acos(std::clamp(cos_tilt, -1.0, 1.0)) * kRadToDeg);
     }
-    m.max_rotor_speed_ratio = std::max(m.max_rotor_speed_ratio, s.omega_radps.maxCoeff() / omega_max);
+    m.max_rotor_speed_ratio =
+        std::max(m.max_rotor_speed_ratio, s.omega_radps.maxCoeff() / omega_max);
     return true;
   };
 
   result.log.Reserve(static_cast<std::size_t>(config.duration_s / config.log_period_s) + 2);
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = ThreadCpuSeconds();
-  const auto loop = sim::RunZeroOrderHoldLoop(s0, 0.0, config.duration_s, timing, controller, step,
-                                              observer);
+  const auto loop =
+      sim::RunZeroOrderHoldLoop(s0, 0.0, config.duration_s, timing, controller, step, observer);
   m.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   m.cpu_time_s = ThreadCpuSeconds() - cpu_start;

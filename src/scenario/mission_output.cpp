@@ -30,8 +30,8 @@ void WriteWaypointsCsv(const fs::path& dir, const FlightResult& f) {
   if (const auto* plan = std::get_if<WaypointPlan>(&f.config.reference)) {
     for (std::size_t i = 0; i < plan->waypoints.size(); ++i) {
       const guidance::Waypoint& w = plan->waypoints[i];
-      s << i << "," << w.north_m << "," << w.east_m << "," << w.altitude_m << "," << w.hold_s
-        << "," << (w.action == guidance::WaypointAction::kReleasePayload ? 1 : 0) << "\n";
+      s << i << "," << w.north_m << "," << w.east_m << "," << w.altitude_m << "," << w.hold_s << ","
+        << (w.action == guidance::WaypointAction::kReleasePayload ? 1 : 0) << "\n";
     }
   }
   report::WriteTextFile(dir / "waypoints.csv", s.str());
@@ -71,8 +71,8 @@ void WriteReleaseCsv(const fs::path& dir, const FlightResult& f) {
 }
 
 std::string Title(const FlightResult& f, const std::string& what) {
-  return "set title '" + f.config.name + " (" +
-         autopilot::ToString(f.config.autopilot.type) + "): " + what + "' noenhanced\n";
+  return "set title '" + f.config.name + " (" + autopilot::ToString(f.config.autopilot.type) +
+         "): " + what + "' noenhanced\n";
 }
 
 void PlotFlight(const fs::path& dir, const FlightResult& f) {
@@ -106,23 +106,25 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
   int obj = 1;
   for (const Building& b : f.config.buildings) {
     const double top = std::min(b.height_m, std::ceil(h_hi + 1.0));
-    const double x0 = std::max(b.east_min_m, e_mid - span / 2), x1 = std::min(b.east_max_m, e_mid + span / 2);
-    const double y0 = std::max(b.north_min_m, n_mid - span / 2), y1 = std::min(b.north_max_m, n_mid + span / 2);
+    const double x0 = std::max(b.east_min_m, e_mid - span / 2),
+                 x1 = std::min(b.east_max_m, e_mid + span / 2);
+    const double y0 = std::max(b.north_min_m, n_mid - span / 2),
+                 y1 = std::min(b.north_max_m, n_mid + span / 2);
     for (double z : {0.0, top}) {
       gp << "set arrow " << obj++ << " from " << x0 << "," << y1 << "," << z << " to " << x1 << ","
          << y1 << "," << z << " nohead lc rgb '#8c564b' lw 2\n";
       gp << "set arrow " << obj++ << " from " << x0 << "," << y0 << "," << z << " to " << x0 << ","
          << y1 << "," << z << " nohead lc rgb '#8c564b' lw 2\n";
     }
-    gp << "set arrow " << obj++ << " from " << x0 << "," << y1 << ",0 to " << x0 << "," << y1
-       << "," << top << " nohead lc rgb '#8c564b' lw 2\n";
+    gp << "set arrow " << obj++ << " from " << x0 << "," << y1 << ",0 to " << x0 << "," << y1 << ","
+       << top << " nohead lc rgb '#8c564b' lw 2\n";
     gp << "set label " << obj++ << " 'building corner' at " << x0 + 0.3 << "," << y1 - 0.3 << ","
        << top << " tc rgb '#8c564b'\n";
   }
-  gp
-     << "splot " << log << " using 'e_m':'n_m':'h_m' with lines lw 2 lc rgb '#1f4e9c' title 'flown', "
-     << log << " using 'e_d_m':'n_d_m':'h_d_m' with lines dt 2 lc rgb 'black' title 'desired', "
-     << log << " using 'e_m':'n_m':(0) with lines lc rgb '#bbbbbb' title 'ground track'";
+  gp << "splot " << log
+     << " using 'e_m':'n_m':'h_m' with lines lw 2 lc rgb '#1f4e9c' title 'flown', " << log
+     << " using 'e_d_m':'n_d_m':'h_d_m' with lines dt 2 lc rgb 'black' title 'desired', " << log
+     << " using 'e_m':'n_m':(0) with lines lc rgb '#bbbbbb' title 'ground track'";
   if (has_waypoints) {
     gp << ", 'waypoints.csv' using 'e_m':'n_m':'h_m' with impulses dt 3 lc rgb '#2ca02c' notitle"
        << ", 'waypoints.csv' using 'e_m':'n_m':'h_m' with points pt 7 ps 2.5 lc rgb '#2ca02c' "
@@ -132,7 +134,8 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
     gp << ", 'release.csv' using 'e_m':'n_m':'h_m' with lines dt 2 lw 2 lc rgb 'red' "
           "title 'package drop'";
   }
-  gp << ", " << log << " every ::0::0 using 'e_m':'n_m':'h_m' with points pt 3 ps 3 lc rgb "
+  gp << ", " << log
+     << " every ::0::0 using 'e_m':'n_m':'h_m' with points pt 3 ps 3 lc rgb "
         "'black' title 'start'\n";
   report::RunGnuplot(gp.str(), dir);
 
@@ -140,17 +143,18 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
   gp.str("");
   gp << report::GnuplotPngPreamble("altitude.png") << Title(f, "altitude")
      << "set xlabel 't [s]'\nset ylabel 'h [m]'\n"
-     << "plot " << log << " using 't_s':'h_m' with lines lw 2 lc rgb '#1f4e9c' title 'h', "
-     << log << " using 't_s':'h_d_m' with lines dt 2 lc rgb 'black' title 'h_d'\n";
+     << "plot " << log << " using 't_s':'h_m' with lines lw 2 lc rgb '#1f4e9c' title 'h', " << log
+     << " using 't_s':'h_d_m' with lines dt 2 lc rgb 'black' title 'h_d'\n";
   report::RunGnuplot(gp.str(), dir);
 
   // Figure 3.11 / 3.19: error norm and altitude error, with the thesis's claim.
   gp.str("");
-  const double top = 1.25 * std::max(f.config.claimed_max_position_error_m,
-                                     f.metrics.max_position_error_m);
+  const double top =
+      1.25 * std::max(f.config.claimed_max_position_error_m, f.metrics.max_position_error_m);
   gp << report::GnuplotPngPreamble("errors.png") << Title(f, "tracking errors")
      << "set xlabel 't [s]'\nset ylabel 'error [m]'\nset yrange [0:" << top << "]\n"
-     << "plot " << log << " using 't_s':'position_error_m' with lines lw 2 lc rgb '#1f4e9c' "
+     << "plot " << log
+     << " using 't_s':'position_error_m' with lines lw 2 lc rgb '#1f4e9c' "
         "title '||{/Symbol x}_e||', "
      << log << " using 't_s':'altitude_error_m' with lines lc rgb '#d62728' title '|h_e|'";
   if (f.config.claimed_max_position_error_m > 0) {
@@ -162,8 +166,9 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
 
   // Figure 3.12 / 3.20: roll, pitch, yaw and their commands.
   gp.str("");
-  gp << report::GnuplotPngPreamble("angles.png", 1000, 900)
-     << "set multiplot layout 3,1 title '" << f.config.name << ": attitude (solid) and command "
+  gp << report::GnuplotPngPreamble("angles.png", 1000, 900) << "set multiplot layout 3,1 title '"
+     << f.config.name
+     << ": attitude (solid) and command "
         "(dashed)' noenhanced\nset key inside right top\nd = 180/pi\n";
   const char* names[3][3] = {{"phi_rad", "phi_cmd_rad", "{/Symbol f} [deg]"},
                              {"theta_rad", "theta_cmd_rad", "{/Symbol q} [deg]"},
@@ -172,7 +177,8 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
     const char* const* col = names[a];
     gp << "set ylabel '" << col[2] << "'\n"
        << (a == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n") << "plot " << log
-       << " using 't_s':(column('" << col[0] << "')*d) with lines lw 2 lc rgb '#1f4e9c' title "
+       << " using 't_s':(column('" << col[0]
+       << "')*d) with lines lw 2 lc rgb '#1f4e9c' title "
           "'flown', "
        << log << " using 't_s':(column('" << col[1]
        << "')*d) with lines dt 2 lc rgb 'black' title 'command'\n";
@@ -205,7 +211,8 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
   gp.str("");
   gp << report::GnuplotPngPreamble("mass.png") << Title(f, "total mass")
      << "set xlabel 't [s]'\nset ylabel 'mass [kg]'\n"
-     << "plot " << log << " using 't_s':'mass_estimate_kg' with lines lw 2 lc rgb '#1f4e9c' "
+     << "plot " << log
+     << " using 't_s':'mass_estimate_kg' with lines lw 2 lc rgb '#1f4e9c' "
         "title 'estimate', "
      << log << " using 't_s':'mass_true_kg' with lines dt 2 lw 2 lc rgb '#d62728' title 'true'\n";
   report::RunGnuplot(gp.str(), dir);
@@ -228,7 +235,8 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   if (!f.config.buildings.empty()) j["min_building_clearance_m"] = m.min_building_clearance_m;
   j["mass_estimate_final_kg"] = m.mass_estimate_final_kg;
   j["true_mass_final_kg"] = m.true_mass_final_kg;
-  j["release_time_s"] = m.release_time_s ? nlohmann::json(*m.release_time_s) : nlohmann::json(nullptr);
+  j["release_time_s"] =
+      m.release_time_s ? nlohmann::json(*m.release_time_s) : nlohmann::json(nullptr);
   j["mass_estimate_error_before_release"] = NumberOrNull(m.mass_error_before_release);
   j["mass_estimate_error_5s_after_release"] = NumberOrNull(m.mass_error_5s_after_release);
   j["completed"] = m.completed;
@@ -292,7 +300,8 @@ void WriteComparisonOutputs(const fs::path& dir, const std::vector<FlightResult>
   std::vector<std::string> keys;
   for (const FlightResult& f : flights) {
     std::string key = autopilot::ToString(f.config.autopilot.type);
-    for (char& ch : key) if (ch == '-') ch = '_';
+    for (char& ch : key)
+      if (ch == '-') ch = '_';
     keys.push_back(key);
     cols.push_back("h_" + key + "_m");
     cols.push_back("altitude_error_" + key + "_m");
@@ -369,7 +378,8 @@ void WriteComparisonOutputs(const fs::path& dir, const std::vector<FlightResult>
   gp << report::GnuplotPngPreamble("comparison_mass.png")
      << "set title 'controller comparison: total mass estimate'\nset xlabel 't [s]'\n"
         "set ylabel 'mass [kg]'\n"
-     << "plot " << csv << " using 't_s':'mass_true_kg' with lines dt 2 lw 2 lc rgb 'black' "
+     << "plot " << csv
+     << " using 't_s':'mass_true_kg' with lines dt 2 lw 2 lc rgb 'black' "
         "title 'true'";
   for (const std::string& k : keys) {
     gp << ", " << csv << " using 't_s':'mass_estimate_" << k << "_kg' with lines title '" << k

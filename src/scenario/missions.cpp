@@ -89,8 +89,8 @@ MissionRunReport FinishReport(const std::string& name, report::StagedDirectory& 
   r.ok = ok;
   r.summary = std::move(summary);
   std::ostringstream msg;
-  msg << name << ": " << (ok ? "completed" : "FAILED") << "\n" << details
-      << "results in " << r.out_dir.string() << "\n";
+  msg << name << ": " << (ok ? "completed" : "FAILED") << "\n"
+      << details << "results in " << r.out_dir.string() << "\n";
   r.message = msg.str();
   return r;
 }
@@ -182,11 +182,9 @@ FlightConfig BuildingInspectionConfig(std::uint64_t seed) {
   WaypointPlan plan;
   plan.config = MissionGuidance();
   plan.waypoints = {
-      Waypoint{0.0, 0.0, 10.0},
-      Waypoint{5.0, 0.0, 10.0},
+      Waypoint{0.0, 0.0, 10.0},  Waypoint{5.0, 0.0, 10.0},
       Waypoint{10.0, 0.0, 10.0},  // the corner
-      Waypoint{10.0, 5.0, 10.0},
-      Waypoint{10.0, 10.0, 10.0, /*hold_s=*/5.0},
+      Waypoint{10.0, 5.0, 10.0}, Waypoint{10.0, 10.0, 10.0, /*hold_s=*/5.0},
   };
   c.reference = plan;
   // The building: its corner at (N, E) = (9, 1), 1 m from both legs of the path and sqrt(2) m
@@ -247,7 +245,8 @@ MissionRunReport RunControllerComparison(const MissionRunOptions& options) {
     std::filesystem::create_directories(sub);
     WriteFlightOutputs(sub, f, options.plots, &summary[name]);
     ok = ok && f.metrics.completed;
-    details << " " << name << ":\n" << OneLine(f) << "  max |h_e| in the gust (5-12 s) "
+    details << " " << name << ":\n"
+            << OneLine(f) << "  max |h_e| in the gust (5-12 s) "
             << f.metrics.max_altitude_error_gust_m << " m, mean |h_e| after 15 s "
             << f.metrics.mean_altitude_error_after_m << " m\n";
   }

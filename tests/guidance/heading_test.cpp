@@ -46,9 +46,9 @@ TEST(PlanHeading, TurnsTheShortWayAcrossTheBranchCut) {
 }
 
 TEST(PlanHeading, BearingIsClockwiseFromNorth) {
-  EXPECT_NEAR(PlanHeading(0, 0, 5, 1, 0.5).dpsi_rad(), 90 * kDeg, kExactTol);   // east
-  EXPECT_NEAR(PlanHeading(0, -5, 0, 1, 0.5).dpsi_rad(), 180 * kDeg, kExactTol); // south
-  EXPECT_NEAR(PlanHeading(0, 0, -5, 1, 0.5).dpsi_rad(), -90 * kDeg, kExactTol); // west
+  EXPECT_NEAR(PlanHeading(0, 0, 5, 1, 0.5).dpsi_rad(), 90 * kDeg, kExactTol);    // east
+  EXPECT_NEAR(PlanHeading(0, -5, 0, 1, 0.5).dpsi_rad(), 180 * kDeg, kExactTol);  // south
+  EXPECT_NEAR(PlanHeading(0, 0, -5, 1, 0.5).dpsi_rad(), -90 * kDeg, kExactTol);  // west
   // psi_i unwrapped by several turns: still the short way (errata 20's failure of line 3).
   EXPECT_NEAR(PlanHeading(4 * kPi + 0.1, 5, 0, 1, 0.5).dpsi_rad(), -0.1, 1e-12);
 }
@@ -65,8 +65,8 @@ TEST(HeadingProfile, RateNeverExceedsPiA) {
   const double a = 0.5;
   for (double bearing = -179.0; bearing <= 180.0; bearing += 7.0) {
     for (double psi_i_deg : {-175.0, -30.0, 0.0, 95.0, 178.0, 545.0}) {
-      const HeadingProfile h = PlanHeading(psi_i_deg * kDeg, std::cos(bearing * kDeg),
-                                           std::sin(bearing * kDeg), a, 0.5);
+      const HeadingProfile h =
+          PlanHeading(psi_i_deg * kDeg, std::cos(bearing * kDeg), std::sin(bearing * kDeg), a, 0.5);
       EXPECT_LE(std::abs(h.dpsi_rad()), kPi + 1e-12);
       EXPECT_LE(h.MaxRate(), kPi * a + 1e-12);
       EXPECT_NEAR(std::abs(h.Evaluate(0).psi_dot_radps), h.MaxRate(), kExactTol);
@@ -80,10 +80,11 @@ TEST(HeadingProfile, DerivativesMatchNumericalDifferentiation) {
   const HeadingProfile h(0.3, -2.5, 0.7);
   EXPECT_NEAR(h.Evaluate(0).psi_rad, 0.3, kExactTol);
   for (double t = 0.1; t < 10.0; t += 0.31) {
-    const double fd_rate = (h.Evaluate(t + kFdStep).psi_rad - h.Evaluate(t - kFdStep).psi_rad) /
-                           (2 * kFdStep);
-    const double fd_acc = (h.Evaluate(t + kFdStep).psi_dot_radps -
-                           h.Evaluate(t - kFdStep).psi_dot_radps) / (2 * kFdStep);
+    const double fd_rate =
+        (h.Evaluate(t + kFdStep).psi_rad - h.Evaluate(t - kFdStep).psi_rad) / (2 * kFdStep);
+    const double fd_acc =
+        (h.Evaluate(t + kFdStep).psi_dot_radps - h.Evaluate(t - kFdStep).psi_dot_radps) /
+        (2 * kFdStep);
     EXPECT_NEAR(h.Evaluate(t).psi_dot_radps, fd_rate, kFdTol);
     EXPECT_NEAR(h.Evaluate(t).psi_ddot_radps2, fd_acc, kFdTol);
   }

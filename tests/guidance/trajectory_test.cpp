@@ -17,8 +17,8 @@ constexpr double kFdTol = 1e-7;      // O(h^2) truncation + rounding of the cent
 struct Case {
   double x_i, x_dot_i, x_f, a;
 };
-const Case kCases[] = {{0, 0, 5, 0.5}, {0, 0, 5, 1.0}, {10, -0.3, 5, 0.5}, {-2, 1.5, 3, 0.7},
-                       {4, 2.0, 4, 0.3}, {1, -1, -6, 2.0}};
+const Case kCases[] = {{0, 0, 5, 0.5},    {0, 0, 5, 1.0},   {10, -0.3, 5, 0.5},
+                       {-2, 1.5, 3, 0.7}, {4, 2.0, 4, 0.3}, {1, -1, -6, 2.0}};
 
 TEST(AxisTrajectory, StartsAtTheInitialPositionAndVelocity) {
   for (const Case& c : kCases) {
@@ -73,7 +73,7 @@ TEST(AxisTrajectory, InitialAccelerationIsThesisValueAnd384) {
 TEST(AxisTrajectory, FractionOfTheMoveAt5OverAAnd664OverA) {
   for (double a : {0.3, 0.5, 1.0}) {
     const AxisTrajectory traj(0, 0, 1.0, a);
-    EXPECT_NEAR(traj.Evaluate(5.0 / a).x, 0.96, 0.001);    // 1 - 6 e^-5 = 0.9596
+    EXPECT_NEAR(traj.Evaluate(5.0 / a).x, 0.96, 0.001);     // 1 - 6 e^-5 = 0.9596
     EXPECT_NEAR(traj.Evaluate(6.64 / a).x, 0.990, 0.0005);  // 1 - 7.64 e^-6.64 = 0.9900
     EXPECT_LT(traj.Evaluate(4.9 / a).x, 0.96);
   }

@@ -14,7 +14,11 @@ using Kind = GuidanceEvent::Kind;
 
 std::vector<Waypoint> TwoWaypoints() {
   Waypoint w0{5.0, 0.0, 10.0};
-  Waypoint w1{5.0, 5.0, 10.0, /*hold_s=*/2.0, WaypointAction::kReleasePayload,
+  Waypoint w1{5.0,
+              5.0,
+              10.0,
+              /*hold_s=*/2.0,
+              WaypointAction::kReleasePayload,
               /*action_delay_s=*/1.0};
   return {w0, w1};
 }
@@ -136,13 +140,14 @@ TEST(SinusoidalAltitudeReference, DerivativesAreConsistent) {
   for (double t = 0.0; t < 30.0; t += 1.3) {
     const Reference r = s.Evaluate(t);
     EXPECT_NEAR(-r.p_d_N_m.z(), 10 + std::sin(0.5 * t), kExactTol);
-    EXPECT_NEAR(r.v_d_N_mps.z(),
-                (s.Evaluate(t + kStep).p_d_N_m.z() - s.Evaluate(t - kStep).p_d_N_m.z()) / (2 * kStep),
-                kTol);
-    EXPECT_NEAR(r.a_d_N_mps2.z(),
-                (s.Evaluate(t + kStep).v_d_N_mps.z() - s.Evaluate(t - kStep).v_d_N_mps.z()) /
-                    (2 * kStep),
-                kTol);
+    EXPECT_NEAR(
+        r.v_d_N_mps.z(),
+        (s.Evaluate(t + kStep).p_d_N_m.z() - s.Evaluate(t - kStep).p_d_N_m.z()) / (2 * kStep),
+        kTol);
+    EXPECT_NEAR(
+        r.a_d_N_mps2.z(),
+        (s.Evaluate(t + kStep).v_d_N_mps.z() - s.Evaluate(t - kStep).v_d_N_mps.z()) / (2 * kStep),
+        kTol);
   }
 }
 

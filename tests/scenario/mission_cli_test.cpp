@@ -48,11 +48,16 @@ nlohmann::json ReadJson(const fs::path& p) {
   return nlohmann::json::parse(in);
 }
 
-const char* kSummaryKeys[] = {"max_position_error_m",   "rms_position_error_m",
-                              "max_altitude_error_m",   "max_rotor_speed_ratio",
-                              "rotor_saturation_fraction", "mass_estimate_final_kg",
-                              "true_mass_final_kg",     "completed",
-                              "status",                 "sim_time_s",
+const char* kSummaryKeys[] = {"max_position_error_m",
+                              "rms_position_error_m",
+                              "max_altitude_error_m",
+                              "max_rotor_speed_ratio",
+                              "rotor_saturation_fraction",
+                              "mass_estimate_final_kg",
+                              "true_mass_final_kg",
+                              "completed",
+                              "status",
+                              "sim_time_s",
                               "wall_time_s"};
 
 TEST(MissionCli, PackageDeliveryWritesLogAndSummaryWithoutPlots) {

@@ -33,14 +33,14 @@ TEST(MissionPackageDelivery, MeetsTheThesisClaims) {
   ASSERT_EQ(m.status, FlightStatus::kOk) << m.reason;
   EXPECT_TRUE(m.completed) << m.reason;
   EXPECT_EQ(m.waypoints_reached, 4u);
-  EXPECT_LE(m.max_position_error_m, 0.10);                  // the thesis's claim
+  EXPECT_LE(m.max_position_error_m, 0.10);                       // the thesis's claim
   EXPECT_LE(m.max_pre_restart_error_m, m.max_position_error_m);  // restarts hide nothing
   EXPECT_LT(m.max_rotor_speed_ratio, 1.0);
-  EXPECT_EQ(m.rotor_saturation_fraction, 0.0);               // no rotor at a limit, ever
+  EXPECT_EQ(m.rotor_saturation_fraction, 0.0);  // no rotor at a limit, ever
   ASSERT_TRUE(m.release_time_s.has_value());
-  EXPECT_NEAR(m.true_mass_final_kg, 1.282, 1e-12);           // Table 3.2: package gone
-  EXPECT_LE(m.mass_error_before_release, 0.05);              // within 5 % of 1.782 kg
-  EXPECT_LE(m.mass_error_5s_after_release, 0.05);            // within 5 % of 1.282 kg
+  EXPECT_NEAR(m.true_mass_final_kg, 1.282, 1e-12);  // Table 3.2: package gone
+  EXPECT_LE(m.mass_error_before_release, 0.05);     // within 5 % of 1.782 kg
+  EXPECT_LE(m.mass_error_5s_after_release, 0.05);   // within 5 % of 1.282 kg
   EXPECT_NEAR(m.sim_time_s, 60.0, 1e-9);
 }
 

@@ -16,9 +16,9 @@ namespace arclmi::guidance {
 
 /// Desired position, velocity and acceleration of one axis at one time.
 struct AxisSample {
-  double x = 0.0;        ///< [m] x_d (3.81)
-  double x_dot = 0.0;    ///< [m/s] xdot_d (3.82)
-  double x_ddot = 0.0;   ///< [m/s^2] xddot_d (3.83)
+  double x = 0.0;       ///< [m] x_d (3.81)
+  double x_dot = 0.0;   ///< [m/s] xdot_d (3.82)
+  double x_ddot = 0.0;  ///< [m/s^2] xddot_d (3.83)
 };
 
 /// One axis of the generator (3.81)-(3.83), from (x_i, xdot_i) at t = 0 towards x_f.
@@ -58,8 +58,8 @@ enum class ParameterChoice {
 
 /// Result of the optimisation (3.85).
 struct ParameterResult {
-  double a_per_s = 0.0;         ///< [1/s] the chosen a
-  double mismatch_mps2 = 0.0;   ///< [m/s^2] |xddot_d(0) - xddot_i| at that a
+  double a_per_s = 0.0;        ///< [1/s] the chosen a
+  double mismatch_mps2 = 0.0;  ///< [m/s^2] |xddot_d(0) - xddot_i| at that a
   ParameterChoice choice = ParameterChoice::kLowerBound;
 };
 

@@ -82,8 +82,8 @@ struct GuidanceEvent {
     kComplete,  ///< every waypoint reached and held
   };
   Kind kind = Kind::kReached;
-  double t_s = 0.0;            ///< [s] when
-  std::size_t waypoint = 0;    ///< index of the waypoint concerned
+  double t_s = 0.0;                               ///< [s] when
+  std::size_t waypoint = 0;                       ///< index of the waypoint concerned
   WaypointAction action = WaypointAction::kNone;  ///< for kAction
   /// [m] ||p_d - p|| of the reference in force just before a restart (NaN if none followed)
   double error_before_restart_m = 0.0;
@@ -99,8 +99,7 @@ class WaypointGuidance {
   /// Throws std::invalid_argument for a bad config, an empty list, a waypoint with a negative or
   /// non-finite field or an action delay outside [0, hold_s], or a non-finite initial state.
   WaypointGuidance(const GuidanceConfig& config, std::vector<Waypoint> waypoints, double t0_s,
-                   const Eigen::Vector3d& p_N_m, const Eigen::Vector3d& v_N_mps,
-                   double psi0_rad);
+                   const Eigen::Vector3d& p_N_m, const Eigen::Vector3d& v_N_mps, double psi0_rad);
 
   /// Advances the sequence to time t_s given the measured position and velocity in N and an
   /// acceleration estimate for (3.85); returns the reference at t_s. New events are appended
@@ -148,12 +147,12 @@ class WaypointGuidance {
 /// The reference of the controller comparison (Figures 3.16-3.17): hold (N, E) and heading,
 /// h_d(t) = h0 + A sin(omega t). Pure function of time.
 struct SinusoidalAltitudeReference {
-  double north_m = 0.0;          ///< [m]
-  double east_m = 0.0;           ///< [m]
+  double north_m = 0.0;           ///< [m]
+  double east_m = 0.0;            ///< [m]
   double mean_altitude_m = 10.0;  ///< [m] h0
-  double amplitude_m = 1.0;      ///< [m] A
-  double omega_radps = 0.5;      ///< [rad/s] omega
-  double psi_rad = 0.0;          ///< [rad] held heading
+  double amplitude_m = 1.0;       ///< [m] A
+  double omega_radps = 0.5;       ///< [rad/s] omega
+  double psi_rad = 0.0;           ///< [rad] held heading
   [[nodiscard]] Reference Evaluate(double t_s) const;
 };
 

@@ -48,8 +48,8 @@ using ReferenceSource = std::variant<WaypointPlan, guidance::SinusoidalAltitudeR
 
 /// Everything that defines one closed-loop flight.
 struct FlightConfig {
-  std::string name;                      ///< mission name, for reports
-  vehicle::QuadrotorParams plant;        ///< base plant parameters (Table 3.1 + rotor limits)
+  std::string name;                         ///< mission name, for reports
+  vehicle::QuadrotorParams plant;           ///< base plant parameters (Table 3.1 + rotor limits)
   std::optional<vehicle::Payload> payload;  ///< carried from t = 0 (none: bare vehicle)
   /// Controller model: the estimates start from it (Table 3.1, bare: m_hat = 1.282 kg). Its rotor
   /// limits are overwritten with the plant's so the autopilot clamps where the motors do.
@@ -58,9 +58,9 @@ struct FlightConfig {
   ReferenceSource reference;
   env::WindFieldOptions wind;
 
-  Eigen::Vector3d initial_p_N_m{0.0, 0.0, -10.0};  ///< [m] start position (NED)
+  Eigen::Vector3d initial_p_N_m{0.0, 0.0, -10.0};             ///< [m] start position (NED)
   Eigen::Vector3d initial_v_N_mps = Eigen::Vector3d::Zero();  ///< [m/s] start velocity
-  double initial_psi_rad = 0.0;                    ///< [rad] start heading
+  double initial_psi_rad = 0.0;                               ///< [rad] start heading
   /// Rotors start at the zero-torque hover trim of the true (loaded) mass.
 
   double duration_s = 60.0;          ///< [s] simulated time
@@ -68,8 +68,8 @@ struct FlightConfig {
   double controller_rate_hz = 1000;  ///< [Hz] autopilot rate; 1/(N plant_dt_s)
   double log_period_s = 0.01;        ///< [s] row spacing of the log (metrics use every step)
 
-  double max_tilt_deg = 90.0;       ///< [deg] stop when the tilt exceeds this
-  double ground_altitude_m = 0.0;   ///< [m] stop when h <= this (ground contact)
+  double max_tilt_deg = 90.0;      ///< [deg] stop when the tilt exceeds this
+  double ground_altitude_m = 0.0;  ///< [m] stop when h <= this (ground contact)
 
   /// [s] window for max_altitude_error_gust_m (the comparison's 5-12 s gust); none if empty.
   std::optional<std::pair<double, double>> gust_window_s;
@@ -89,11 +89,11 @@ struct FlightConfig {
 
 /// How a flight ended.
 enum class FlightStatus {
-  kOk,               ///< ran for duration_s
-  kNonFiniteState,   ///< the plant state became NaN / Inf
-  kGroundContact,    ///< h <= ground_altitude_m
-  kAttitudeLimit,    ///< tilt > max_tilt_deg
-  kDesignFailed,     ///< the autopilot's LMI design failed (nothing flown)
+  kOk,              ///< ran for duration_s
+  kNonFiniteState,  ///< the plant state became NaN / Inf
+  kGroundContact,   ///< h <= ground_altitude_m
+  kAttitudeLimit,   ///< tilt > max_tilt_deg
+  kDesignFailed,    ///< the autopilot's LMI design failed (nothing flown)
 };
 /// "ok", "non-finite-state", "ground-contact", "attitude-limit", "design-failed".
 [[nodiscard]] const char* ToString(FlightStatus status);
@@ -101,28 +101,28 @@ enum class FlightStatus {
 /// The figures of merit of one flight (the keys of summary.json).
 struct FlightMetrics {
   FlightStatus status = FlightStatus::kOk;
-  std::string reason;          ///< human-readable, with the time
-  double stop_time_s = 0.0;    ///< [s] when the run ended
-  bool completed = false;      ///< ran to the end and (waypoints) every waypoint reached
-  double max_position_error_m = 0.0;   ///< max ||xi_d - xi|| incl. the errors before restarts
-  double rms_position_error_m = 0.0;   ///< over controller steps
-  double max_altitude_error_m = 0.0;   ///< max |h - h_d|
+  std::string reason;                    ///< human-readable, with the time
+  double stop_time_s = 0.0;              ///< [s] when the run ended
+  bool completed = false;                ///< ran to the end and (waypoints) every waypoint reached
+  double max_position_error_m = 0.0;     ///< max ||xi_d - xi|| incl. the errors before restarts
+  double rms_position_error_m = 0.0;     ///< over controller steps
+  double max_altitude_error_m = 0.0;     ///< max |h - h_d|
   double max_pre_restart_error_m = 0.0;  ///< max ||xi_d - xi|| just before a guidance restart
-  double max_rotor_speed_ratio = 0.0;  ///< max Omega_i / Omega_max of the plant's rotors
+  double max_rotor_speed_ratio = 0.0;    ///< max Omega_i / Omega_max of the plant's rotors
   double rotor_saturation_fraction = 0.0;  ///< fraction of controller steps with a clamped rotor
-  double max_tilt_deg = 0.0;           ///< [deg] largest tilt flown
+  double max_tilt_deg = 0.0;               ///< [deg] largest tilt flown
   /// [m] smallest distance from the vehicle's centre to any building (inf without buildings)
   double min_building_clearance_m = std::numeric_limits<double>::infinity();
-  double mass_estimate_final_kg = 0.0;  ///< [kg] autopilot's 1 / c_m_hat at the end
-  double true_mass_final_kg = 0.0;      ///< [kg] plant mass at the end
+  double mass_estimate_final_kg = 0.0;   ///< [kg] autopilot's 1 / c_m_hat at the end
+  double true_mass_final_kg = 0.0;       ///< [kg] plant mass at the end
   std::optional<double> release_time_s;  ///< [s] when the payload was released
   /// [-] |m_hat - m| / m just before the release and 5 s after it (NaN without release).
   double mass_error_before_release = 0.0;
   double mass_error_5s_after_release = 0.0;
-  double max_altitude_error_gust_m = 0.0;       ///< in gust_window_s (0 if none)
-  double mean_altitude_error_after_m = 0.0;     ///< from late_window_start_s (0 if none)
-  double sim_time_s = 0.0;   ///< [s] simulated
-  double wall_time_s = 0.0;  ///< [s] wall-clock time of the simulation loop
+  double max_altitude_error_gust_m = 0.0;    ///< in gust_window_s (0 if none)
+  double mean_altitude_error_after_m = 0.0;  ///< from late_window_start_s (0 if none)
+  double sim_time_s = 0.0;                   ///< [s] simulated
+  double wall_time_s = 0.0;                  ///< [s] wall-clock time of the simulation loop
   /// [s] CPU time of this thread in the loop (on a shared machine wall time overstates the cost)
   double cpu_time_s = 0.0;
   std::size_t waypoints_reached = 0;
@@ -137,7 +137,7 @@ struct FlightResult {
   FlightConfig config;
   FlightMetrics metrics;
   report::TimeSeriesLog log{FlightLogColumns()};  ///< rows every log_period_s
-  std::vector<guidance::GuidanceEvent> events;             ///< waypoint events (empty otherwise)
+  std::vector<guidance::GuidanceEvent> events;    ///< waypoint events (empty otherwise)
   autopilot::DesignReport design;
 };
 

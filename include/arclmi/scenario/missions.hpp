@@ -38,16 +38,16 @@ inline constexpr std::uint64_t kDefaultInspectionSeed = 42;
 
 /// Options of a mission run from the command line.
 struct MissionRunOptions {
-  std::filesystem::path out_dir;        ///< result directory (replaced atomically)
-  bool plots = true;                    ///< PNG figures (gnuplot); false for --no-plots
+  std::filesystem::path out_dir;                ///< result directory (replaced atomically)
+  bool plots = true;                            ///< PNG figures (gnuplot); false for --no-plots
   std::uint64_t seed = kDefaultInspectionSeed;  ///< Dryden seed (building-inspection)
 };
 
 /// What a mission run reports to the CLI.
 struct MissionRunReport {
-  bool ok = false;          ///< every flight ran to the end and completed its mission
-  std::string message;      ///< one paragraph for the terminal
-  nlohmann::json summary;   ///< the content of summary.json
+  bool ok = false;                ///< every flight ran to the end and completed its mission
+  std::string message;            ///< one paragraph for the terminal
+  nlohmann::json summary;         ///< the content of summary.json
   std::filesystem::path out_dir;  ///< where the results are (after the commit)
 };
 
