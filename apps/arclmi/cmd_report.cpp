@@ -15,9 +15,11 @@ void RegisterReportCommand(CLI::App& app) {
       "summary.json: 3-D flight path, time series with units, summary table");
   auto dir = std::make_shared<std::string>();
   auto max_points = std::make_shared<std::size_t>(report::HtmlReportOptions{}.max_points_per_trace);
-  cmd->add_option("DIR", *dir, "run directory written by `arclmi run` (must contain log.csv)")->required();
-  cmd->add_option("--max-points", *max_points,
-                  "most samples drawn per trace [count]; longer traces keep each interval's min and max")
+  cmd->add_option("DIR", *dir, "run directory written by `arclmi run` (must contain log.csv)")
+      ->required();
+  cmd->add_option(
+         "--max-points", *max_points,
+         "most samples drawn per trace [count]; longer traces keep each interval's min and max")
       ->default_val(*max_points)
       ->check(CLI::Range(std::size_t{4}, std::size_t{10'000'000}));
   cmd->callback([dir, max_points] {

@@ -21,7 +21,8 @@
 namespace arclmi::report {
 
 namespace internal {
-// Generated at build time from node_modules/plotly.js-dist-min/plotly.min.js (cmake/EmbedFile.cmake).
+// Generated at build time from node_modules/plotly.js-dist-min/plotly.min.js
+// (cmake/EmbedFile.cmake).
 std::span<const std::string_view> PlotlyJs();
 }  // namespace internal
 
@@ -42,10 +43,9 @@ struct ColumnName {
 // Unit suffixes and how an axis shows them.
 const std::map<std::string, std::string>& Units() {
   static const std::map<std::string, std::string> kUnits = {
-      {"s", "s"},         {"m", "m"},         {"mps", "m/s"},   {"mps2", "m/s²"},
-      {"rad", "rad"},     {"radps", "rad/s"}, {"radps2", "rad/s²"}, {"deg", "deg"},
-      {"degps", "deg/s"}, {"Nm", "N·m"},      {"newton", "N"},  {"kg", "kg"},
-      {"rpm", "rpm"},     {"Hz", "Hz"},       {"pct", "%"}};
+      {"s", "s"},         {"m", "m"},           {"mps", "m/s"}, {"mps2", "m/s²"},   {"rad", "rad"},
+      {"radps", "rad/s"}, {"radps2", "rad/s²"}, {"deg", "deg"}, {"degps", "deg/s"}, {"Nm", "N·m"},
+      {"newton", "N"},    {"kg", "kg"},         {"rpm", "rpm"}, {"Hz", "Hz"},       {"pct", "%"}};
   return kUnits;
 }
 
@@ -154,8 +154,10 @@ std::optional<PositionColumn> AsPosition(const ColumnName& c) {
   }
   if (rest.size() == 1 && AxisOf(rest[0]) != 0) return PositionColumn{AxisOf(rest[0]), desired};
   if (rest.size() == 2) {  // one of the two is the desired marker 'd'
-    if (rest[1] == "d" && rest[0] != "d" && AxisOf(rest[0]) != 0) return PositionColumn{AxisOf(rest[0]), true};
-    if (rest[0] == "d" && rest[1] != "d" && AxisOf(rest[1]) != 0) return PositionColumn{AxisOf(rest[1]), true};
+    if (rest[1] == "d" && rest[0] != "d" && AxisOf(rest[0]) != 0)
+      return PositionColumn{AxisOf(rest[0]), true};
+    if (rest[0] == "d" && rest[1] != "d" && AxisOf(rest[1]) != 0)
+      return PositionColumn{AxisOf(rest[1]), true};
   }
   return std::nullopt;
 }
@@ -203,19 +205,32 @@ struct SectionInfo {
 
 SectionInfo Info(Kind k) {
   switch (k) {
-    case Kind::kPosition: return {"position", "Position: actual and desired", "position"};
-    case Kind::kErrors: return {"errors", "Errors and bounds", "error"};
-    case Kind::kVelocity: return {"velocity", "Velocity", "velocity"};
-    case Kind::kAttitude: return {"attitude", "Attitude: actual and commanded", "attitude"};
-    case Kind::kRates: return {"rates", "Angular rates", "rate"};
-    case Kind::kRotors: return {"rotors", "Rotor speeds", "rotor speed"};
-    case Kind::kWind: return {"wind", "Wind", "wind"};
-    case Kind::kMass: return {"mass", "Mass: true and estimated", "mass"};
-    case Kind::kEstimates: return {"estimates", "Parameter estimates", "estimate"};
-    case Kind::kControl: return {"control", "Control", "control"};
-    case Kind::kDisturbance: return {"disturbance", "Disturbance", "disturbance"};
-    case Kind::kStates: return {"states", "States and reference", "state"};
-    case Kind::kOther: return {"other", "Other columns", "value"};
+    case Kind::kPosition:
+      return {"position", "Position: actual and desired", "position"};
+    case Kind::kErrors:
+      return {"errors", "Errors and bounds", "error"};
+    case Kind::kVelocity:
+      return {"velocity", "Velocity", "velocity"};
+    case Kind::kAttitude:
+      return {"attitude", "Attitude: actual and commanded", "attitude"};
+    case Kind::kRates:
+      return {"rates", "Angular rates", "rate"};
+    case Kind::kRotors:
+      return {"rotors", "Rotor speeds", "rotor speed"};
+    case Kind::kWind:
+      return {"wind", "Wind", "wind"};
+    case Kind::kMass:
+      return {"mass", "Mass: true and estimated", "mass"};
+    case Kind::kEstimates:
+      return {"estimates", "Parameter estimates", "estimate"};
+    case Kind::kControl:
+      return {"control", "Control", "control"};
+    case Kind::kDisturbance:
+      return {"disturbance", "Disturbance", "disturbance"};
+    case Kind::kStates:
+      return {"states", "States and reference", "state"};
+    case Kind::kOther:
+      return {"other", "Other columns", "value"};
   }
   return {"other", "Other columns", "value"};
 }
@@ -251,10 +266,10 @@ Placement Classify(const ColumnName& c) {
     return Placement{Kind::kPosition, "H", "h", desired_style};
   }
   if (Has(c, {"zpz", "lyapunov"})) {
-    return Placement{Kind::kErrors, "lyapunov", "Lyapunov zᵀPz", Has(c, {"bound"}) ? Style::kLimit : Style::kSolid};
+    return Placement{Kind::kErrors, "lyapunov", "Lyapunov zᵀPz",
+                     Has(c, {"bound"}) ? Style::kLimit : Style::kSolid};
   }
-  if (error_word || FirstMatches(c, "[ze][0-9]+") ||
-      (FirstIs(c, {"e"}) && c.tokens.size() >= 2)) {
+  if (error_word || FirstMatches(c, "[ze][0-9]+") || (FirstIs(c, {"e"}) && c.tokens.size() >= 2)) {
     return by_unit(Kind::kErrors, Has(c, {"bound"}) ? Style::kLimit : Style::kSolid);
   }
   if (FirstIs(c, {"v", "vel", "velocity"}) || (Has(c, {"dot"}) && (unit == "mps" || unit == "m"))) {
@@ -265,10 +280,12 @@ Placement Classify(const ColumnName& c) {
     const std::string name = AngleName(c);
     return Placement{Kind::kAttitude, name + unit, name, desired_style};
   }
-  if (FirstIs(c, {"w"}) || Has(c, {"rate", "rates"}) || (angle && (unit == "radps" || unit == "degps"))) {
+  if (FirstIs(c, {"w"}) || Has(c, {"rate", "rates"}) ||
+      (angle && (unit == "radps" || unit == "degps"))) {
     return by_unit(Kind::kRates, desired_style);
   }
-  if (Has(c, {"omega", "rotor", "rotors", "motor", "motors"}) || AnyMatches(c, "(omega|rotor|motor)[0-9]+")) {
+  if (Has(c, {"omega", "rotor", "rotors", "motor", "motors"}) ||
+      AnyMatches(c, "(omega|rotor|motor)[0-9]+")) {
     if (Has(c, {"ratio"})) {
       return Placement{Kind::kRotors, "ratio", "ratio to the limit", Style::kSolid, true};
     }
@@ -276,14 +293,17 @@ Placement Classify(const ColumnName& c) {
   }
   if (Has(c, {"wind", "gust", "turb", "turbulence"})) return by_unit(Kind::kWind);
   if (Has(c, {"mass"})) {
-    return by_unit(Kind::kMass, Has(c, {"hat", "est", "estimate", "estimated"}) ? Style::kSolid : Style::kDashed);
+    return by_unit(Kind::kMass, Has(c, {"hat", "est", "estimate", "estimated"}) ? Style::kSolid
+                                                                                : Style::kDashed);
   }
   if (Has(c, {"hat", "est", "estimate", "estimated"})) {
     // One panel per estimate: their scales differ by orders of magnitude.
     return Placement{Kind::kEstimates, c.name, c.name, Style::kSolid};
   }
-  if (FirstIs(c, {"u", "tau", "torque", "thrust", "force", "f", "rho"})) return by_unit(Kind::kControl, desired_style);
-  if ((FirstIs(c, {"d", "dist", "disturbance", "delta"}) && unit != "m") || Has(c, {"disturbance"})) {
+  if (FirstIs(c, {"u", "tau", "torque", "thrust", "force", "f", "rho"}))
+    return by_unit(Kind::kControl, desired_style);
+  if ((FirstIs(c, {"d", "dist", "disturbance", "delta"}) && unit != "m") ||
+      Has(c, {"disturbance"})) {
     return by_unit(Kind::kDisturbance);
   }
   if (FirstMatches(c, "[xq][0-9]*(dot)?")) return by_unit(Kind::kStates, desired_style);
@@ -325,11 +345,20 @@ std::string HtmlEscape(std::string_view s) {
   out.reserve(s.size());
   for (char ch : s) {
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += ch;
     }
   }
   return out;
@@ -428,7 +457,8 @@ std::vector<Marker> Waypoints(const json& scene) {
   const json* wps = FindDeep(scene, {"waypoints", "waypoints_m"});
   if (wps == nullptr || !wps->is_array()) return out;
   for (std::size_t i = 0; i < wps->size(); ++i) {
-    if (auto p = AsPoint((*wps)[i])) out.push_back({*p, LabelOf((*wps)[i], "WP" + std::to_string(i + 1))});
+    if (auto p = AsPoint((*wps)[i]))
+      out.push_back({*p, LabelOf((*wps)[i], "WP" + std::to_string(i + 1))});
   }
   return out;
 }
@@ -452,14 +482,17 @@ std::vector<TimedEvent> Releases(const json& scene) {
       out.push_back({TimeOf(j), AsPoint(j), LabelOf(j, label)});
     } else if (j.is_array()) {
       for (const auto& x : j) {
-        if (x.is_object() || x.is_number()) out.push_back({x.is_number() ? std::optional(x.get<double>()) : TimeOf(x),
-                                                           x.is_object() ? AsPoint(x) : std::nullopt, label});
+        if (x.is_object() || x.is_number())
+          out.push_back({x.is_number() ? std::optional(x.get<double>()) : TimeOf(x),
+                         x.is_object() ? AsPoint(x) : std::nullopt, label});
       }
     }
   };
-  if (const json* r = FindDeep(scene, {"payload_release", "release", "payload_releases", "releases"})) {
+  if (const json* r =
+          FindDeep(scene, {"payload_release", "release", "payload_releases", "releases"})) {
     add(*r, "payload release");
-  } else if (const json* t = FindDeep(scene, {"release_time_s", "payload_release_time_s", "release_t_s"})) {
+  } else if (const json* t =
+                 FindDeep(scene, {"release_time_s", "payload_release_time_s", "release_t_s"})) {
     add(*t, "payload release");
   }
   if (const json* events = FindDeep(scene, {"events"}); events != nullptr && events->is_array()) {
@@ -503,7 +536,8 @@ std::optional<Box> Building(const json& scene, std::string& note) {
   if (const json* cj = Find(*b, {"center_m", "centre_m", "center", "centre"})) c = AsPoint(*cj);
   if (!c) c = AsPoint(*b);
   double ln = 0, le = 0, lh = 0;
-  if (const json* s = Find(*b, {"size_m", "size", "dimensions_m"}); s != nullptr && s->is_array() && s->size() == 3) {
+  if (const json* s = Find(*b, {"size_m", "size", "dimensions_m"});
+      s != nullptr && s->is_array() && s->size() == 3) {
     ln = (*s)[0].get<double>();
     le = (*s)[1].get<double>();
     lh = (*s)[2].get<double>();
@@ -520,7 +554,8 @@ std::optional<Box> Building(const json& scene, std::string& note) {
 }
 
 std::optional<double> RotorLimit(const json& summary) {
-  const std::regex re("(omega|rotor_speed|rotor|motor_speed)_(max|limit)(_radps)?|.*rotor.*limit.*_radps");
+  const std::regex re(
+      "(omega|rotor_speed|rotor|motor_speed)_(max|limit)(_radps)?|.*rotor.*limit.*_radps");
   std::optional<double> found;
   std::function<void(const json&)> walk = [&](const json& j) {
     if (found || !j.is_object()) return;
@@ -566,9 +601,9 @@ struct VerticalMark {
   std::string label;
 };
 
-Figure TimeFigure(const std::string& id, const std::vector<Panel>& panels, const std::vector<double>& t,
-                  const std::string& t_title, const std::vector<VerticalMark>& marks,
-                  std::size_t max_points) {
+Figure TimeFigure(const std::string& id, const std::vector<Panel>& panels,
+                  const std::vector<double>& t, const std::string& t_title,
+                  const std::vector<VerticalMark>& marks, std::size_t max_points) {
   Figure f;
   f.id = id;
   const std::size_t k = panels.size();
@@ -680,15 +715,16 @@ json Markers3d(const std::vector<Marker>& m, const std::string& name, const std:
     z.push_back(Round7(p.p.h));
     labels.push_back(p.label);
   }
-  json tr = {{"type", "scatter3d"},
-             {"mode", text ? "markers+text" : "markers"},
-             {"name", name},
-             {"x", x},
-             {"y", y},
-             {"z", z},
-             {"text", labels},
-             {"marker", {{"symbol", symbol}, {"size", size}, {"color", color}}},
-             {"hovertemplate", "%{text}<br>N %{y:.2f} m<br>E %{x:.2f} m<br>h %{z:.2f} m<extra></extra>"}};
+  json tr = {
+      {"type", "scatter3d"},
+      {"mode", text ? "markers+text" : "markers"},
+      {"name", name},
+      {"x", x},
+      {"y", y},
+      {"z", z},
+      {"text", labels},
+      {"marker", {{"symbol", symbol}, {"size", size}, {"color", color}}},
+      {"hovertemplate", "%{text}<br>N %{y:.2f} m<br>E %{x:.2f} m<br>h %{z:.2f} m<extra></extra>"}};
   if (text) tr["textposition"] = "top center";
   return tr;
 }
@@ -765,8 +801,8 @@ std::string JsonTable(const json& j, int depth) {
         auto it = v.find(r);
         std::string cell;
         if (it != v.end() && it->is_object()) {
-          cell = "<details><summary>" + std::to_string(it->size()) + " keys</summary>" + JsonTable(*it, depth + 1) +
-                 "</details>";
+          cell = "<details><summary>" + std::to_string(it->size()) + " keys</summary>" +
+                 JsonTable(*it, depth + 1) + "</details>";
         } else if (it != v.end()) {
           cell = ValueHtml(*it, depth + 1);
         }
@@ -781,18 +817,21 @@ std::string JsonTable(const json& j, int depth) {
   o << "<table class=\"kv\">";
   for (int pass = 0; pass < 2; ++pass) {
     for (const auto& [k, v] : j.items()) {
-      const bool simple = IsScalar(v) || (v.is_array() && v.size() <= 12 && std::all_of(v.begin(), v.end(), IsScalar));
+      const bool simple = IsScalar(v) || (v.is_array() && v.size() <= 12 &&
+                                          std::all_of(v.begin(), v.end(), IsScalar));
       if (simple != (pass == 0)) continue;
       std::string cls = "";
-      if (k == "status" && v.is_string()) cls = IsGoodStatus(v.get<std::string>()) ? " class=\"ok\"" : " class=\"bad\"";
+      if (k == "status" && v.is_string())
+        cls = IsGoodStatus(v.get<std::string>()) ? " class=\"ok\"" : " class=\"bad\"";
       std::string cell;
       if (v.is_object() && !IsMatrix(v)) {
-        cell = "<details><summary>" + std::to_string(v.size()) + " keys</summary>" + JsonTable(v, depth + 1) +
-               "</details>";
+        cell = "<details><summary>" + std::to_string(v.size()) + " keys</summary>" +
+               JsonTable(v, depth + 1) + "</details>";
       } else {
         cell = ValueHtml(v, depth);
       }
-      o << "<tr><td class=\"k\">" << HtmlEscape(k) << "</td><td" << cls << ">" << cell << "</td></tr>";
+      o << "<tr><td class=\"k\">" << HtmlEscape(k) << "</td><td" << cls << ">" << cell
+        << "</td></tr>";
     }
   }
   o << "</table>";
@@ -850,7 +889,8 @@ constexpr const char* kRenderJs = R"js(
 )js";
 
 std::string TitleFor(const json& summary, const std::string& fallback) {
-  if (const json* name = Find(summary, {"mission", "scenario", "name", "run"}); name != nullptr && name->is_string()) {
+  if (const json* name = Find(summary, {"mission", "scenario", "name", "run"});
+      name != nullptr && name->is_string()) {
     return name->get<std::string>();
   }
   return fallback;
@@ -957,8 +997,8 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
                              const HtmlReportOptions& options) {
   const std::size_t max_points = options.max_points_per_trace;
   if (max_points < 4) {
-    throw std::invalid_argument("HtmlReportOptions::max_points_per_trace = " + std::to_string(max_points) +
-                                ", must be at least 4");
+    throw std::invalid_argument("HtmlReportOptions::max_points_per_trace = " +
+                                std::to_string(max_points) + ", must be at least 4");
   }
   std::vector<ColumnName> cols;
   for (const auto& c : log.columns()) cols.push_back(ParseColumn(c));
@@ -968,7 +1008,8 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
   const std::size_t jt = TimeColumn(cols, has_time);
   std::vector<double> t(rows);
   for (std::size_t i = 0; i < rows; ++i) t[i] = has_time ? log.Row(i)[jt] : static_cast<double>(i);
-  const std::string t_title = has_time ? cols[jt].name + " [" + UnitLabel(cols[jt].unit) + "]" : "sample [-]";
+  const std::string t_title =
+      has_time ? cols[jt].name + " [" + UnitLabel(cols[jt].unit) + "]" : "sample [-]";
 
   // Classify every column into a section and a panel.
   std::map<Kind, std::vector<Panel>> sections;
@@ -986,7 +1027,8 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
       }
     }
     auto& panels = sections[pl.kind];
-    auto it = std::find_if(panels.begin(), panels.end(), [&](const Panel& p) { return p.key == pl.panel_key; });
+    auto it = std::find_if(panels.begin(), panels.end(),
+                           [&](const Panel& p) { return p.key == pl.panel_key; });
     if (it == panels.end()) {
       Panel p;
       p.key = pl.panel_key;
@@ -997,7 +1039,8 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
       it = std::prev(panels.end());
     }
     std::string label = c.name;
-    if (pl.kind == Kind::kPosition && c.tokens.size() == 1 && c.tokens[0] == "d") label = "-" + c.name;
+    if (pl.kind == Kind::kPosition && c.tokens.size() == 1 && c.tokens[0] == "d")
+      label = "-" + c.name;
     it->traces.push_back({label, std::move(y), pl.style});
   }
   if (auto lim = RotorLimit(summary); lim && sections.count(Kind::kRotors) != 0) {
@@ -1015,13 +1058,15 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
       for (const auto& tr : p.traces) {
         const ColumnName c = ParseColumn(tr.label);
         unit = c.unit;
-        names += (names.empty() ? "" : ", ") + c.name.substr(0, c.name.size() - (c.unit.empty() ? 0 : c.unit.size() + 1));
+        names += (names.empty() ? "" : ", ") +
+                 c.name.substr(0, c.name.size() - (c.unit.empty() ? 0 : c.unit.size() + 1));
       }
       if (names.size() <= 32) p.y_title = names + " [" + UnitLabel(unit) + "]";
     }
   }
   // The thesis's claimed bound on the position error, where the summary gives one.
-  if (auto bound = Number(FindDeep(summary, {"thesis_max_position_error_m", "claimed_max_position_error_m"}));
+  if (auto bound = Number(
+          FindDeep(summary, {"thesis_max_position_error_m", "claimed_max_position_error_m"}));
       bound && sections.count(Kind::kErrors) != 0) {
     for (auto& p : sections[Kind::kErrors]) {
       if (p.key == "m") {
@@ -1034,7 +1079,8 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
   if (sections.count(Kind::kPosition) != 0) {
     auto& p = sections[Kind::kPosition];
     auto rank = [](const Panel& x) { return x.key == "N" ? 0 : x.key == "E" ? 1 : 2; };
-    std::stable_sort(p.begin(), p.end(), [&](const Panel& a, const Panel& b) { return rank(a) < rank(b); });
+    std::stable_sort(p.begin(), p.end(),
+                     [&](const Panel& a, const Panel& b) { return rank(a) < rank(b); });
   }
 
   // Scene: waypoints, payload release, building.
@@ -1042,7 +1088,8 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
   std::vector<TimedEvent> releases = Releases(scene);
   std::string building_note;
   const std::optional<Box> building = Building(scene, building_note);
-  auto height_series = [&](const std::map<char, std::vector<double>>& m) -> std::optional<std::vector<double>> {
+  auto height_series =
+      [&](const std::map<char, std::vector<double>>& m) -> std::optional<std::vector<double>> {
     if (m.count('h') != 0) return m.at('h');
     if (m.count('d') != 0) {
       std::vector<double> h = m.at('d');
@@ -1051,7 +1098,8 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
     }
     return std::nullopt;
   };
-  const bool has_path = pos_actual.count('n') != 0 && pos_actual.count('e') != 0 && height_series(pos_actual);
+  const bool has_path =
+      pos_actual.count('n') != 0 && pos_actual.count('e') != 0 && height_series(pos_actual);
   auto position_at = [&](double ts) -> std::optional<Point3> {
     if (!has_path || rows == 0) return std::nullopt;
     const auto it = std::lower_bound(t.begin(), t.end(), ts);
@@ -1064,10 +1112,13 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
   for (auto& r : releases) {
     if (r.t_s) marks.push_back({*r.t_s, r.label});
     if (!r.p && r.t_s) r.p = position_at(*r.t_s);
-    if (r.p) release_markers.push_back({*r.p, r.label + (r.t_s ? " at t = " + FormatNumber(*r.t_s) + " s" : "")});
+    if (r.p)
+      release_markers.push_back(
+          {*r.p, r.label + (r.t_s ? " at t = " + FormatNumber(*r.t_s) + " s" : "")});
   }
   std::string status;
-  if (const json* s = Find(summary, {"status"}); s != nullptr && s->is_string()) status = s->get<std::string>();
+  if (const json* s = Find(summary, {"status"}); s != nullptr && s->is_string())
+    status = s->get<std::string>();
 
   std::vector<Figure> figures;
   std::ostringstream body;
@@ -1081,7 +1132,8 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
     const auto h = *height_series(pos_actual);
     const auto& n = pos_actual.at('n');
     const auto& e = pos_actual.at('e');
-    auto path_indices = [&](const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& c) {
+    auto path_indices = [&](const std::vector<double>& a, const std::vector<double>& b,
+                            const std::vector<double>& c) {
       std::set<std::size_t> s;
       const std::size_t each = std::max<std::size_t>(4, max_points / 3);
       for (const auto* v : {&a, &b, &c}) {
@@ -1116,14 +1168,18 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
       const bool crashed = !status.empty() && !IsGoodStatus(status);
       // The last finite sample: a diverged run may end in NaN.
       std::size_t last = rows - 1;
-      while (last > 0 && !(std::isfinite(n[last]) && std::isfinite(e[last]) && std::isfinite(h[last]))) --last;
+      while (last > 0 &&
+             !(std::isfinite(n[last]) && std::isfinite(e[last]) && std::isfinite(h[last])))
+        --last;
       std::vector<Marker> fin = {{{n[last], e[last], h[last]}, crashed ? status : "end"}};
       f.data.push_back(Markers3d(fin, crashed ? status : "end", crashed ? "x" : "square",
                                  crashed ? kLimitColor : "#444", 5, crashed));
     }
-    if (!waypoints.empty()) f.data.push_back(Markers3d(waypoints, "waypoints", "diamond-open", "#9467bd", 6, true));
+    if (!waypoints.empty())
+      f.data.push_back(Markers3d(waypoints, "waypoints", "diamond-open", "#9467bd", 6, true));
     if (!release_markers.empty()) {
-      f.data.push_back(Markers3d(release_markers, "payload release", "diamond", "#d62728", 7, false));
+      f.data.push_back(
+          Markers3d(release_markers, "payload release", "diamond", "#d62728", 7, false));
       // The package's fall line to the ground (as Figure 3.9).
       json x = json::array(), y = json::array(), z = json::array();
       for (const auto& m : release_markers) {
@@ -1131,8 +1187,13 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
         y.insert(y.end(), {Round7(m.p.n), Round7(m.p.n), nullptr});
         z.insert(z.end(), {Round7(m.p.h), 0.0, nullptr});
       }
-      f.data.push_back({{"type", "scatter3d"}, {"mode", "lines"}, {"name", "package drop"}, {"x", x}, {"y", y},
-                        {"z", z}, {"hoverinfo", "skip"},
+      f.data.push_back({{"type", "scatter3d"},
+                        {"mode", "lines"},
+                        {"name", "package drop"},
+                        {"x", x},
+                        {"y", y},
+                        {"z", z},
+                        {"hoverinfo", "skip"},
                         {"line", {{"color", "#d62728"}, {"dash", "dash"}, {"width", 3}}}});
     }
     if (building) f.data.push_back(Box3d(*building));
@@ -1169,25 +1230,29 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
       ratio[names[a]] = Round7(padded[a] / widest_padded);
     }
     f.height_px = 620;
-    f.layout = {{"height", f.height_px},
-                {"margin", {{"l", 0}, {"r", 0}, {"t", 10}, {"b", 0}}},
-                {"legend", {{"x", 0}, {"y", 1}}},
-                {"scene",
-                 {{"aspectmode", "manual"},
-                  {"aspectratio", ratio},
-                  {"xaxis", {{"title", {{"text", "E [m]"}}}, {"zeroline", false}, {"range", ranges[0]}}},
-                  {"yaxis", {{"title", {{"text", "N [m]"}}}, {"zeroline", false}, {"range", ranges[1]}}},
-                  {"zaxis", {{"title", {{"text", "h [m]"}}}, {"zeroline", false}, {"range", ranges[2]}}},
-                  {"camera", {{"eye", {{"x", -1.0}, {"y", -1.2}, {"z", 0.65}}}}}}}};
+    f.layout = {
+        {"height", f.height_px},
+        {"margin", {{"l", 0}, {"r", 0}, {"t", 10}, {"b", 0}}},
+        {"legend", {{"x", 0}, {"y", 1}}},
+        {"scene",
+         {{"aspectmode", "manual"},
+          {"aspectratio", ratio},
+          {"xaxis", {{"title", {{"text", "E [m]"}}}, {"zeroline", false}, {"range", ranges[0]}}},
+          {"yaxis", {{"title", {{"text", "N [m]"}}}, {"zeroline", false}, {"range", ranges[1]}}},
+          {"zaxis", {{"title", {{"text", "h [m]"}}}, {"zeroline", false}, {"range", ranges[2]}}},
+          {"camera", {{"eye", {{"x", -1.0}, {"y", -1.2}, {"z", 0.65}}}}}}}};
     figures.push_back(f);
-    path_html = "<div class=\"plot\" id=\"fig-path\" style=\"height:" + FormatNumber(f.height_px) + "px\"></div>";
-    if (!building_note.empty()) path_html += "<p class=\"note\">" + HtmlEscape(building_note) + "</p>";
+    path_html = "<div class=\"plot\" id=\"fig-path\" style=\"height:" + FormatNumber(f.height_px) +
+                "px\"></div>";
+    if (!building_note.empty())
+      path_html += "<p class=\"note\">" + HtmlEscape(building_note) + "</p>";
   }
 
   // Time-series sections.
-  const Kind order[] = {Kind::kPosition, Kind::kErrors,   Kind::kVelocity,  Kind::kAttitude, Kind::kRates,
-                        Kind::kRotors,   Kind::kWind,     Kind::kMass,      Kind::kEstimates, Kind::kControl,
-                        Kind::kDisturbance, Kind::kStates, Kind::kOther};
+  const Kind order[] = {Kind::kPosition,  Kind::kErrors,  Kind::kVelocity,    Kind::kAttitude,
+                        Kind::kRates,     Kind::kRotors,  Kind::kWind,        Kind::kMass,
+                        Kind::kEstimates, Kind::kControl, Kind::kDisturbance, Kind::kStates,
+                        Kind::kOther};
   for (Kind k : order) {
     auto it = sections.find(k);
     if (it == sections.end() || it->second.empty()) continue;
@@ -1197,14 +1262,16 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
     std::string title = info.title;
     if (k == Kind::kOther) title += " (not recognised by name; grouped by unit)";
     nav.emplace_back(info.id, info.title);
-    body << "<section id=\"" << info.id << "\"><h2>" << HtmlEscape(title) << "</h2><div class=\"plot\" id=\""
-         << f.id << "\" style=\"height:" << FormatNumber(f.height_px) << "px\"></div></section>\n";
+    body << "<section id=\"" << info.id << "\"><h2>" << HtmlEscape(title)
+         << "</h2><div class=\"plot\" id=\"" << f.id
+         << "\" style=\"height:" << FormatNumber(f.height_px) << "px\"></div></section>\n";
   }
 
   // Column statistics over every sample (not the decimated ones).
   std::ostringstream stats;
   stats << "<table class=\"stats\"><tr><th>column</th><th>unit</th><th>min</th><th>max</th><th>"
-        << (has_time ? "at " + HtmlEscape(cols[jt].name) : std::string("at row")) << " of max</th><th>final</th>"
+        << (has_time ? "at " + HtmlEscape(cols[jt].name) : std::string("at row"))
+        << " of max</th><th>final</th>"
         << "<th>non-finite</th></tr>";
   for (std::size_t j = 0; j < cols.size(); ++j) {
     double lo = 0, hi = 0, t_hi = 0;
@@ -1223,9 +1290,10 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
       }
       any = true;
     }
-    stats << "<tr><td>" << HtmlEscape(cols[j].name) << "</td><td>" << HtmlEscape(UnitLabel(cols[j].unit))
-          << "</td><td>" << (any ? FormatNumber(lo) : "") << "</td><td>" << (any ? FormatNumber(hi) : "")
-          << "</td><td>" << (any ? FormatNumber(t_hi) : "") << "</td><td>"
+    stats << "<tr><td>" << HtmlEscape(cols[j].name) << "</td><td>"
+          << HtmlEscape(UnitLabel(cols[j].unit)) << "</td><td>" << (any ? FormatNumber(lo) : "")
+          << "</td><td>" << (any ? FormatNumber(hi) : "") << "</td><td>"
+          << (any ? FormatNumber(t_hi) : "") << "</td><td>"
           << (rows ? FormatNumber(log.Row(rows - 1)[j]) : "") << "</td><td>" << bad << "</td></tr>";
   }
   stats << "</table>";
@@ -1236,34 +1304,40 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
     << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
     << "<meta name=\"generator\" content=\"arclmi report\">\n"
-    << "<title>arclmi report: " << HtmlEscape(title) << "</title>\n<style>" << kCss << "</style>\n<script>";
+    << "<title>arclmi report: " << HtmlEscape(title) << "</title>\n<style>" << kCss
+    << "</style>\n<script>";
   for (std::string_view chunk : internal::PlotlyJs()) o << chunk;
   o << "</script>\n</head>\n<body>\n";
   o << "<h1>" << HtmlEscape(title) << "</h1>\n<p class=\"meta\">" << rows << " samples";
   if (has_time && rows > 0) {
-    o << " over " << HtmlEscape(cols[jt].name) << " = " << FormatNumber(t.front()) << " … " << FormatNumber(t.back())
-      << " s";
+    o << " over " << HtmlEscape(cols[jt].name) << " = " << FormatNumber(t.front()) << " … "
+      << FormatNumber(t.back()) << " s";
   }
   o << ", " << cols.size() << " columns. Traces longer than " << max_points
-    << " samples are thinned keeping each interval's minimum and maximum; the column table below uses every "
+    << " samples are thinned keeping each interval's minimum and maximum; the column table below "
+       "uses every "
        "sample.</p>\n";
   if (!status.empty()) {
     std::string why;
-    if (const json* r = Find(summary, {"reason", "status_reason", "message", "crash_reason"}); r != nullptr) {
+    if (const json* r = Find(summary, {"reason", "status_reason", "message", "crash_reason"});
+        r != nullptr) {
       why = r->is_string() ? r->get<std::string>() : r->dump();
     }
     if (auto ts = Number(Find(summary, {"crash_time_s", "stop_time_s", "end_time_s", "time_s"}));
         ts && !IsGoodStatus(status)) {
       why += (why.empty() ? "" : ", ") + std::string("at t = ") + FormatNumber(*ts) + " s";
     }
-    o << "<div class=\"banner " << (IsGoodStatus(status) ? "ok" : "bad") << "\">status: " << HtmlEscape(status)
-      << (why.empty() ? "" : " (" + HtmlEscape(why) + ")") << "</div>\n";
+    o << "<div class=\"banner " << (IsGoodStatus(status) ? "ok" : "bad")
+      << "\">status: " << HtmlEscape(status) << (why.empty() ? "" : " (" + HtmlEscape(why) + ")")
+      << "</div>\n";
   }
   o << "<nav><a href=\"#summary\">summary</a>";
   if (has_path) o << "<a href=\"#path\">flight path</a>";
-  for (const auto& [id, name] : nav) o << "<a href=\"#" << id << "\">" << HtmlEscape(name) << "</a>";
+  for (const auto& [id, name] : nav)
+    o << "<a href=\"#" << id << "\">" << HtmlEscape(name) << "</a>";
   o << "<a href=\"#columns\">columns</a></nav>\n";
-  o << "<div class=\"top" << (has_path ? "" : " single") << "\">\n<section id=\"summary\"><h2>Summary</h2><div class=\"card\">";
+  o << "<div class=\"top" << (has_path ? "" : " single")
+    << "\">\n<section id=\"summary\"><h2>Summary</h2><div class=\"card\">";
   if (summary.is_object() && !summary.empty()) {
     o << JsonTable(summary, 0);
   } else {
@@ -1271,10 +1345,12 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
   }
   o << "</div></section>\n";
   if (has_path) {
-    o << "<section id=\"path\"><h2>Flight path (x = E, y = N, z = h; drag to rotate)</h2>" << path_html << "</section>\n";
+    o << "<section id=\"path\"><h2>Flight path (x = E, y = N, z = h; drag to rotate)</h2>"
+      << path_html << "</section>\n";
   }
   o << "</div>\n";
-  if (const json* subs = Find(scene, {"sub_runs"}); subs != nullptr && subs->is_array() && !subs->empty()) {
+  if (const json* subs = Find(scene, {"sub_runs"});
+      subs != nullptr && subs->is_array() && !subs->empty()) {
     o << "<section id=\"runs\"><h2>Runs in this directory</h2><p>";
     for (const auto& sr : *subs) {
       const std::string name = sr.is_string() ? sr.get<std::string>() : sr.dump();
@@ -1283,12 +1359,15 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
     o << "</p></section>\n";
   }
   o << body.str();
-  o << "<section id=\"columns\"><h2>Columns</h2><details open><summary class=\"note\">every column of log.csv"
+  o << "<section id=\"columns\"><h2>Columns</h2><details open><summary class=\"note\">every column "
+       "of log.csv"
        "</summary>"
     << stats.str() << "</details></section>\n";
   json figs = json::array();
-  for (const auto& f : figures) figs.push_back({{"id", f.id}, {"data", f.data}, {"layout", f.layout}});
-  o << "<script type=\"application/json\" id=\"arclmi-figures\">" << ScriptSafe(figs.dump()) << "</script>\n";
+  for (const auto& f : figures)
+    figs.push_back({{"id", f.id}, {"data", f.data}, {"layout", f.layout}});
+  o << "<script type=\"application/json\" id=\"arclmi-figures\">" << ScriptSafe(figs.dump())
+    << "</script>\n";
   o << "<script>" << kRenderJs << "</script>\n</body></html>\n";
   return o.str();
 }
@@ -1297,7 +1376,8 @@ fs::path WriteHtmlReport(const fs::path& run_dir, const HtmlReportOptions& optio
   const fs::path log_path = run_dir / "log.csv";
   std::error_code ec;
   if (!fs::is_regular_file(log_path, ec)) {
-    throw ReportIoError("no log.csv in " + run_dir.string() + " (looked for " + log_path.string() + ")");
+    throw ReportIoError("no log.csv in " + run_dir.string() + " (looked for " + log_path.string() +
+                        ")");
   }
   {
     std::ifstream probe(log_path);
@@ -1361,7 +1441,8 @@ fs::path WriteHtmlReport(const fs::path& run_dir, const HtmlReportOptions& optio
   if (opts.title.empty()) {
     // A staged run directory is ".<name>.partial": title it by <name>.
     std::string name = fs::absolute(run_dir).lexically_normal().filename().string();
-    if (name.empty()) name = fs::absolute(run_dir).lexically_normal().parent_path().filename().string();
+    if (name.empty())
+      name = fs::absolute(run_dir).lexically_normal().parent_path().filename().string();
     const std::string partial = ".partial";
     if (name.size() > partial.size() + 1 && name.front() == '.' &&
         name.compare(name.size() - partial.size(), partial.size(), partial) == 0) {

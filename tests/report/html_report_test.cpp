@@ -30,7 +30,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr std::size_t kMaxPoints = 5000;  // the report's default budget per trace
+constexpr std::size_t kMaxPoints = 5000;      // the report's default budget per trace
 constexpr double kSpikeOmega_radps = 1234.5;  // exactly representable in 7 significant digits
 constexpr double kReleaseTime_s = 20.0;
 
@@ -50,11 +50,35 @@ fs::path ArtefactDir() {
 // A quadrotor-like run: a climbing circle at 200 Hz for 60 s (12000 rows, more than the budget),
 // with a rotor-speed spike at one sample that decimation must keep.
 TimeSeriesLog QuadrotorLog(std::size_t* spike_row = nullptr) {
-  TimeSeriesLog log({"t_s", "n_m", "e_m", "h_m", "n_d_m", "e_d_m", "h_d_m", "phi_rad", "theta_rad",
-                     "psi_rad", "phi_cmd_rad", "theta_cmd_rad", "psi_cmd_rad", "omega_1_radps",
-                     "omega_2_radps", "omega_3_radps", "omega_4_radps", "omega_ratio_1", "omega_ratio_2",
-                     "omega_ratio_3", "omega_ratio_4", "wind_n_mps", "wind_e_mps", "wind_d_mps", "mass_kg",
-                     "mass_hat_kg", "position_error_norm_m", "battery_soc", "strain_gauge_Hz"});
+  TimeSeriesLog log({"t_s",
+                     "n_m",
+                     "e_m",
+                     "h_m",
+                     "n_d_m",
+                     "e_d_m",
+                     "h_d_m",
+                     "phi_rad",
+                     "theta_rad",
+                     "psi_rad",
+                     "phi_cmd_rad",
+                     "theta_cmd_rad",
+                     "psi_cmd_rad",
+                     "omega_1_radps",
+                     "omega_2_radps",
+                     "omega_3_radps",
+                     "omega_4_radps",
+                     "omega_ratio_1",
+                     "omega_ratio_2",
+                     "omega_ratio_3",
+                     "omega_ratio_4",
+                     "wind_n_mps",
+                     "wind_e_mps",
+                     "wind_d_mps",
+                     "mass_kg",
+                     "mass_hat_kg",
+                     "position_error_norm_m",
+                     "battery_soc",
+                     "strain_gauge_Hz"});
   constexpr double kDt_s = 0.005;
   constexpr std::size_t kRows = 12000;
   const std::size_t spike = 7777;
@@ -71,10 +95,35 @@ TimeSeriesLog QuadrotorLog(std::size_t* spike_row = nullptr) {
     double om = 600 + 30 * std::sin(0.5 * t);
     if (i == spike) om = kSpikeOmega_radps;
     const double ratio = om / 1300.0;
-    log.Append({t, n, e, h, nd, ed, hd, 0.05 * std::sin(a), -0.05 * std::cos(a), a, 0.05 * std::sin(a),
-                -0.05 * std::cos(a), a, om, om - 5, om + 5, om - 10, ratio, ratio, ratio, ratio,
-                3 + 0.5 * std::sin(t), 1.0, 0.0, m, m_hat, std::hypot(n - nd, e - ed, h - hd),
-                100 - t, 50 + std::sin(t)});
+    log.Append({t,
+                n,
+                e,
+                h,
+                nd,
+                ed,
+                hd,
+                0.05 * std::sin(a),
+                -0.05 * std::cos(a),
+                a,
+                0.05 * std::sin(a),
+                -0.05 * std::cos(a),
+                a,
+                om,
+                om - 5,
+                om + 5,
+                om - 10,
+                ratio,
+                ratio,
+                ratio,
+                ratio,
+                3 + 0.5 * std::sin(t),
+                1.0,
+                0.0,
+                m,
+                m_hat,
+                std::hypot(n - nd, e - ed, h - hd),
+                100 - t,
+                50 + std::sin(t)});
   }
   return log;
 }
@@ -94,16 +143,18 @@ json QuadrotorSummary() {
 
 // A manipulator-like run (thesis Section 2.3).
 TimeSeriesLog ManipulatorLog() {
-  TimeSeriesLog log({"t_s", "x1_rad", "x_d_rad", "x2_radps", "z1_rad", "z2_radps", "norm_z", "bound", "u_Nm",
-                     "u_m_Nm", "u_s_Nm", "u_r_Nm", "theta_hat_1", "theta_hat_2", "d_Nm"});
+  TimeSeriesLog log({"t_s", "x1_rad", "x_d_rad", "x2_radps", "z1_rad", "z2_radps", "norm_z",
+                     "bound", "u_Nm", "u_m_Nm", "u_s_Nm", "u_r_Nm", "theta_hat_1", "theta_hat_2",
+                     "d_Nm"});
   for (int i = 0; i <= 2000; ++i) {
     const double t = 0.005 * i;
     const double xd = std::sin(t);
     const double z1 = 0.2 * std::exp(-2 * t) * std::cos(5 * t);
     const double z = std::abs(z1) * 1.5;
-    log.Append({t, xd + z1, xd, std::cos(t), z1, -0.4 * std::exp(-2 * t), z, 0.3 * std::exp(-t) + 0.01,
-                2 * std::sin(t), 1.5 * std::sin(t), -0.3 * z1, 0.1 * std::cos(3 * t), 1 - std::exp(-t),
-                0.5 * std::exp(-t), 0.2 * std::sin(2 * t)});
+    log.Append({t, xd + z1, xd, std::cos(t), z1, -0.4 * std::exp(-2 * t), z,
+                0.3 * std::exp(-t) + 0.01, 2 * std::sin(t), 1.5 * std::sin(t), -0.3 * z1,
+                0.1 * std::cos(3 * t), 1 - std::exp(-t), 0.5 * std::exp(-t),
+                0.2 * std::sin(2 * t)});
   }
   return log;
 }
@@ -192,8 +243,10 @@ TEST(MinMaxDecimate, KeepsEverySpikeTheBudgetAllows) {
   EXPECT_EQ(std::adjacent_find(idx.begin(), idx.end()), idx.end()) << "duplicate index";
   EXPECT_EQ(idx.front(), 0u);
   EXPECT_EQ(idx.back(), kN - 1);
-  for (std::size_t i : ups) EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), i)) << "lost spike at " << i;
-  for (std::size_t i : downs) EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), i)) << "lost dip at " << i;
+  for (std::size_t i : ups)
+    EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), i)) << "lost spike at " << i;
+  for (std::size_t i : downs)
+    EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), i)) << "lost dip at " << i;
   // The envelope survives: the kept samples span the same range as all samples.
   double lo = 1e300, hi = -1e300;
   for (std::size_t i : idx) {
@@ -212,8 +265,10 @@ TEST(MinMaxDecimate, IgnoresNonFiniteValuesButKeepsGaps) {
   const auto idx = MinMaxDecimate(y, 100);
   EXPECT_LE(idx.size(), 100u);
   EXPECT_TRUE(std::binary_search(idx.begin(), idx.end(), std::size_t{5000}));
-  EXPECT_FALSE(std::binary_search(idx.begin(), idx.end(), std::size_t{4000})) << "inf picked as a maximum";
-  const bool gap_kept = std::any_of(idx.begin(), idx.end(), [&](std::size_t i) { return std::isnan(y[i]); });
+  EXPECT_FALSE(std::binary_search(idx.begin(), idx.end(), std::size_t{4000}))
+      << "inf picked as a maximum";
+  const bool gap_kept =
+      std::any_of(idx.begin(), idx.end(), [&](std::size_t i) { return std::isnan(y[i]); });
   EXPECT_TRUE(gap_kept) << "an all-NaN stretch must leave a gap in the line";
 }
 
@@ -241,21 +296,24 @@ TEST(HtmlReport, QuadrotorPageCarriesTheDataTheSceneAndUnits) {
   EXPECT_LT((*om)["y"].size(), log.rows());
   EXPECT_EQ(MaxOf((*om)["y"]), kSpikeOmega_radps);
   constexpr double kRound7Tol = 1e-5;  // the page stores 7 significant digits
-  EXPECT_NEAR(MaxOf((*om)["x"]), log.Row(log.rows() - 1)[0], kRound7Tol) << "the last sample is kept";
+  EXPECT_NEAR(MaxOf((*om)["x"]), log.Row(log.rows() - 1)[0], kRound7Tol)
+      << "the last sample is kept";
   // ...and appears in the column table computed from every sample, with the time of the maximum.
   ASSERT_EQ(spike_row, 7777u);  // at t = 7777 * 5 ms = 38.885 s
-  EXPECT_NE(html.find("<td>omega_1_radps</td><td>rad/s</td><td>570</td><td>1234.5</td><td>38.885</td>"),
-            std::string::npos);
+  EXPECT_NE(
+      html.find("<td>omega_1_radps</td><td>rad/s</td><td>570</td><td>1234.5</td><td>38.885</td>"),
+      std::string::npos);
 
   // Sections chosen by name.
-  for (const char* id : {"fig-path", "fig-position", "fig-errors", "fig-attitude", "fig-rotors", "fig-wind",
-                         "fig-mass", "fig-other"}) {
+  for (const char* id : {"fig-path", "fig-position", "fig-errors", "fig-attitude", "fig-rotors",
+                         "fig-wind", "fig-mass", "fig-other"}) {
     EXPECT_NE(FigureById(figs, id), nullptr) << id;
   }
   EXPECT_EQ(FigureById(figs, "fig-estimates"), nullptr);
   TraceByName(figs, "phi_cmd_rad", &fig_id);
   EXPECT_EQ(fig_id, "fig-attitude");
-  EXPECT_EQ(TraceByName(figs, "phi_cmd_rad")->at("line").value("dash", ""), "dash") << "commanded is dashed";
+  EXPECT_EQ(TraceByName(figs, "phi_cmd_rad")->at("line").value("dash", ""), "dash")
+      << "commanded is dashed";
   TraceByName(figs, "mass_hat_kg", &fig_id);
   EXPECT_EQ(fig_id, "fig-mass");
   TraceByName(figs, "position_error_norm_m", &fig_id);
@@ -331,10 +389,10 @@ TEST(HtmlReport, ManipulatorPageShowsErrorsBoundEstimatesControlAndDisturbance) 
   const json figs = FiguresOf(arclmi::report::RenderHtmlReport(log, summary, summary));
   EXPECT_EQ(FigureById(figs, "fig-path"), nullptr) << "no position columns, no flight path";
   const std::pair<const char*, const char*> expected[] = {
-      {"z1_rad", "fig-errors"},       {"z2_radps", "fig-errors"},   {"norm_z", "fig-errors"},
-      {"bound", "fig-errors"},        {"theta_hat_1", "fig-estimates"}, {"theta_hat_2", "fig-estimates"},
-      {"u_Nm", "fig-control"},        {"u_r_Nm", "fig-control"},    {"d_Nm", "fig-disturbance"},
-      {"x1_rad", "fig-states"},       {"x_d_rad", "fig-states"}};
+      {"z1_rad", "fig-errors"}, {"z2_radps", "fig-errors"},       {"norm_z", "fig-errors"},
+      {"bound", "fig-errors"},  {"theta_hat_1", "fig-estimates"}, {"theta_hat_2", "fig-estimates"},
+      {"u_Nm", "fig-control"},  {"u_r_Nm", "fig-control"},        {"d_Nm", "fig-disturbance"},
+      {"x1_rad", "fig-states"}, {"x_d_rad", "fig-states"}};
   for (const auto& [name, fig] : expected) {
     std::string id;
     ASSERT_NE(TraceByName(figs, name, &id), nullptr) << name;
@@ -357,7 +415,8 @@ TEST(HtmlReport, UnknownColumnsStillGetAFallbackSection) {
   EXPECT_EQ(figs[0]["id"], "fig-other");
   std::string id;
   for (const char* c : {"tick", "alpha", "beta_Hz", "gamma_Hz"}) {
-    EXPECT_NE(TraceByName(figs, c, &id), nullptr) << c << ": with no time column every column is plotted";
+    EXPECT_NE(TraceByName(figs, c, &id), nullptr)
+        << c << ": with no time column every column is plotted";
   }
   EXPECT_EQ(TraceByName(figs, "beta_Hz")->at("yaxis"), TraceByName(figs, "gamma_Hz")->at("yaxis"));
   EXPECT_NE(TraceByName(figs, "alpha")->at("yaxis"), TraceByName(figs, "beta_Hz")->at("yaxis"));
@@ -379,17 +438,22 @@ TEST(HtmlReport, CrashedRunShowsItsStatusAndStillRenders) {
   EXPECT_NEAR((*end)["x"][0].get<double>(), 9.9, 1e-9);
   const json* actual = TraceByName(figs, "actual");
   ASSERT_NE(actual, nullptr);
-  EXPECT_TRUE(actual->at("x").back().is_null()) << "NaN is written as null (a gap), not as invalid JSON";
+  EXPECT_TRUE(actual->at("x").back().is_null())
+      << "NaN is written as null (a gap), not as invalid JSON";
 }
 
 TEST(HtmlReport, ReadsTheMissionRunnersWaypointAndEventFiles) {
   // As `arclmi run package-delivery` writes them: waypoints.csv, events.csv (with strings), and the
   // release time also in summary.json (it must give one marker, not two).
   const TimeSeriesLog log = QuadrotorLog();
-  const fs::path dir = WriteRun("side_files", log, {{"mission", "side"}, {"status", "ok"}, {"release_time_s", kReleaseTime_s}});
-  std::ofstream(dir / "waypoints.csv") << "index,n_m,e_m,h_m,hold_s,release_payload\n0,5,0,7.5,0,0\n1,10,0,5,4,1\n";
-  std::ofstream(dir / "events.csv") << "t_s,event,waypoint,error_before_restart_m\n9.8,reached,0,0.017\n"
-                                    << kReleaseTime_s << ",payload-released,,\n";
+  const fs::path dir =
+      WriteRun("side_files", log,
+               {{"mission", "side"}, {"status", "ok"}, {"release_time_s", kReleaseTime_s}});
+  std::ofstream(dir / "waypoints.csv")
+      << "index,n_m,e_m,h_m,hold_s,release_payload\n0,5,0,7.5,0,0\n1,10,0,5,4,1\n";
+  std::ofstream(dir / "events.csv")
+      << "t_s,event,waypoint,error_before_restart_m\n9.8,reached,0,0.017\n"
+      << kReleaseTime_s << ",payload-released,,\n";
   const json figs = FiguresOf(ReadFile(arclmi::report::WriteHtmlReport(dir)));
   const json* wp = TraceByName(figs, "waypoints");
   ASSERT_NE(wp, nullptr);
@@ -402,13 +466,15 @@ TEST(HtmlReport, ReadsTheMissionRunnersWaypointAndEventFiles) {
   const json* drop = TraceByName(figs, "package drop");
   ASSERT_NE(drop, nullptr);
   EXPECT_EQ((*drop)["z"][1], 0.0) << "the fall line reaches the ground";
-  EXPECT_NE(ReadFile(dir / "report.html").find("banner ok"), std::string::npos) << "status ok is a success";
+  EXPECT_NE(ReadFile(dir / "report.html").find("banner ok"), std::string::npos)
+      << "status ok is a success";
 }
 
 TEST(HtmlReport, ThesisManipulatorAndComparisonColumnsAreRecognised) {
   // Columns as the manipulator scenario and the controller comparison write them.
   TimeSeriesLog manip({"t_s", "xdot_d_radps", "zPz", "zPz_bound", "rho_Nm", "theta_hat_1_per_s2"});
-  TimeSeriesLog comp({"t_s", "h_d_m", "h_arc_lmi_m", "h_drc_m", "altitude_error_arc_lmi_m", "mass_estimate_drc_kg"});
+  TimeSeriesLog comp({"t_s", "h_d_m", "h_arc_lmi_m", "h_drc_m", "altitude_error_arc_lmi_m",
+                      "mass_estimate_drc_kg"});
   for (int i = 0; i < 20; ++i) {
     manip.Append({0.1 * i, 1.0, 0.5, 1.0, 2.0, 3.0});
     comp.Append({0.1 * i, 1.0, 1.1, 0.9, 0.1, 1.5});
@@ -425,7 +491,8 @@ TEST(HtmlReport, ThesisManipulatorAndComparisonColumnsAreRecognised) {
   EXPECT_EQ(id, "fig-control");
   TraceByName(m, "theta_hat_1_per_s2", &id);
   ASSERT_EQ(id, "fig-estimates");
-  EXPECT_EQ(FigureById(m, "fig-estimates")->at("layout")["yaxis"]["title"]["text"], "theta_hat_1 [1/s²]");
+  EXPECT_EQ(FigureById(m, "fig-estimates")->at("layout")["yaxis"]["title"]["text"],
+            "theta_hat_1 [1/s²]");
 
   const json c = FiguresOf(arclmi::report::RenderHtmlReport(comp, nullptr, nullptr));
   for (const char* h : {"h_d_m", "h_arc_lmi_m", "h_drc_m"}) {
@@ -446,17 +513,17 @@ TEST(HtmlReport, WriteReportNamesTheMissingOrBrokenFile) {
     arclmi::report::WriteHtmlReport(empty);
     FAIL() << "no log.csv must throw";
   } catch (const arclmi::report::ReportIoError& e) {
-    EXPECT_NE(std::string(e.what()).find((empty / "log.csv").string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find((empty / "log.csv").string()), std::string::npos)
+        << e.what();
   }
   const fs::path bad = WriteRun("bad_summary", ManipulatorLog(), nullptr);
-  {
-    std::ofstream(bad / "summary.json") << "{\"status\": ";
-  }
+  { std::ofstream(bad / "summary.json") << "{\"status\": "; }
   EXPECT_THROW(arclmi::report::WriteHtmlReport(bad), arclmi::report::ReportInputError);
   const fs::path ok = WriteRun("ok", ManipulatorLog(), {{"status", "completed"}});
   const fs::path out = arclmi::report::WriteHtmlReport(ok);
   EXPECT_EQ(out, ok / "report.html");
-  EXPECT_NE(ReadFile(out).find("<title>arclmi report: arclmi_html_report_test_ok</title>"), std::string::npos);
+  EXPECT_NE(ReadFile(out).find("<title>arclmi report: arclmi_html_report_test_ok</title>"),
+            std::string::npos);
 }
 
 TEST(ReportCommand, RegeneratesTheReportAndUsesTheDocumentedExitCodes) {
@@ -464,7 +531,8 @@ TEST(ReportCommand, RegeneratesTheReportAndUsesTheDocumentedExitCodes) {
   const std::string cli = ARCLMI_CLI_PATH;
   const fs::path err = dir.parent_path() / "arclmi_html_report_test_cli.err";
   auto run = [&](const std::string& args) {
-    const int status = std::system((cli + " report " + args + " >/dev/null 2>" + err.string()).c_str());
+    const int status =
+        std::system((cli + " report " + args + " >/dev/null 2>" + err.string()).c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   };
   EXPECT_EQ(run(dir.string()), 0);
@@ -474,9 +542,7 @@ TEST(ReportCommand, RegeneratesTheReportAndUsesTheDocumentedExitCodes) {
   const std::string msg = ReadFile(err);
   EXPECT_NE(msg.find((empty / "log.csv").string()), std::string::npos) << msg;
   EXPECT_EQ(std::count(msg.begin(), msg.end(), '\n'), 1) << "one line: " << msg;
-  {
-    std::ofstream(empty / "log.csv") << "t_s,x_m\n0,abc\n";
-  }
+  { std::ofstream(empty / "log.csv") << "t_s,x_m\n0,abc\n"; }
   EXPECT_EQ(run(empty.string()), 3) << ReadFile(err);
   EXPECT_EQ(run(""), 2) << "DIR is required";
 }
@@ -505,8 +571,9 @@ json RenderInChromium(const fs::path& html, const fs::path& png, int* exit_code)
   if (chromium.empty()) chromium = FindOnPath("chromium-browser");
   const std::string node = FindOnPath("node");
   if (chromium.empty()) {
-    ADD_FAILURE() << "headless Chromium is not installed: install the Debian package with "
-                     "`apt-get install chromium` (scripts/test.sh does this), or set ARCLMI_CHROMIUM";
+    ADD_FAILURE()
+        << "headless Chromium is not installed: install the Debian package with "
+           "`apt-get install chromium` (scripts/test.sh does this), or set ARCLMI_CHROMIUM";
     return nullptr;
   }
   if (node.empty()) {
@@ -515,8 +582,8 @@ json RenderInChromium(const fs::path& html, const fs::path& png, int* exit_code)
   }
   const fs::path script = fs::path(ARCLMI_SOURCE_DIR) / "tests/report/render_check.mjs";
   const fs::path out = png.parent_path() / (png.stem().string() + ".json");
-  const std::string cmd = node + " " + script.string() + " " + chromium + " " + html.string() + " " +
-                          png.string() + " > " + out.string();
+  const std::string cmd = node + " " + script.string() + " " + chromium + " " + html.string() +
+                          " " + png.string() + " > " + out.string();
   const int status = std::system(cmd.c_str());
   *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   try {
@@ -567,11 +634,13 @@ void ExpectCleanRender(const fs::path& run_dir, const std::string& name, bool ex
 }  // namespace
 
 TEST(HtmlReportInChromium, QuadrotorReportRendersWithoutConsoleErrors) {
-  ExpectCleanRender(WriteRun("browser_quad", QuadrotorLog(), QuadrotorSummary()), "report_quadrotor", true);
+  ExpectCleanRender(WriteRun("browser_quad", QuadrotorLog(), QuadrotorSummary()),
+                    "report_quadrotor", true);
 }
 
 TEST(HtmlReportInChromium, ManipulatorReportRendersWithoutConsoleErrors) {
-  ExpectCleanRender(WriteRun("browser_manip", ManipulatorLog(), {{"scenario", "manipulator"}, {"status", "completed"}}),
+  ExpectCleanRender(WriteRun("browser_manip", ManipulatorLog(),
+                             {{"scenario", "manipulator"}, {"status", "completed"}}),
                     "report_manipulator", false);
 }
 
@@ -579,10 +648,11 @@ TEST(HtmlReportInChromium, TheCheckerSeesAConsoleError) {
   // The checker itself must be able to fail: a page that logs an error is reported as unclean.
   const fs::path dir = FreshDir("browser_bad");
   {
-    std::ofstream(dir / "bad.html") << "<!DOCTYPE html><html><body><div class=\"plot\"></div><script>"
-                                       "console.error('deliberate');"
-                                       "document.documentElement.setAttribute('data-plots-rendered','0');"
-                                       "</script></body></html>";
+    std::ofstream(dir / "bad.html")
+        << "<!DOCTYPE html><html><body><div class=\"plot\"></div><script>"
+           "console.error('deliberate');"
+           "document.documentElement.setAttribute('data-plots-rendered','0');"
+           "</script></body></html>";
   }
   int code = -1;
   const json r = RenderInChromium(dir / "bad.html", ArtefactDir() / "checker_self_test.png", &code);

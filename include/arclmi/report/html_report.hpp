@@ -4,32 +4,44 @@
 /// offline), built from the run's `log.csv` and `summary.json`.
 ///
 /// Plots are chosen from the column names. A name is `<base>_<unit>` when its last `_` token is a
-/// known unit (s, m, mps, mps2, rad, radps, radps2, deg, degps, Nm, newton, kg, rpm, Hz, pct);
-/// otherwise the column is dimensionless and its axis says `[-]`. The base is split into lower-case
-/// tokens at `_`. Columns are claimed by the first section whose pattern matches, in this order:
+/// known unit (s, m, mps, mps2, rad, radps, radps2, deg, degps, Nm, newton, kg, rpm, Hz, pct) or
+/// it ends in `_per_<s|s2|rad|m|kg>` (shown as 1/s, 1/s², ...); otherwise the column is
+/// dimensionless and its axis says `[-]`. The base is split into lower-case tokens at `_`.
+/// Columns are claimed by the first section whose pattern matches, in this order:
 ///
-/// | section | pattern (tokens of the base) |
-/// |---|---|
-/// | time axis | `t_s`, `time_s` (else the first column with unit s, else the row number) |
-/// | flight path (3-D) and position | unit m; after dropping `p`/`pos`/`position` and a desired marker (`d`, `des`, `desired`, `ref`, `cmd`, `sp`, `setpoint`, `target`), exactly one axis token: `n`/`north`/`x`, `e`/`east`/`y`, `h`/`alt`/`altitude`/`height`, `d`/`down`/`z` (h = -d). Needs N, E and h or d. |
-/// | errors and bounds | a token `err`, `error`, `norm`, `tilde`, `bound`; or first token `z<k>`/`e<k>`, or `e` followed by more tokens |
-/// | velocity | first token `v`, `vel`, `velocity` |
-/// | attitude | unit rad or deg and a token `phi`, `theta`, `psi`, `roll`, `pitch`, `yaw`, `heading`; commanded if it also has a desired marker |
-/// | angular rates | first token `w`, or a token `rate` |
-/// | rotor speeds | a token `omega`, `rotor`, `motor` (or `omega<k>`, `rotor<k>`); a token `ratio` goes to the ratio panel (limit 1), `max`/`limit` is drawn as the limit |
-/// | wind | a token `wind`, `gust`, `turb`, `turbulence` |
-/// | mass | a token `mass` (estimate if it has `hat`, `est`, `estimate`) |
-/// | parameter estimates | a token `hat`, `est`, `estimate` |
-/// | control | first token `u`, `tau`, `torque`, `thrust`, `force`, `f` |
-/// | disturbance | first token `d`, `dist`, `disturbance`, `delta` (unit not m) |
-/// | states | first token `x<k>`, `x`, `q<k>`, `q` |
-/// | other columns | everything else, one figure per unit |
+/// - time axis: `t_s`, `time_s` (else the first column with unit s, else the row number).
+/// - flight path (3-D) and position: unit m; after dropping `p`/`pos`/`position` and a desired
+///   marker (`d`, `des`, `desired`, `ref`, `cmd`, `sp`, `setpoint`, `target`), exactly one axis
+///   token: `n`/`north`/`x`, `e`/`east`/`y`, `h`/`alt`/`altitude`/`height`, `d`/`down`/`z`
+///   (plotted as h = -d). The 3-D path needs N, E and h (or d). A qualified altitude (first token
+///   `h`/`alt`/`altitude`/`height`, unit m, e.g. `h_arc_lmi_m`) joins the h panel.
+/// - errors and bounds: a token `err`, `error`, `norm`, `tilde`, `bound`; first token `z<k>` or
+///   `e<k>`, or `e` followed by more tokens; `zPz`/`lyapunov` get their own panel. `bound`
+///   columns are drawn as red dashed limits.
+/// - velocity: first token `v`, `vel`, `velocity`, or a token `dot` with unit mps.
+/// - attitude: unit rad or deg and a token `phi`, `theta`, `psi`, `roll`, `pitch`, `yaw`,
+///   `heading`; one panel per angle, commanded if it also has a desired marker.
+/// - angular rates: first token `w`, a token `rate`, or an angle token with unit radps/degps.
+/// - rotor speeds: a token `omega`, `rotor`, `motor` (or `omega<k>`, `rotor<k>`, `motor<k>`);
+///   with a token `ratio` on the ratio panel (limit 1); `max`/`limit` columns are limits.
+/// - wind: a token `wind`, `gust`, `turb`, `turbulence`.
+/// - mass: a token `mass` (an estimate if it has `hat`, `est`, `estimate`; the true mass dashed).
+/// - parameter estimates: a token `hat`, `est`, `estimate`, `estimated` (one panel each).
+/// - control: first token `u`, `tau`, `torque`, `thrust`, `force`, `f`, `rho`.
+/// - disturbance: first token `d`, `dist`, `disturbance`, `delta` (unit not m).
+/// - states: first token `x<k>`, `x`, `q<k>`, `q`, `xdot`.
+/// - other columns: everything else, one panel per unit, so a new mission still gets a report.
 ///
 /// Within a section, traces are grouped into panels by unit (attitude: by angle; position: by
 /// axis). Desired, commanded and reference traces are dashed; limits and bounds are red dashes.
-/// From summary.json (and `mission.json` / `events.json` in the run directory, when present) the
-/// report takes `waypoints`, payload release (`payload_release` / `release` objects or `events`
-/// entries whose type mentions release), `building`, `status`, and shows every key in a table.
+/// From summary.json (and, in the run directory, `mission.json`, `events.json`, and the mission
+/// runner's `waypoints.csv` and `events.csv`) the report takes the waypoints, the payload release
+/// (`payload_release`/`release` objects, `release_time_s`, or events whose type mentions
+/// release or drop), the `building` (`{"min_m": [N, E, h], "max_m": [N, E, h]}` or
+/// `{"center_m": [N, E, h0], "size_m": [dN, dE, height]}`), `status` (+ `reason`), the rotor
+/// limit (`rotor_speed_limit_radps`, `omega_max_radps`), the thesis's error bound
+/// (`thesis_max_position_error_m`), and shows every key in a table. Sub-directories holding a
+/// log.csv (one per controller in a comparison) are linked as `<name>/report.html`.
 
 #include <cstddef>
 #include <filesystem>
