@@ -3,7 +3,8 @@ add_executable(arclmi
   cmd_design.cpp
   cmd_run.cpp
   cmd_wind.cpp
-  cmd_report.cpp)
+  cmd_report.cpp
+  cmd_list.cpp)
 target_link_libraries(arclmi PRIVATE
   CLI11::CLI11
   arclmi_scenario arclmi_sim arclmi_autopilot arclmi_control arclmi_lmi arclmi_vehicle arclmi_env arclmi_guidance

@@ -1,8 +1,17 @@
 // arclmi run MISSION --out DIR [flags]: runs a thesis scenario and writes its result directory.
 // Missions are rows of kMissions (name -> flags + runner); the quadrotor missions
 // package-delivery, controller-comparison and building-inspection are added as rows.
-// Exit 0 for a completed run, 1 if the run failed (design infeasible, diverged), 2 bad flags,
-// 4 if the output cannot be written, 5 internal error.
+// Exit 0 for a completed run, 1 if the run failed (design infeasible, crashed; the results are
+// still committed), 2 bad flags, 4 if the output cannot be written, 5 internal error, 128 + the
+// signal number (130 SIGINT, 143 SIGTERM) for an interrupted quadrotor run (only the staging
+// directory .NAME.partial is left). Progress goes to stderr when it is a terminal.
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -10,12 +19,76 @@
 #include <stdexcept>
 #include <string>
 
+#include "arclmi/config/mission_file.hpp"
 #include "arclmi/scenario/manipulator.hpp"
 #include "arclmi/scenario/missions.hpp"
 #include "commands.hpp"
 
 namespace arclmi::app {
 namespace {
+
+// ------------------------------------------------------------------ interruption and progress
+
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void OnStopSignal(int sig) { g_signal = sig; }
+
+// SIGINT / SIGTERM set g_signal (the run then stops at its next progress call and keeps what it
+// logged); SA_RESETHAND: a second signal kills at once. Restores the old handlers on exit.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = OnStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+const char* SignalName(int sig) { return sig == SIGTERM ? "SIGTERM" : "SIGINT"; }
+
+// A one-line `\r` percentage of simulated time on stderr, at most 10 updates per wall second,
+// only when stderr is a terminal. Returns false (abort) once a stop signal arrived.
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::string name) : name_(std::move(name)), tty_(isatty(STDERR_FILENO)) {}
+  bool operator()(const scenario::RunProgress& p) {
+    if (g_signal != 0) return false;
+    if (!tty_) return true;
+    const auto now = std::chrono::steady_clock::now();
+    if (shown_ && now - last_ < std::chrono::milliseconds(100)) return true;
+    last_ = now;
+    shown_ = true;
+    std::fprintf(stderr, "\r%s: %3.0f %%  %s %5.1f / %.0f s simulated\033[K", name_.c_str(),
+                 100.0 * p.Fraction(), p.label.c_str(), p.t_s, p.duration_s);
+    std::fflush(stderr);
+    return true;
+  }
+  // Erases the line before the run's own messages.
+  void Clear() {
+    if (shown_) std::fprintf(stderr, "\r\033[K");
+    shown_ = false;
+  }
+
+ private:
+  std::string name_;
+  bool tty_ = false;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point last_{};
+};
 
 // ------------------------------------------------------------------ manipulator (Section 2.3)
 
@@ -26,6 +99,8 @@ struct ManipulatorFlags {
   bool no_adaptation = false;
   bool no_plots = false;
   bool no_locate = false;
+  bool no_report = false;
+  bool mat = false;
 };
 
 void AddManipulatorMission(CLI::App& run) {
@@ -35,7 +110,7 @@ void AddManipulatorMission(CLI::App& run) {
       "manipulator",
       "Single-link manipulator of thesis Section 2.3 under ARC-LMI: K synthesised from the "
       "polytope (2.52)-(2.54) by Lemma 2.1.1, 25 s with the switching disturbance until 15 s. "
-      "Writes log.csv, summary.json and figures 2.2-2.4 into --out.");
+      "Writes log.csv, summary.json, report.html and figures 2.2-2.4 into --out.");
   cmd->add_option("--out", flags->out_dir, "Output directory (replaced atomically) [path]")
       ->required();
   cmd->add_option("--alpha", flags->options.alpha_per_s,
@@ -63,6 +138,9 @@ void AddManipulatorMission(CLI::App& run) {
   cmd->add_flag("--no-locate-switches", flags->no_locate,
                 "Do not split RK4 steps at the switching instants of d (default: split)");
   cmd->add_flag("--no-plots", flags->no_plots, "Skip the PNG figures (default: write them)");
+  cmd->add_flag("--no-report", flags->no_report, "Skip report.html (default: write it)");
+  cmd->add_flag("--mat", flags->mat,
+                "Also write log.mat (MATLAB/Octave, the columns of log.csv); default: off");
   cmd->callback([flags] {
     scenario::ManipulatorOptions o = flags->options;
     o.robust_term = !flags->no_robust;
@@ -78,7 +156,8 @@ void AddManipulatorMission(CLI::App& run) {
     }
     std::vector<std::string> warnings;
     try {
-      warnings = scenario::WriteManipulatorRun(result, flags->out_dir, {!flags->no_plots});
+      warnings = scenario::WriteManipulatorRun(result, flags->out_dir,
+                                               {!flags->no_plots, !flags->no_report, flags->mat});
     } catch (const std::exception& e) {
       std::cerr << "arclmi run manipulator: cannot write " << flags->out_dir << ": " << e.what()
                 << "\n";
@@ -104,47 +183,170 @@ void AddManipulatorMission(CLI::App& run) {
   });
 }
 
-// ------------------------------------------------------------------ quadrotor missions (Section 3.3)
-// Rows of scenario::BuiltInMissions(): package-delivery, controller-comparison, building-inspection.
+// ------------------------------------------------------------------ quadrotor missions
+// (Section 3.3) Rows of scenario::BuiltInMissions(): package-delivery, controller-comparison,
+// building-inspection.
+
+// Runs a quadrotor mission with the progress line and the stop signals, prints its message and
+// sets the exit code (0 completed, 1 failed, 4 I/O, 5 internal, 128 + signal interrupted).
+void RunAndReport(
+    const std::string& who, const std::string& name, scenario::MissionRunOptions options,
+    const std::function<scenario::MissionRunReport(const scenario::MissionRunOptions&)>& runner) {
+  StopSignals signals;
+  auto progress = std::make_shared<ProgressLine>(name);
+  options.progress = [progress](const scenario::RunProgress& p) { return (*progress)(p); };
+  scenario::MissionRunReport report;
+  try {
+    report = runner(options);
+  } catch (const std::invalid_argument& e) {
+    progress->Clear();
+    std::cerr << who << ": " << e.what() << "\n";
+    PendingExitCode() = kExitInternal;  // the flags and files were checked: a bug
+    return;
+  } catch (const std::exception& e) {
+    progress->Clear();
+    if (g_signal != 0) {  // e.g. gnuplot killed by the same Ctrl-C
+      std::cerr << who << ": interrupted by " << SignalName(g_signal) << " (" << e.what()
+                << "); nothing committed to " << options.out_dir.string() << "\n";
+      PendingExitCode() = 128 + g_signal;
+      return;
+    }
+    std::cerr << who << ": cannot write " << options.out_dir.string() << ": " << e.what() << "\n";
+    PendingExitCode() = kExitIoError;
+    return;
+  }
+  progress->Clear();
+  for (const auto& w : report.warnings) std::cerr << who << ": warning: " << w << "\n";
+  if (!report.committed) {
+    const int sig = g_signal != 0 ? g_signal : SIGINT;
+    std::cerr << who << ": interrupted by " << SignalName(sig) << "\n" << report.message;
+    PendingExitCode() = 128 + sig;
+    return;
+  }
+  (report.ok ? std::cout : std::cerr) << report.message;
+  PendingExitCode() = report.ok ? kExitOk : kExitRunFailed;
+}
 
 void AddBuiltInMission(CLI::App& run, const scenario::BuiltInMission& mission) {
   auto options = std::make_shared<scenario::MissionRunOptions>();
   auto out = std::make_shared<std::string>();
   auto no_plots = std::make_shared<bool>(false);
+  auto no_report = std::make_shared<bool>(false);
+  auto payload_kg = std::make_shared<double>(0.0);
   auto* cmd = run.add_subcommand(mission.name, mission.description +
-                                                   ". Writes log.csv, summary.json and figures "
-                                                   "into --out (docs/missions.md).");
+                                                   ". Writes log.csv, summary.json, report.html "
+                                                   "and figures into --out (docs/missions.md).");
   cmd->add_option("--out", *out, "Output directory (replaced atomically) [path]")->required();
   cmd->add_flag("--no-plots", *no_plots, "Skip the PNG figures (default: write them)");
+  cmd->add_flag("--no-report", *no_report, "Skip report.html (default: write it)");
+  cmd->add_flag("--mat", options->mat,
+                "Also write log.mat (MATLAB/Octave, the columns of log.csv) beside every log.csv; "
+                "default: off");
+  auto* payload =
+      cmd->add_option("--payload-kg", *payload_kg,
+                      "Payload mass [kg], >= 0, replacing the mission's (default: the mission's; "
+                      "a payload the rotors cannot lift makes the run crash)")
+          ->check(CLI::Range(0.0, 1000.0));
   if (mission.name == "building-inspection") {
     cmd->add_option("--seed", options->seed, "Seed of the Dryden turbulence [-]")
         ->default_val(scenario::kDefaultInspectionSeed);
   }
   const std::string name = mission.name;
   const auto runner = mission.run;
-  cmd->callback([options, out, no_plots, name, runner] {
+  cmd->callback([options, out, no_plots, no_report, payload_kg, payload, name, runner] {
     options->out_dir = *out;
     options->plots = !*no_plots;
-    scenario::MissionRunReport report;
-    try {
-      report = runner(*options);
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "arclmi run " << name << ": " << e.what() << "\n";
-      PendingExitCode() = kExitInternal;  // the built-in definitions are ours: a bug
-      return;
-    } catch (const std::exception& e) {
-      std::cerr << "arclmi run " << name << ": cannot write " << *out << ": " << e.what() << "\n";
-      PendingExitCode() = kExitIoError;
-      return;
-    }
-    (report.ok ? std::cout : std::cerr) << report.message;
-    PendingExitCode() = report.ok ? kExitOk : kExitRunFailed;
+    options->html_report = !*no_report;
+    if (payload->count() > 0) options->payload_mass_kg = *payload_kg;
+    RunAndReport("arclmi run " + name, name, *options, runner);
   });
 }
 
 template <int kIndex>
 void AddQuadrotorMission(CLI::App& run) {
   AddBuiltInMission(run, scenario::BuiltInMissions().at(kIndex));
+}
+
+// ------------------------------------------------------------------ mission files
+// `arclmi run FILE.yaml --out DIR`: a positional of `run` itself (a subcommand name wins).
+
+void AddMissionFileMode(CLI::App& run) {
+  struct FileFlags {
+    std::string file, out;
+    bool no_plots = false, no_report = false, mat = false;
+    double payload_kg = 0.0;
+    std::uint64_t seed = 0;
+  };
+  auto f = std::make_shared<FileFlags>();
+  run.add_option("MISSION_FILE", f->file,
+                 "Mission file (YAML; scenarios/*.yaml are the shipped missions) [path]");
+  run.add_option("--out", f->out,
+                 "With MISSION_FILE: output directory (replaced atomically) [path]");
+  run.add_flag("--no-plots", f->no_plots, "With MISSION_FILE: skip the PNG figures");
+  run.add_flag("--no-report", f->no_report, "With MISSION_FILE: skip report.html");
+  run.add_flag("--mat", f->mat, "With MISSION_FILE: also write log.mat beside every log.csv");
+  auto* payload = run.add_option("--payload-kg", f->payload_kg,
+                                 "With MISSION_FILE: payload mass [kg], >= 0, replacing the file's")
+                      ->check(CLI::Range(0.0, 1000.0));
+  auto* seed = run.add_option("--seed", f->seed,
+                              "With MISSION_FILE: Dryden seed [-], replacing the file's (needs "
+                              "turbulence in its wind:)");
+  CLI::App* self = &run;
+  run.callback([f, payload, seed, self] {
+    if (!self->get_subcommands().empty()) return;  // a built-in mission ran
+    if (f->file.empty()) {
+      std::cerr << "arclmi run: give a MISSION (arclmi list) or a MISSION_FILE\n";
+      PendingExitCode() = kExitUsage;
+      return;
+    }
+    const std::string who = "arclmi run " + f->file;
+    if (f->out.empty()) {
+      std::cerr << who << ": --out is required\n";
+      PendingExitCode() = kExitUsage;
+      return;
+    }
+    if (!std::filesystem::is_regular_file(f->file)) {
+      const std::string ext = std::filesystem::path(f->file).extension().string();
+      if (ext != ".yaml" && ext != ".yml") {  // a mistyped mission name, not a file
+        std::cerr << "arclmi run: unknown mission '" << f->file
+                  << "' (`arclmi list` shows them) and no such mission file\n";
+        PendingExitCode() = kExitUsage;
+        return;
+      }
+      std::cerr << who << ": cannot read the file (no such file)\n";
+      PendingExitCode() = kExitIoError;
+      return;
+    }
+    config::MissionFile mission;
+    try {
+      mission = config::LoadMissionFile(f->file);
+    } catch (const config::ConfigError& e) {
+      std::cerr << "arclmi run: " << e.what() << "\n";
+      PendingExitCode() = kExitBadInput;
+      return;
+    }
+    if (seed->count() > 0) {
+      for (scenario::FlightConfig& c : mission.flights) {
+        if (!c.wind.turbulence) {
+          std::cerr << who << ": --seed: the mission has no turbulence in its wind: section\n";
+          PendingExitCode() = kExitUsage;
+          return;
+        }
+        c.wind.turbulence->seed = f->seed;
+      }
+    }
+    scenario::MissionRunOptions options;
+    options.out_dir = f->out;
+    options.plots = !f->no_plots;
+    options.html_report = !f->no_report;
+    options.mat = f->mat;
+    if (payload->count() > 0) options.payload_mass_kg = f->payload_kg;
+    auto flights = std::make_shared<std::vector<scenario::FlightConfig>>(mission.flights);
+    const std::string name = mission.name;
+    RunAndReport(who, name, options, [flights, name](const scenario::MissionRunOptions& o) {
+      return scenario::RunFlights(name, *flights, o);
+    });
+  });
 }
 
 // ------------------------------------------------------------------ the mission table
@@ -170,8 +372,11 @@ void RegisterRunCommand(CLI::App& app) {
     m.add(*run);
     names += names.empty() ? m.name : std::string(", ") + m.name;
   }
-  run->require_subcommand(1);
-  run->footer("Missions: " + names + ". `arclmi run MISSION --help` lists each mission's flags.");
+  AddMissionFileMode(*run);
+  run->require_subcommand(0, 1);
+  run->footer("Missions: " + names +
+              ". `arclmi run MISSION --help` lists each mission's flags; `arclmi list` describes "
+              "them. A MISSION_FILE (scenarios/*.yaml, docs/missions.md) takes the flags above.");
 }
 
 }  // namespace arclmi::app

@@ -15,6 +15,8 @@ enum ExitCode : int {
   kExitBadInput = 3,      ///< an input file is malformed or inconsistent
   kExitIoError = 4,       ///< cannot read or write a file
   kExitInternal = 5,      ///< a bug: an unexpected exception
+  /// interrupted by SIGINT (128 + 2; SIGTERM gives 143): only the staging directory is left
+  kExitInterrupted = 130,
 };
 
 /// Set by a subcommand's callback; main() returns it.
@@ -24,5 +26,6 @@ void RegisterDesignCommand(CLI::App& app);  // arclmi design FILE.yaml
 void RegisterRunCommand(CLI::App& app);     // arclmi run NAME --out DIR
 void RegisterWindCommand(CLI::App& app);    // arclmi wind FILE.yaml --out DIR
 void RegisterReportCommand(CLI::App& app);  // arclmi report DIR
+void RegisterListCommand(CLI::App& app);    // arclmi list
 
 }  // namespace arclmi::app

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   RegisterRunCommand(app);
   RegisterWindCommand(app);
   RegisterReportCommand(app);
+  RegisterListCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

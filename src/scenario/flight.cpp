@@ -94,6 +94,24 @@ const char* ToString(FlightStatus status) {
       return "attitude-limit";
     case FlightStatus::kDesignFailed:
       return "design-failed";
+    case FlightStatus::kAborted:
+      return "aborted";
+  }
+  return "unknown";
+}
+
+const char* RunStatus(FlightStatus status) {
+  switch (status) {
+    case FlightStatus::kOk:
+      return "completed";
+    case FlightStatus::kNonFiniteState:
+    case FlightStatus::kGroundContact:
+    case FlightStatus::kAttitudeLimit:
+      return "crashed";
+    case FlightStatus::kDesignFailed:
+      return "infeasible";
+    case FlightStatus::kAborted:
+      return "aborted";
   }
   return "unknown";
 }
@@ -166,7 +184,7 @@ std::vector<std::string> FlightLogColumns() {
           "payload_on_board"};
 }
 
-FlightResult FlyMission(const FlightConfig& config) {
+FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor) {
   config.Validate();
   FlightResult result;
   result.config = config;
@@ -191,6 +209,12 @@ FlightResult FlyMission(const FlightConfig& config) {
   if (!result.design.ok) {
     m.status = FlightStatus::kDesignFailed;
     m.reason = "autopilot design failed: " + result.design.reason;
+    for (const autopilot::ChannelDesignReport& c : result.design.channels) {
+      if (!c.ok()) {
+        m.failed_channel = c.name;
+        break;
+      }
+    }
     return result;
   }
 
@@ -335,6 +359,9 @@ FlightResult FlyMission(const FlightConfig& config) {
       case FlightStatus::kGroundContact:
         why << "ground contact (h = " << value << " m) at t = " << t_s << " s";
         break;
+      case FlightStatus::kAborted:
+        why << "interrupted at t = " << t_s << " s";
+        break;
       default:
         why << "tilt " << value << " deg > " << config.max_tilt_deg << " deg at t = " << t_s
             << " s";
@@ -343,7 +370,12 @@ FlightResult FlyMission(const FlightConfig& config) {
     m.reason = why.str();
     return false;
   };
+  double next_monitor_s = kFlightMonitorPeriodS;
   auto observer = [&](double t_s, const vehicle::QuadrotorState& s, const ControlOutput&) {
+    if (monitor && t_s >= next_monitor_s) {
+      next_monitor_s += kFlightMonitorPeriodS;
+      if (!monitor(t_s)) return stop(FlightStatus::kAborted, t_s, kNaN);
+    }
     if (!StateFinite(s)) return stop(FlightStatus::kNonFiniteState, t_s, kNaN);
     if (-s.p_N.z() <= config.ground_altitude_m) {
       return stop(FlightStatus::kGroundContact, t_s, -s.p_N.z());

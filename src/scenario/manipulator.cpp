@@ -10,6 +10,8 @@
 
 #include "arclmi/control/channel_design.hpp"
 #include "arclmi/report/gnuplot.hpp"
+#include "arclmi/report/html_report.hpp"
+#include "arclmi/report/mat_file.hpp"
 #include "arclmi/report/output_directory.hpp"
 #include "arclmi/sim/integrators.hpp"
 
@@ -295,8 +297,15 @@ nlohmann::json SummaryJson(const ManipulatorResult& r) {
   const ManipulatorOptions& o = r.options;
   nlohmann::json j;
   j["scenario"] = "manipulator (thesis Section 2.3)";
-  j["status"] = r.status;
+  // Issue 5 statuses: ok -> completed, design_failed -> infeasible, diverged -> crashed.
+  const std::string status = r.status == "ok"              ? "completed"
+                             : r.status == "design_failed" ? "infeasible"
+                             : r.status == "diverged"      ? "crashed"
+                                                           : r.status;
+  j["status"] = status;
   j["reason"] = r.reason;
+  if (status == "crashed" && r.log.rows() > 0) j["time_s"] = r.log.Column("t_s").back();
+  if (status == "infeasible") j["channel"] = "manipulator";
   j["K"] = std::vector<double>{r.config.K(0), r.config.K(1)};
   j["P"] = MatrixJson(r.config.P);
   j["alpha"] = r.config.alpha;
@@ -412,6 +421,14 @@ std::vector<std::string> WriteManipulatorRun(const ManipulatorResult& result,
       report::RunGnuplot(Figure24(result), staged.path());
     } else {
       warnings.push_back("gnuplot not found on PATH: figures skipped");
+    }
+  }
+  if (write_options.mat) report::WriteMatFile(staged.path() / "log.mat", result.log);
+  if (write_options.html_report) {
+    try {
+      report::WriteHtmlReport(staged.path());
+    } catch (const std::exception& e) {
+      warnings.push_back(std::string("report.html not written: ") + e.what());
     }
   }
   staged.Commit();

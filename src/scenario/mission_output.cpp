@@ -232,7 +232,20 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   j["max_rotor_speed_ratio"] = m.max_rotor_speed_ratio;
   j["rotor_saturation_fraction"] = m.rotor_saturation_fraction;
   j["max_tilt_deg"] = m.max_tilt_deg;
-  if (!f.config.buildings.empty()) j["min_building_clearance_m"] = m.min_building_clearance_m;
+  if (!f.config.buildings.empty()) {
+    j["min_building_clearance_m"] = m.min_building_clearance_m;
+    // For the report's 3-D scene: the box as [N, E, h] corners.
+    auto box = [](const Building& b) {
+      return nlohmann::json{{"min_m", {b.north_min_m, b.east_min_m, 0.0}},
+                            {"max_m", {b.north_max_m, b.east_max_m, b.height_m}}};
+    };
+    if (f.config.buildings.size() == 1) {
+      j["building"] = box(f.config.buildings.front());
+    } else {
+      for (const Building& b : f.config.buildings) j["buildings"].push_back(box(b));
+    }
+  }
+  if (f.config.payload) j["payload_mass_kg"] = f.config.payload->mass_kg;
   j["mass_estimate_final_kg"] = m.mass_estimate_final_kg;
   j["true_mass_final_kg"] = m.true_mass_final_kg;
   j["release_time_s"] =
@@ -240,8 +253,16 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   j["mass_estimate_error_before_release"] = NumberOrNull(m.mass_error_before_release);
   j["mass_estimate_error_5s_after_release"] = NumberOrNull(m.mass_error_5s_after_release);
   j["completed"] = m.completed;
-  j["status"] = ToString(m.status);
+  // Issue 5: completed | crashed (+ time_s) | infeasible (+ channel) | aborted; `stop` is the
+  // flight's own finer reason (ground-contact, attitude-limit, ...).
+  j["status"] = RunStatus(m.status);
+  j["stop"] = ToString(m.status);
   j["reason"] = m.reason;
+  if (m.status == FlightStatus::kNonFiniteState || m.status == FlightStatus::kGroundContact ||
+      m.status == FlightStatus::kAttitudeLimit || m.status == FlightStatus::kAborted) {
+    j["time_s"] = m.stop_time_s;
+  }
+  if (m.status == FlightStatus::kDesignFailed) j["channel"] = m.failed_channel;
   j["waypoints_reached"] = m.waypoints_reached;
   j["waypoints_total"] = m.waypoints_total;
   j["sim_time_s"] = m.sim_time_s;
@@ -292,10 +313,9 @@ void WriteFlightOutputs(const fs::path& dir, const FlightResult& f, bool plots,
   if (plots && f.log.rows() > 1) PlotFlight(dir, f);
 }
 
-void WriteComparisonOutputs(const fs::path& dir, const std::vector<FlightResult>& flights,
-                            bool plots) {
-  if (flights.empty()) return;
-  // Combined log on the first flight's time grid (all flights share it unless one stopped early).
+report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
+                                             const std::vector<FlightResult>& flights, bool plots) {
+  if (flights.empty()) return report::TimeSeriesLog({"t_s"});
   std::vector<std::string> cols{"t_s", "h_d_m"};
   std::vector<std::string> keys;
   for (const FlightResult& f : flights) {
@@ -309,10 +329,14 @@ void WriteComparisonOutputs(const fs::path& dir, const std::vector<FlightResult>
   }
   cols.push_back("mass_true_kg");
   report::TimeSeriesLog log(cols);
-  const std::size_t rows = flights.front().log.rows();
-  const auto t = flights.front().log.Column("t_s");
-  const auto hd = flights.front().log.Column("h_d_m");
-  const auto mt = flights.front().log.Column("mass_true_kg");
+  // The time grid of the longest flight (all share it; a crashed one stops early).
+  const FlightResult& longest = *std::max_element(
+      flights.begin(), flights.end(),
+      [](const FlightResult& a, const FlightResult& b) { return a.log.rows() < b.log.rows(); });
+  const std::size_t rows = longest.log.rows();
+  const auto t = longest.log.Column("t_s");
+  const auto hd = longest.log.Column("h_d_m");
+  const auto mt = longest.log.Column("mass_true_kg");
   std::vector<std::vector<double>> h, he, mh;
   for (const FlightResult& f : flights) {
     h.push_back(f.log.Column("h_m"));
@@ -335,7 +359,7 @@ void WriteComparisonOutputs(const fs::path& dir, const std::vector<FlightResult>
     log.Append(row);
   }
   log.WriteCsv(dir / "log.csv");
-  if (!plots || rows < 2) return;
+  if (!plots || rows < 2) return log;
 
   const std::string csv = "'log.csv'";
   std::ostringstream gp;
@@ -387,6 +411,7 @@ void WriteComparisonOutputs(const fs::path& dir, const std::vector<FlightResult>
   }
   gp << "\n";
   report::RunGnuplot(gp.str(), dir);
+  return log;
 }
 
 }  // namespace arclmi::scenario

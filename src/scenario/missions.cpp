@@ -4,8 +4,11 @@
 // three claims with these waypoints and timings).
 #include "arclmi/scenario/missions.hpp"
 
+#include <algorithm>
 #include <sstream>
 
+#include "arclmi/report/html_report.hpp"
+#include "arclmi/report/mat_file.hpp"
 #include "arclmi/report/output_directory.hpp"
 #include "arclmi/vehicle/quadrotor_params.hpp"
 
@@ -81,24 +84,12 @@ guidance::GuidanceConfig MissionGuidance() {
   return g;
 }
 
-MissionRunReport FinishReport(const std::string& name, report::StagedDirectory& staged,
-                              nlohmann::json summary, bool ok, const std::string& details) {
-  report::WriteJsonFile(staged.path() / "summary.json", summary);
-  MissionRunReport r;
-  r.out_dir = staged.Commit();
-  r.ok = ok;
-  r.summary = std::move(summary);
-  std::ostringstream msg;
-  msg << name << ": " << (ok ? "completed" : "FAILED") << "\n"
-      << details << "results in " << r.out_dir.string() << "\n";
-  r.message = msg.str();
-  return r;
-}
-
 std::string OneLine(const FlightResult& f) {
   std::ostringstream s;
   const FlightMetrics& m = f.metrics;
-  s << "  status " << ToString(m.status) << " (" << m.reason << ")\n"
+  s << "  status " << RunStatus(m.status)
+    << (m.status == FlightStatus::kOk ? std::string() : std::string(": ") + ToString(m.status))
+    << " (" << m.reason << ")\n"
     << "  max position error " << m.max_position_error_m << " m, rms " << m.rms_position_error_m
     << " m, max altitude error " << m.max_altitude_error_m << " m\n"
     << "  max rotor speed ratio " << m.max_rotor_speed_ratio << ", saturated "
@@ -213,45 +204,221 @@ std::vector<autopilot::ControllerType> ComparisonControllers() {
           autopilot::ControllerType::kDeterministicRobust};
 }
 
-MissionRunReport RunPackageDelivery(const MissionRunOptions& options) {
+namespace {
+
+// One flight of a run, with the label its progress is shown under.
+struct FlightJob {
+  std::string label;
+  FlightConfig config;
+};
+
+void ApplyOptions(const MissionRunOptions& options, FlightConfig& c) {
+  if (!options.payload_mass_kg) return;
+  vehicle::Payload p = c.payload.value_or(vehicle::Payload{});
+  p.mass_kg = *options.payload_mass_kg;
+  p.Validate();  // the CLI checked the range; a library caller gets the message too
+  c.payload = p;
+}
+
+// Flies the jobs in order with the progress callback as the flight monitor. Stops after an
+// aborted flight (the later ones are not flown); a crash does not stop the others.
+std::vector<FlightResult> FlyAll(const std::vector<FlightJob>& jobs,
+                                 const MissionRunOptions& options, bool& aborted) {
+  std::vector<FlightResult> flights;
+  aborted = false;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    FlightMonitor monitor;
+    if (options.progress) {
+      monitor = [&, i](double t_s) {
+        return options.progress(
+            RunProgress{jobs[i].label, i, jobs.size(), t_s, jobs[i].config.duration_s});
+      };
+    }
+    flights.push_back(FlyMission(jobs[i].config, monitor));
+    if (flights.back().metrics.status == FlightStatus::kAborted) {
+      aborted = true;
+      break;
+    }
+  }
+  return flights;
+}
+
+// Worst status over the flights: aborted > infeasible > crashed > completed.
+std::string WorstStatus(const std::vector<FlightResult>& flights) {
+  int worst = 0;
+  const char* names[] = {"completed", "crashed", "infeasible", "aborted"};
+  for (const FlightResult& f : flights) {
+    const std::string s = RunStatus(f.metrics.status);
+    for (int k = 0; k < 4; ++k)
+      if (s == names[k]) worst = std::max(worst, k);
+  }
+  return names[worst];
+}
+
+void WriteMat(const std::filesystem::path& dir, const report::TimeSeriesLog& log) {
+  report::WriteMatFile(dir / "log.mat", log);
+}
+
+// report.html in `dir`; a failure is a warning (the run's results and exit code stand).
+void TryHtmlReport(const std::filesystem::path& dir, const std::string& shown,
+                   std::vector<std::string>& warnings) {
+  try {
+    report::WriteHtmlReport(dir);
+  } catch (const std::exception& e) {
+    warnings.push_back("report.html not written for " + shown + ": " + e.what());
+  }
+}
+
+// Asks the progress callback once more at the end; false: the user interrupted meanwhile.
+bool StillWanted(const MissionRunOptions& options, const std::vector<FlightJob>& jobs) {
+  if (!options.progress || jobs.empty()) return true;
+  const FlightJob& last = jobs.back();
+  return options.progress(RunProgress{last.label, jobs.size() - 1, jobs.size(),
+                                      last.config.duration_s, last.config.duration_s});
+}
+
+MissionRunReport Finish(const std::string& name, report::StagedDirectory& staged,
+                        nlohmann::json summary, const std::vector<FlightResult>& flights,
+                        bool aborted, const std::string& details,
+                        std::vector<std::string> warnings) {
+  MissionRunReport r;
+  r.status = aborted ? "aborted" : WorstStatus(flights);
+  r.ok = !aborted && !flights.empty();
+  for (const FlightResult& f : flights) r.ok = r.ok && f.metrics.completed;
+  r.summary = std::move(summary);
+  r.warnings = std::move(warnings);
+  std::ostringstream msg;
+  if (aborted) {
+    r.out_dir = staged.path();
+    r.committed = false;
+    msg << name << ": interrupted; partial results (not committed) in " << r.out_dir.string()
+        << "\n"
+        << details;
+  } else {
+    r.out_dir = staged.Commit();
+    r.committed = true;
+    msg << name << ": " << (r.ok ? "completed" : "FAILED (" + r.status + ")") << "\n"
+        << details << "results in " << r.out_dir.string() << "\n";
+  }
+  r.message = msg.str();
+  return r;
+}
+
+MissionRunReport RunSingleFlight(const std::string& name, FlightConfig config,
+                                 const MissionRunOptions& options,
+                                 const nlohmann::json& extra_summary) {
+  ApplyOptions(options, config);
   report::StagedDirectory staged(options.out_dir);
-  const FlightResult f = FlyMission(PackageDeliveryConfig());
-  const nlohmann::json summary = SummaryJson(f);
-  WriteFlightOutputs(staged.path(), f, options.plots, nullptr);
-  return FinishReport("package-delivery", staged, summary, f.metrics.completed, OneLine(f));
+  const std::vector<FlightJob> jobs = {{name, std::move(config)}};
+  bool aborted = false;
+  const std::vector<FlightResult> flights = FlyAll(jobs, options, aborted);
+  const FlightResult& f = flights.front();
+  nlohmann::json summary = SummaryJson(f);
+  summary.update(extra_summary);
+  WriteFlightOutputs(staged.path(), f, options.plots && !aborted, &summary);
+  if (options.mat) WriteMat(staged.path(), f.log);
+  std::vector<std::string> warnings;
+  if (!aborted && options.html_report) TryHtmlReport(staged.path(), name, warnings);
+  // Last chance for an interruption during the writing (gnuplot, report) before the commit.
+  if (!aborted && !StillWanted(options, jobs)) {
+    aborted = true;
+    summary["status"] = "aborted";
+    summary["reason"] = "interrupted after the flight, while writing the results";
+    report::WriteJsonFile(staged.path() / "summary.json", summary);
+  }
+  return Finish(name, staged, summary, flights, aborted, OneLine(f), std::move(warnings));
+}
+
+}  // namespace
+
+double RunProgress::Fraction() const {
+  if (flight_count == 0) return 0.0;
+  const double within = duration_s > 0.0 ? std::clamp(t_s / duration_s, 0.0, 1.0) : 1.0;
+  return std::clamp(
+      (static_cast<double>(flight_index) + within) / static_cast<double>(flight_count), 0.0, 1.0);
+}
+
+MissionRunReport RunPackageDelivery(const MissionRunOptions& options) {
+  return RunSingleFlight("package-delivery", PackageDeliveryConfig(), options,
+                         nlohmann::json::object());
 }
 
 MissionRunReport RunBuildingInspection(const MissionRunOptions& options) {
-  report::StagedDirectory staged(options.out_dir);
-  const FlightResult f = FlyMission(BuildingInspectionConfig(options.seed));
-  nlohmann::json summary = SummaryJson(f);
-  summary["dryden_seed"] = options.seed;
-  WriteFlightOutputs(staged.path(), f, options.plots, nullptr);
-  return FinishReport("building-inspection", staged, summary, f.metrics.completed, OneLine(f));
+  return RunSingleFlight("building-inspection", BuildingInspectionConfig(options.seed), options,
+                         {{"dryden_seed", options.seed}});
 }
 
 MissionRunReport RunControllerComparison(const MissionRunOptions& options) {
-  report::StagedDirectory staged(options.out_dir);
-  std::vector<FlightResult> flights;
-  nlohmann::json summary = nlohmann::json::object();
-  std::ostringstream details;
-  bool ok = true;
-  for (autopilot::ControllerType type : ComparisonControllers()) {
-    flights.push_back(FlyMission(ControllerComparisonConfig(type)));
-    const FlightResult& f = flights.back();
-    const std::string name = autopilot::ToString(type);
-    summary[name] = SummaryJson(f);
-    const std::filesystem::path sub = staged.path() / name;
-    std::filesystem::create_directories(sub);
-    WriteFlightOutputs(sub, f, options.plots, &summary[name]);
-    ok = ok && f.metrics.completed;
-    details << " " << name << ":\n"
-            << OneLine(f) << "  max |h_e| in the gust (5-12 s) "
-            << f.metrics.max_altitude_error_gust_m << " m, mean |h_e| after 15 s "
-            << f.metrics.mean_altitude_error_after_m << " m\n";
+  std::vector<FlightConfig> configs;
+  for (autopilot::ControllerType type : ComparisonControllers())
+    configs.push_back(ControllerComparisonConfig(type));
+  return RunFlights("controller-comparison", std::move(configs), options);
+}
+
+MissionRunReport RunFlights(const std::string& name, std::vector<FlightConfig> configs,
+                            const MissionRunOptions& options) {
+  if (configs.empty()) throw std::invalid_argument("RunFlights: no flight");
+  if (configs.size() == 1) {
+    nlohmann::json extra = nlohmann::json::object();
+    if (configs.front().wind.turbulence)
+      extra["dryden_seed"] = configs.front().wind.turbulence->seed;
+    return RunSingleFlight(name, std::move(configs.front()), options, extra);
   }
-  WriteComparisonOutputs(staged.path(), flights, options.plots);
-  return FinishReport("controller-comparison", staged, summary, ok, details.str());
+  std::vector<FlightJob> jobs;
+  for (FlightConfig& c : configs) {
+    ApplyOptions(options, c);
+    jobs.push_back({autopilot::ToString(c.autopilot.type), std::move(c)});
+  }
+  report::StagedDirectory staged(options.out_dir);
+  bool aborted = false;
+  const std::vector<FlightResult> flights = FlyAll(jobs, options, aborted);
+  nlohmann::json summary = nlohmann::json::object();
+  summary["mission"] = name;
+  std::ostringstream details, reasons;
+  for (const FlightResult& f : flights) {
+    const std::string controller = autopilot::ToString(f.config.autopilot.type);
+    summary[controller] = SummaryJson(f);
+    const std::filesystem::path sub = staged.path() / controller;
+    std::filesystem::create_directories(sub);
+    WriteFlightOutputs(sub, f, options.plots && !aborted, &summary[controller]);
+    if (options.mat) WriteMat(sub, f.log);
+    if (!f.metrics.completed)
+      reasons << (reasons.tellp() > 0 ? "; " : "") << controller << ": " << f.metrics.reason;
+    details << " " << controller << ":\n" << OneLine(f);
+    if (f.config.gust_window_s) {
+      details << "  max |h_e| in the gust (" << f.config.gust_window_s->first << "-"
+              << f.config.gust_window_s->second << " s) " << f.metrics.max_altitude_error_gust_m
+              << " m\n";
+    }
+    if (f.config.late_window_start_s) {
+      details << "  mean |h_e| after " << *f.config.late_window_start_s << " s "
+              << f.metrics.mean_altitude_error_after_m << " m\n";
+    }
+  }
+  const report::TimeSeriesLog combined =
+      WriteComparisonOutputs(staged.path(), flights, options.plots && !aborted);
+  if (options.mat && combined.rows() > 0) WriteMat(staged.path(), combined);
+  summary["status"] = aborted ? std::string("aborted") : WorstStatus(flights);
+  summary["reason"] = aborted                 ? "interrupted"
+                      : reasons.str().empty() ? "every controller ran to the end"
+                                              : reasons.str();
+  report::WriteJsonFile(staged.path() / "summary.json", summary);
+  std::vector<std::string> warnings;
+  if (!aborted && options.html_report) {
+    for (const FlightResult& f : flights) {
+      const std::string controller = autopilot::ToString(f.config.autopilot.type);
+      TryHtmlReport(staged.path() / controller, controller, warnings);
+    }
+    TryHtmlReport(staged.path(), name, warnings);
+  }
+  // Last chance for an interruption during the writing (gnuplot, reports) before the commit.
+  if (!aborted && !StillWanted(options, jobs)) {
+    aborted = true;
+    summary["status"] = "aborted";
+    summary["reason"] = "interrupted after the flights, while writing the results";
+    report::WriteJsonFile(staged.path() / "summary.json", summary);
+  }
+  return Finish(name, staged, summary, flights, aborted, details.str(), std::move(warnings));
 }
 
 const std::vector<BuiltInMission>& BuiltInMissions() {

@@ -4,6 +4,7 @@ arclmi_add_test(test_manipulator_cli SOURCES test_manipulator_cli.cpp LIBS arclm
   nlohmann_json::nlohmann_json)
 add_dependencies(test_manipulator_cli arclmi)
 arclmi_add_test(mission_test SOURCES mission_test.cpp LIBS arclmi_scenario)
-arclmi_add_test(mission_cli_test SOURCES mission_cli_test.cpp LIBS arclmi_report
+arclmi_add_test(mission_cli_test SOURCES mission_cli_test.cpp LIBS arclmi_report util
   nlohmann_json::nlohmann_json)
 add_dependencies(mission_cli_test arclmi)
+arclmi_add_test(mission_file_test SOURCES mission_file_test.cpp LIBS arclmi_scenario)

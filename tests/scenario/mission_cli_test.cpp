@@ -1,12 +1,17 @@
 // `arclmi run package-delivery | controller-comparison | building-inspection`: the files written,
 // the summary keys of issue 4, the log's units, the figures and the exit codes.
+#include <fcntl.h>
+#include <pty.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -62,12 +67,15 @@ const char* kSummaryKeys[] = {"max_position_error_m",
 
 TEST(MissionCli, PackageDeliveryWritesLogAndSummaryWithoutPlots) {
   const fs::path out = FreshDir("delivery");
-  const Cli r = RunCli("run package-delivery --out '" + out.string() + "' --no-plots");
+  const Cli r = RunCli("run package-delivery --out '" + out.string() + "' --no-plots --no-report");
   ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_FALSE(fs::exists(out / "report.html"));   // --no-report
+  EXPECT_FALSE(fs::exists(out / "log.mat"));       // only with --mat
+  EXPECT_EQ(r.out.find('\r'), std::string::npos);  // no progress line when piped
   const nlohmann::json s = ReadJson(out / "summary.json");
   for (const char* key : kSummaryKeys) EXPECT_TRUE(s.contains(key)) << key;
   EXPECT_TRUE(s["completed"].get<bool>());
-  EXPECT_EQ(s["status"], "ok");
+  EXPECT_EQ(s["status"], "completed");
   EXPECT_DOUBLE_EQ(s["sim_time_s"].get<double>(), 60.0);
   const auto log = arclmi::report::TimeSeriesLog::ReadCsv(out / "log.csv");
   for (const char* col : {"t_s", "n_m", "e_m", "h_m", "n_d_m", "e_d_m", "h_d_m", "phi_rad",
@@ -96,7 +104,11 @@ TEST(MissionCli, ComparisonHasOneObjectPerController) {
     EXPECT_TRUE(s[controller].contains("max_altitude_error_gust_m"));
     EXPECT_TRUE(s[controller].contains("mean_altitude_error_after_15s_m"));
     EXPECT_TRUE(fs::exists(out / controller / "log.csv"));
+    EXPECT_TRUE(fs::exists(out / controller / "report.html")) << controller;
+    EXPECT_EQ(s[controller]["status"], "completed");
   }
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_TRUE(fs::exists(out / "report.html"));
   const auto log = arclmi::report::TimeSeriesLog::ReadCsv(out / "log.csv");
   EXPECT_NO_THROW((void)log.ColumnIndex("altitude_error_direct_adaptive_m"));
 }
@@ -111,7 +123,150 @@ TEST(MissionCli, InspectionWritesFigures) {
     ASSERT_TRUE(fs::exists(out / png)) << png;
     EXPECT_GT(fs::file_size(out / png), 5000u) << png;
   }
-  EXPECT_EQ(ReadJson(out / "summary.json")["dryden_seed"], 7);
+  const nlohmann::json s = ReadJson(out / "summary.json");
+  EXPECT_EQ(s["dryden_seed"], 7);
+  // The building for the report's 3-D scene, [N, E, h] corners (missions.cpp: N -6..9, E 1..16).
+  ASSERT_TRUE(s.contains("building"));
+  EXPECT_EQ(s["building"]["min_m"], nlohmann::json({-6.0, 1.0, 0.0}));
+  EXPECT_EQ(s["building"]["max_m"], nlohmann::json({9.0, 16.0, 20.0}));
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+}
+
+// Issue 5: a package too heavy for the rotors (the hover trim is above the rotor limit, so the
+// vehicle tips over or sinks, whichever comes first); the run ends
+// with status crashed, a reason and the time, keeps the log up to the crash, commits its
+// directory (report.html, log.mat) and exits 1.
+TEST(MissionCli, ImpossiblePayloadCrashesWithStatusAndExit1) {
+  const fs::path out = FreshDir("crash");
+  const Cli r =
+      RunCli("run package-delivery --payload-kg 5 --mat --no-plots --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << r.out;
+  const nlohmann::json s = ReadJson(out / "summary.json");
+  EXPECT_EQ(s["status"], "crashed");
+  EXPECT_FALSE(s["reason"].get<std::string>().empty());
+  const double crash_t = s["time_s"].get<double>();
+  EXPECT_LT(crash_t, 60.0);
+  const auto log = arclmi::report::TimeSeriesLog::ReadCsv(out / "log.csv");
+  ASSERT_GT(log.rows(), 1u);
+  EXPECT_NEAR(log.Column("t_s").back(), crash_t, 0.011);  // logged up to the crash (100 Hz)
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+  // log.mat: a MAT 5 file (128-byte header ending in version 0x0100 and the endian mark "IM"
+  // or "MI") with data after it.
+  ASSERT_TRUE(fs::exists(out / "log.mat"));
+  EXPECT_GT(fs::file_size(out / "log.mat"), 128u);
+  std::ifstream mat(out / "log.mat", std::ios::binary);
+  std::string head(128, '\0');
+  mat.read(head.data(), 128);
+  const std::string mark = head.substr(126, 2);
+  EXPECT_TRUE(mark == "IM" || mark == "MI") << mark;
+  EXPECT_NE(r.out.find("crashed"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find('\r'), std::string::npos) << r.out;  // no progress line when piped
+}
+
+TEST(MissionCli, NegativePayloadIsAUsageError) {
+  const fs::path out = FreshDir("negative");
+  EXPECT_EQ(RunCli("run package-delivery --payload-kg -1 --out '" + out.string() + "'").exit_code,
+            2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// SIGINT during the flight: exit 130, the target never appears, the staging directory keeps the
+// log so far and a summary with status aborted. The signal is sent once the staging directory
+// exists (the handler is installed before it is created), so the run is mid-flight.
+TEST(MissionCli, SigintLeavesOnlyTheStagingDirectory) {
+  const fs::path out = FreshDir("interrupted");
+  const fs::path staging = out.parent_path() / ".interrupted.partial";
+  fs::remove_all(staging);
+  const fs::path text = out.parent_path() / "interrupted.txt";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int fd = ::open(text.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    ::execl(ARCLMI_CLI_PATH, ARCLMI_CLI_PATH, "run", "package-delivery", "--no-plots", "--out",
+            out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  for (int i = 0; i < 2000 && !fs::exists(staging); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(fs::exists(staging));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  std::ifstream in(text);
+  const std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_TRUE(WIFEXITED(status)) << said;  // exited, not killed (no core dump)
+  EXPECT_EQ(WEXITSTATUS(status), 130) << said;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_NE(said.find(staging.filename().string()), std::string::npos) << said;
+  ASSERT_TRUE(fs::exists(staging / "log.csv")) << said;
+  EXPECT_EQ(ReadJson(staging / "summary.json")["status"], "aborted");
+  fs::remove_all(staging);
+}
+
+// On a terminal the run shows a `\r` percentage line on stderr (piped it does not: the tests
+// above capture into a file and find no '\r').
+TEST(MissionCli, ProgressLineOnATerminal) {
+  const fs::path out = FreshDir("tty");
+  int master = -1;
+  const pid_t pid = ::forkpty(&master, nullptr, nullptr, nullptr);
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl(ARCLMI_CLI_PATH, ARCLMI_CLI_PATH, "run", "package-delivery", "--payload-kg", "5",
+            "--no-plots", "--no-report", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::string seen;
+  char buf[512];
+  for (ssize_t n; (n = ::read(master, buf, sizeof buf)) > 0;) seen.append(buf, n);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ::close(master);
+  ASSERT_TRUE(WIFEXITED(status)) << seen;
+  EXPECT_EQ(WEXITSTATUS(status), 1) << seen;  // the crash of the impossible payload
+  EXPECT_NE(seen.find("\rpackage-delivery:"), std::string::npos) << seen;
+  EXPECT_NE(seen.find(" %"), std::string::npos) << seen;
+}
+
+// Issue 5 item 1: `arclmi run scenarios/package-delivery.yaml` gives the built-in's result.
+TEST(MissionCli, ShippedFileGivesTheBuiltInResult) {
+  const fs::path by_name = FreshDir("by_name"), by_file = FreshDir("by_file");
+  const std::string flags = " --no-plots --no-report --out '";
+  ASSERT_EQ(RunCli("run package-delivery" + flags + by_name.string() + "'").exit_code, 0);
+  const std::string file = std::string(ARCLMI_SOURCE_DIR) + "/scenarios/package-delivery.yaml";
+  const Cli r = RunCli("run '" + file + "'" + flags + by_file.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  nlohmann::json a = ReadJson(by_name / "summary.json"), b = ReadJson(by_file / "summary.json");
+  for (const char* machine : {"wall_time_s", "cpu_time_s"}) a.erase(machine), b.erase(machine);
+  EXPECT_EQ(a, b);
+}
+
+TEST(MissionCli, BadMissionFileIsExit3MissingIsExit4) {
+  const fs::path dir = FreshDir("files");
+  fs::create_directories(dir);
+  { std::ofstream(dir / "bad.yaml") << "waypoints:\n  - {n_m: 1, e_m: 0, h_m: 10}\nwnd: {}\n"; }
+  const fs::path out = dir / "out";
+  const Cli bad = RunCli("run '" + (dir / "bad.yaml").string() + "' --out '" + out.string() + "'");
+  EXPECT_EQ(bad.exit_code, 3) << bad.out;
+  EXPECT_NE(bad.out.find("bad.yaml:3:1"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("wind"), std::string::npos) << bad.out;  // the suggestion
+  EXPECT_EQ(
+      RunCli("run '" + (dir / "none.yaml").string() + "' --out '" + out.string() + "'").exit_code,
+      4);
+  EXPECT_EQ(RunCli("run no-such-mission --out '" + out.string() + "'").exit_code, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(MissionCli, ListShowsEveryShippedMission) {
+  const Cli r = RunCli("list");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  for (const char* name :
+       {"manipulator", "package-delivery", "controller-comparison", "building-inspection"}) {
+    EXPECT_NE(("\n" + r.out).find(std::string("\n") + name + " "), std::string::npos)
+        << name << r.out;
+  }
 }
 
 TEST(MissionCli, MissingOutIsAUsageError) {

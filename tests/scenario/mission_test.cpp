@@ -1,7 +1,12 @@
 // The thesis's mission claims (Section 3.3, issue 4 acceptance) flown in the closed loop:
 // plant + wind + ARC-LMI autopilot + guidance. No timed assertion; each mission 30-60 s simulated.
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
@@ -128,6 +133,121 @@ TEST(MissionRunner, SlowerControllerRateHoldsCommands) {
   EXPECT_LT(f.metrics.max_position_error_m, 0.5);
   c.controller_rate_hz = 300.0;  // not 1/(N dt)
   EXPECT_THROW((void)FlyMission(c), std::invalid_argument);
+}
+
+// Issue 5: a package the rotors cannot lift (5 kg + 1.282 kg against a thrust limit of
+// T/W = 3.1 bare, i.e. ~3.97 kg) makes the vehicle sink to the ground: a crash, not a hang.
+constexpr double kImpossiblePayloadKg = 5.0;
+
+TEST(MissionStatus, ImpossiblePayloadCrashesAndKeepsTheLogUpToIt) {
+  FlightConfig c = PackageDeliveryConfig();
+  c.payload->mass_kg = kImpossiblePayloadKg;
+  const FlightResult f = FlyMission(c);
+  const FlightMetrics& m = f.metrics;
+  EXPECT_STREQ(RunStatus(m.status), "crashed") << ToString(m.status) << ": " << m.reason;
+  EXPECT_FALSE(m.completed);
+  EXPECT_LT(m.stop_time_s, c.duration_s);
+  EXPECT_FALSE(m.reason.empty());
+  ASSERT_GT(f.log.rows(), 1u);
+  const double last_t = f.log.Column("t_s").back();
+  EXPECT_LE(last_t, m.stop_time_s);
+  EXPECT_GE(last_t, m.stop_time_s - c.log_period_s - c.plant_dt_s);  // logged up to the crash
+  const nlohmann::json j = SummaryJson(f);
+  EXPECT_EQ(j["status"], "crashed");
+  EXPECT_DOUBLE_EQ(j["time_s"].get<double>(), m.stop_time_s);
+  EXPECT_EQ(j["payload_mass_kg"], kImpossiblePayloadKg);
+}
+
+TEST(MissionStatus, StatusNames) {
+  EXPECT_STREQ(RunStatus(FlightStatus::kOk), "completed");
+  EXPECT_STREQ(RunStatus(FlightStatus::kNonFiniteState), "crashed");
+  EXPECT_STREQ(RunStatus(FlightStatus::kGroundContact), "crashed");
+  EXPECT_STREQ(RunStatus(FlightStatus::kAttitudeLimit), "crashed");
+  EXPECT_STREQ(RunStatus(FlightStatus::kDesignFailed), "infeasible");
+  EXPECT_STREQ(RunStatus(FlightStatus::kAborted), "aborted");
+}
+
+TEST(MissionStatus, MonitorIsCalledPeriodicallyAndCanStopTheFlight) {
+  FlightConfig c = PackageDeliveryConfig();
+  c.duration_s = 2.0;
+  int calls = 0;
+  double last = 0.0;
+  bool increasing = true;
+  const FlightResult full = FlyMission(c, [&](double t_s) {
+    increasing = increasing && t_s > last;
+    last = t_s;
+    ++calls;
+    return true;
+  });
+  EXPECT_EQ(full.metrics.status, FlightStatus::kOk);
+  EXPECT_TRUE(increasing);
+  // one call per kFlightMonitorPeriodS of simulated time (the last may fall on the end)
+  EXPECT_GE(calls, static_cast<int>(c.duration_s / kFlightMonitorPeriodS) - 1);
+  EXPECT_LE(calls, static_cast<int>(c.duration_s / kFlightMonitorPeriodS) + 1);
+
+  constexpr double kStopAtS = 1.0;
+  const FlightResult stopped = FlyMission(c, [&](double t_s) { return t_s < kStopAtS; });
+  EXPECT_EQ(stopped.metrics.status, FlightStatus::kAborted);
+  EXPECT_GE(stopped.metrics.stop_time_s, kStopAtS);
+  EXPECT_LE(stopped.metrics.stop_time_s, kStopAtS + kFlightMonitorPeriodS + c.plant_dt_s);
+  EXPECT_EQ(SummaryJson(stopped)["status"], "aborted");
+}
+
+TEST(MissionStatus, ProgressFractionCoversTheWholeRun) {
+  EXPECT_DOUBLE_EQ((RunProgress{"x", 1, 3, 15.0, 30.0}.Fraction()), 0.5);
+  EXPECT_DOUBLE_EQ((RunProgress{"x", 0, 1, 0.0, 60.0}.Fraction()), 0.0);
+  EXPECT_DOUBLE_EQ((RunProgress{"x", 2, 3, 30.0, 30.0}.Fraction()), 1.0);
+}
+
+std::filesystem::path TempDir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("arclmi_mission_test_" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d.parent_path());
+  return d;
+}
+
+nlohmann::json ReadJson(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+TEST(MissionRunnerStatus, AbortedRunLeavesOnlyTheStagingDirectory) {
+  MissionRunOptions o;
+  o.out_dir = TempDir("aborted");
+  o.plots = false;
+  int calls = 0;
+  o.progress = [&](const RunProgress&) { return ++calls < 3; };  // "Ctrl-C" at the third call
+  const MissionRunReport r = RunPackageDelivery(o);
+  EXPECT_FALSE(r.committed);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.status, "aborted");
+  EXPECT_FALSE(std::filesystem::exists(o.out_dir));  // nothing that looks complete
+  ASSERT_TRUE(std::filesystem::exists(r.out_dir / "log.csv")) << r.out_dir;
+  EXPECT_EQ(ReadJson(r.out_dir / "summary.json")["status"], "aborted");
+  EXPECT_FALSE(std::filesystem::exists(r.out_dir / "report.html"));
+  std::filesystem::remove_all(r.out_dir);
+}
+
+TEST(MissionRunnerStatus, CrashedRunIsCommittedWithMatAndReport) {
+  MissionRunOptions o;
+  o.out_dir = TempDir("crashed");
+  o.plots = false;
+  o.mat = true;
+  o.payload_mass_kg = kImpossiblePayloadKg;
+  const MissionRunReport r = RunPackageDelivery(o);
+  EXPECT_TRUE(r.committed);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.status, "crashed");
+  const nlohmann::json s = ReadJson(o.out_dir / "summary.json");
+  EXPECT_EQ(s["status"], "crashed");
+  EXPECT_TRUE(s.contains("time_s"));
+  ASSERT_TRUE(std::filesystem::exists(o.out_dir / "log.mat"));
+  EXPECT_GT(std::filesystem::file_size(o.out_dir / "log.mat"), 128u);  // more than the header
+  EXPECT_TRUE(std::filesystem::exists(o.out_dir / "report.html"));
+  for (const auto& w : r.warnings) ADD_FAILURE() << w;
+  o.payload_mass_kg = -1.0;
+  EXPECT_THROW((void)RunPackageDelivery(o), std::invalid_argument);
 }
 
 }  // namespace

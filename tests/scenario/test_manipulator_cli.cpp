@@ -53,7 +53,7 @@ TEST(RunManipulatorCli, WritesLogSummaryAndFigures) {
 
   std::ifstream in(out / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
-  EXPECT_EQ(s.at("status"), "ok");
+  EXPECT_EQ(s.at("status"), "completed");
   EXPECT_EQ(s.at("K").size(), 2u);
   EXPECT_NEAR(s.at("K")[0].get<double>(), -152.95, 0.2);  // synthesised, thesis value
   EXPECT_EQ(s.at("P").size(), 2u);
@@ -70,6 +70,7 @@ TEST(RunManipulatorCli, WritesLogSummaryAndFigures) {
   double max_norm = 0.0;
   for (double v : log.Column("norm_z")) max_norm = std::max(max_norm, v);
   EXPECT_DOUBLE_EQ(s.at("max_error_norm").get<double>(), max_norm);
+  EXPECT_TRUE(fs::exists(out / "report.html"));
 
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
     for (const char* f : {"fig_2_2_tracking_error.png", "fig_2_3_parameter_errors.png",
@@ -85,7 +86,7 @@ TEST(RunManipulatorCli, FlagsReachTheRun) {
   const fs::path out = FreshDir("flags");
   const Cli r = RunCli("run manipulator --out '" + out.string() +
                        "' --alpha 5 --epsilon 0.001 --no-adaptation --no-robust --dt-s 0.002 "
-                       "--duration-s 2 --no-plots");
+                       "--duration-s 2 --no-plots --no-report --mat");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::ifstream in(out / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
@@ -96,9 +97,28 @@ TEST(RunManipulatorCli, FlagsReachTheRun) {
   EXPECT_EQ(s.at("robust_term"), false);
   EXPECT_EQ(s.at("theta_hat_final")[0], 5.25);
   EXPECT_FALSE(fs::exists(out / "fig_2_2_tracking_error.png"));
+  EXPECT_FALSE(fs::exists(out / "report.html"));  // --no-report
+  ASSERT_TRUE(fs::exists(out / "log.mat"));         // --mat
+  EXPECT_GT(fs::file_size(out / "log.mat"), 128u);  // the MAT 5 header is 128 bytes
   const auto log = arclmi::report::TimeSeriesLog::ReadCsv(out / "log.csv");
   EXPECT_EQ(log.rows(), 1001u);
   for (double v : log.Column("u_r_Nm")) ASSERT_EQ(v, 0.0);
+  fs::remove_all(out.parent_path());
+}
+
+// alpha = 1000 1/s: the synthesis reports the LMIs of Lemma 2.1.1 infeasible for the polytope
+// (2.52)-(2.54) (a certificate excludes every solution below norm ~1e12). The run fails with
+// status infeasible and the channel, still commits its directory, and exits 1.
+TEST(RunManipulatorCli, InfeasibleDesignIsStatusInfeasibleAndExit1) {
+  const fs::path out = FreshDir("infeasible");
+  const Cli r = RunCli("run manipulator --alpha 1000 --no-plots --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  std::ifstream in(out / "summary.json");
+  ASSERT_TRUE(in) << r.out;
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s.at("status"), "infeasible");
+  EXPECT_EQ(s.at("channel"), "manipulator");
+  EXPECT_FALSE(s.at("reason").get<std::string>().empty());
   fs::remove_all(out.parent_path());
 }
 

@@ -11,8 +11,10 @@
 /// Table 3.2). The controller never learns of it except through its own estimates.
 ///
 /// The run stops early on a non-finite state, ground contact (h <= ground_altitude_m) or a tilt
-/// past max_tilt_deg (angle between z_B and down); FlightMetrics::status names the reason.
+/// past max_tilt_deg (angle between z_B and down), or when the caller's FlightMonitor says so;
+/// FlightMetrics::status names the reason.
 
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -94,15 +96,21 @@ enum class FlightStatus {
   kGroundContact,   ///< h <= ground_altitude_m
   kAttitudeLimit,   ///< tilt > max_tilt_deg
   kDesignFailed,    ///< the autopilot's LMI design failed (nothing flown)
+  kAborted,         ///< the FlightMonitor asked to stop (e.g. SIGINT)
 };
-/// "ok", "non-finite-state", "ground-contact", "attitude-limit", "design-failed".
+/// "ok", "non-finite-state", "ground-contact", "attitude-limit", "design-failed", "aborted".
 [[nodiscard]] const char* ToString(FlightStatus status);
+
+/// The run status of summary.json (issue 5): "completed" (ran for duration_s), "crashed"
+/// (non-finite state, ground contact, attitude limit), "infeasible" (LMI design), "aborted".
+[[nodiscard]] const char* RunStatus(FlightStatus status);
 
 /// The figures of merit of one flight (the keys of summary.json).
 struct FlightMetrics {
   FlightStatus status = FlightStatus::kOk;
   std::string reason;                    ///< human-readable, with the time
   double stop_time_s = 0.0;              ///< [s] when the run ended
+  std::string failed_channel;            ///< the autopilot channel whose design failed
   bool completed = false;                ///< ran to the end and (waypoints) every waypoint reached
   double max_position_error_m = 0.0;     ///< max ||xi_d - xi|| incl. the errors before restarts
   double rms_position_error_m = 0.0;     ///< over controller steps
@@ -141,8 +149,16 @@ struct FlightResult {
   autopilot::DesignReport design;
 };
 
-/// Flies one mission. Throws std::invalid_argument for an invalid config; a failed design or a
-/// crash is a result (metrics.status), not an exception.
-[[nodiscard]] FlightResult FlyMission(const FlightConfig& config);
+/// Called by FlyMission every kFlightMonitorPeriodS of simulated time with the time reached [s];
+/// returning false stops the flight (FlightStatus::kAborted). For progress display and
+/// interruption at the I/O edge; it must not throw.
+using FlightMonitor = std::function<bool(double t_s)>;
+/// [s] simulated time between two FlightMonitor calls.
+inline constexpr double kFlightMonitorPeriodS = 0.05;
+
+/// Flies one mission. Throws std::invalid_argument for an invalid config; a failed design, a
+/// crash or an abort by `monitor` is a result (metrics.status), not an exception.
+[[nodiscard]] FlightResult FlyMission(const FlightConfig& config,
+                                      const FlightMonitor& monitor = {});
 
 }  // namespace arclmi::scenario

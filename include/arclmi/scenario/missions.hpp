@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,19 +37,43 @@ inline constexpr std::uint64_t kDefaultInspectionSeed = 42;
 /// The three controllers of the comparison in report order.
 [[nodiscard]] std::vector<autopilot::ControllerType> ComparisonControllers();
 
+/// Where a mission run is, for a progress display (the I/O edge decides how to show it).
+struct RunProgress {
+  std::string label;             ///< the flight: mission name, or controller in a comparison
+  std::size_t flight_index = 0;  ///< 0-based index of the flight in the run
+  std::size_t flight_count = 1;  ///< flights in the run (3 for the comparison)
+  double t_s = 0.0;              ///< [s] simulated time reached in this flight
+  double duration_s = 0.0;       ///< [s] simulated time of this flight
+  /// [-] fraction of the whole run's simulated time done, in [0, 1].
+  [[nodiscard]] double Fraction() const;
+};
+/// Called during the flights (every kFlightMonitorPeriodS simulated) and once more before the
+/// results are committed; returning false aborts the run: the flight stops, what was logged is
+/// written to the staging directory, and nothing is committed (status "aborted").
+using ProgressCallback = std::function<bool(const RunProgress&)>;
+
 /// Options of a mission run from the command line.
 struct MissionRunOptions {
   std::filesystem::path out_dir;                ///< result directory (replaced atomically)
   bool plots = true;                            ///< PNG figures (gnuplot); false for --no-plots
+  bool html_report = true;                      ///< report.html in every result directory
+  bool mat = false;                             ///< log.mat (MATLAB/Octave) beside every log.csv
   std::uint64_t seed = kDefaultInspectionSeed;  ///< Dryden seed (building-inspection)
+  /// [kg] replaces the mission's payload mass (>= 0; an impossible payload makes a crash).
+  std::optional<double> payload_mass_kg;
+  ProgressCallback progress;  ///< none: no progress, never aborted
 };
 
 /// What a mission run reports to the CLI.
 struct MissionRunReport {
-  bool ok = false;                ///< every flight ran to the end and completed its mission
-  std::string message;            ///< one paragraph for the terminal
-  nlohmann::json summary;         ///< the content of summary.json
-  std::filesystem::path out_dir;  ///< where the results are (after the commit)
+  bool ok = false;  ///< every flight ran to the end and completed its mission
+  /// "completed", "crashed", "infeasible" or "aborted" (the worst over the flights).
+  std::string status;
+  bool committed = false;             ///< the results are in out_dir (false: aborted, staging kept)
+  std::string message;                ///< one paragraph for the terminal
+  nlohmann::json summary;             ///< the content of summary.json
+  std::filesystem::path out_dir;      ///< where the results are: the target, or the staging dir
+  std::vector<std::string> warnings;  ///< e.g. report.html could not be written
 };
 
 /// summary.json object of one flight (the keys of issue 4 plus context).
@@ -60,15 +85,25 @@ void WriteFlightOutputs(const std::filesystem::path& dir, const FlightResult& re
                         const nlohmann::json* summary);
 
 /// The comparison's combined outputs in `dir`: log.csv (t_s, h_d_m and per controller h, |h_e|,
-/// mass estimate) and, if `plots`, Figures 3.16 and 3.17 and the mass estimates.
-void WriteComparisonOutputs(const std::filesystem::path& dir,
-                            const std::vector<FlightResult>& flights, bool plots);
+/// mass estimate) and, if `plots`, Figures 3.16 and 3.17 and the mass estimates. Returns the
+/// combined log (empty without flights).
+report::TimeSeriesLog WriteComparisonOutputs(const std::filesystem::path& dir,
+                                             const std::vector<FlightResult>& flights, bool plots);
 
-/// Runners: fly, write everything into a StagedDirectory, commit it. Throw std::runtime_error on
-/// I/O failure (the directory is then left untouched).
+/// Runners: fly, write everything (log.csv, summary.json, figures, log.mat, report.html) into a
+/// StagedDirectory and commit it, also for a crashed or infeasible run. An aborted run (the
+/// progress callback returned false) leaves only the staging directory. Throw
+/// std::runtime_error on I/O failure (the directory is then left untouched) and
+/// std::invalid_argument for an invalid payload_mass_kg.
 MissionRunReport RunPackageDelivery(const MissionRunOptions& options);
 MissionRunReport RunControllerComparison(const MissionRunOptions& options);
 MissionRunReport RunBuildingInspection(const MissionRunOptions& options);
+/// Flights of a mission file: one is run like package-delivery (summary.json of the flight, plus
+/// dryden_seed with turbulence); several (one per controller type, distinct) like the comparison
+/// (a sub-directory per controller, combined log and figures). options.seed is not applied
+/// (set it in the configs). RunControllerComparison is this with ControllerComparisonConfig.
+MissionRunReport RunFlights(const std::string& name, std::vector<FlightConfig> flights,
+                            const MissionRunOptions& options);
 
 /// A built-in mission: name, one-line description, runner.
 struct BuiltInMission {

@@ -1,0 +1,294 @@
+// Mission files: the YAML form of scenario::FlightConfig (include/arclmi/config/mission_file.hpp).
+// Compiled into arclmi_scenario (it builds scenario types; arclmi_config stays below scenario).
+#include "arclmi/config/mission_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <utility>
+
+#include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/config/vehicle_file.hpp"
+#include "arclmi/config/wind_file.hpp"
+#include "arclmi/vehicle/quadrotor_params.hpp"
+
+namespace arclmi::config {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// A numeric key bound to a member, for the design-value overrides.
+struct NumberKey {
+  const char* key;
+  double* value;
+  Range range;
+};
+
+void ReadNumbers(const YamlView& node, const std::vector<NumberKey>& keys) {
+  node.RequireMap();
+  std::vector<std::string> names;
+  for (const NumberKey& k : keys) names.emplace_back(k.key);
+  node.CheckKeys(names);
+  for (const NumberKey& k : keys) *k.value = node.Double(k.key, *k.value, k.range);
+}
+
+const Range kPositive = Range::Positive("");
+const Range kNonNegative = Range::NonNegative("");
+
+void ReadAttitude(const YamlView& n, autopilot::AttitudeChannelConfig& c) {
+  ReadNumbers(n, {{"alpha_per_s", &c.alpha_per_s, Range::Positive("1/s")},
+                  {"epsilon", &c.epsilon, Range::Positive("rad^2/s^3")},
+                  {"delta_radps2", &c.delta_radps2, Range::NonNegative("rad/s^2")},
+                  {"coefficient_spread", &c.coefficient_spread, {0.0, 1.0, false, true, ""}},
+                  {"input_gain_min_ratio", &c.input_gain_min_ratio, kPositive},
+                  {"input_gain_max_ratio", &c.input_gain_max_ratio, kPositive},
+                  {"gamma_coefficients", &c.gamma_coefficients, kNonNegative},
+                  {"gamma_input_gain", &c.gamma_input_gain, kNonNegative}});
+}
+
+void ReadAltitude(const YamlView& n, autopilot::AltitudeChannelConfig& c) {
+  ReadNumbers(n, {{"alpha_per_s", &c.alpha_per_s, Range::Positive("1/s")},
+                  {"epsilon", &c.epsilon, Range::Positive("m^2/s^3")},
+                  {"delta_mps2", &c.delta_mps2, Range::NonNegative("m/s^2")},
+                  {"mass_min_kg", &c.mass_min_kg, Range::Positive("kg")},
+                  {"mass_max_kg", &c.mass_max_kg, Range::Positive("kg")},
+                  {"gamma_c_m", &c.gamma_c_m, kNonNegative},
+                  {"c_h_min_per_m", &c.c_h_min_per_m, Range::NonNegative("1/m")},
+                  {"c_h_max_per_m", &c.c_h_max_per_m, Range::NonNegative("1/m")},
+                  {"gamma_c_h", &c.gamma_c_h, kNonNegative}});
+}
+
+void ReadPosition(const YamlView& n, autopilot::PositionChannelConfig& c) {
+  ReadNumbers(n, {{"k_position_per_s", &c.k_position_per_s, Range::Positive("1/s")},
+                  {"k_velocity_per_s", &c.k_velocity_per_s, Range::Positive("1/s")},
+                  {"epsilon", &c.epsilon, Range::Positive("m^2/s^3")},
+                  {"delta_mps2", &c.delta_mps2, Range::NonNegative("m/s^2")},
+                  {"mass_min_kg", &c.mass_min_kg, Range::Positive("kg")},
+                  {"mass_max_kg", &c.mass_max_kg, Range::Positive("kg")},
+                  {"gamma_c1", &c.gamma_c1, kNonNegative},
+                  {"c2_min_per_m", &c.c2_min_per_m, Range::NonNegative("1/m")},
+                  {"c2_max_per_m", &c.c2_max_per_m, Range::NonNegative("1/m")},
+                  {"gamma_c2", &c.gamma_c2, kNonNegative}});
+}
+
+autopilot::ControllerType ReadControllerType(const YamlView& v) {
+  return autopilot::ParseControllerType(v.AsEnum({"arc-lmi", "direct-adaptive", "drc"}));
+}
+
+// controller: {type: NAME | [NAMES], roll: {...}, ...} -> one AutopilotConfig per type.
+std::vector<autopilot::AutopilotConfig> ReadController(const YamlView& c) {
+  c.RequireMap();
+  c.CheckKeys({"type", "roll", "pitch", "yaw", "altitude", "north", "east"});
+  std::vector<autopilot::ControllerType> types;
+  const YamlView type = c.Child("type");
+  if (type.node().IsSequence()) {
+    for (const YamlView& t : type.Elements()) {
+      const autopilot::ControllerType k = ReadControllerType(t);
+      if (std::find(types.begin(), types.end(), k) != types.end())
+        throw t.Error("listed twice: each controller flies once");
+      types.push_back(k);
+    }
+    if (types.empty()) throw type.Error("empty list: name at least one controller");
+  } else {
+    types.push_back(ReadControllerType(type));
+  }
+  std::vector<autopilot::AutopilotConfig> out;
+  for (autopilot::ControllerType t : types) {
+    autopilot::AutopilotConfig a = autopilot::DefaultAutopilotConfig(t);
+    if (auto n = c.OptionalChild("roll")) ReadAttitude(*n, a.roll);
+    if (auto n = c.OptionalChild("pitch")) ReadAttitude(*n, a.pitch);
+    if (auto n = c.OptionalChild("yaw")) ReadAttitude(*n, a.yaw);
+    if (auto n = c.OptionalChild("altitude")) ReadAltitude(*n, a.altitude);
+    if (auto n = c.OptionalChild("north")) ReadPosition(*n, a.north);
+    if (auto n = c.OptionalChild("east")) ReadPosition(*n, a.east);
+    try {
+      a.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw c.Error(e.what());
+    }
+    out.push_back(a);
+  }
+  return out;
+}
+
+vehicle::QuadrotorParams ReadVehicleEntry(const YamlView& v,
+                                          std::optional<vehicle::Payload>& payload) {
+  if (v.node().IsScalar()) {
+    if (v.AsEnum({"iris"}) == "iris") return vehicle::IrisTable31();
+  }
+  VehicleFile f = ReadVehicle(v);
+  payload = f.payload;
+  return f.params;
+}
+
+vehicle::Payload ReadPayload(const YamlView& p) {
+  p.RequireMap();
+  p.CheckKeys({"mass_kg", "release_time_s"});
+  vehicle::Payload out;
+  out.mass_kg = p.Double("mass_kg", Range::NonNegative("kg"));
+  out.release_time_s = p.Double("release_time_s", out.release_time_s, Range::Any("s"));
+  return out;
+}
+
+guidance::GuidanceConfig ReadGuidance(const YamlView& g) {
+  guidance::GuidanceConfig c;
+  g.RequireMap();
+  g.CheckKeys({"a_per_s", "heading_a_per_s", "reached_radius_m", "heading_min_horizontal_m"});
+  c.trajectory.mode = guidance::ParameterMode::kFixed;
+  c.trajectory.fixed_a_per_s =
+      g.Double("a_per_s", c.trajectory.fixed_a_per_s, Range::Positive("1/s"));
+  c.heading_a_per_s = g.Double("heading_a_per_s", c.heading_a_per_s, Range::Positive("1/s"));
+  c.reached_radius_m = g.Double("reached_radius_m", c.reached_radius_m, Range::Positive("m"));
+  c.heading_min_horizontal_m =
+      g.Double("heading_min_horizontal_m", c.heading_min_horizontal_m, Range::NonNegative("m"));
+  return c;
+}
+
+guidance::Waypoint ReadWaypoint(const YamlView& w) {
+  w.RequireMap();
+  w.CheckKeys({"n_m", "e_m", "h_m", "hold_s", "action", "action_delay_s"});
+  guidance::Waypoint p;
+  p.north_m = w.Double("n_m", Range::Any("m"));
+  p.east_m = w.Double("e_m", Range::Any("m"));
+  p.altitude_m = w.Double("h_m", Range::Any("m"));
+  p.hold_s = w.Double("hold_s", 0.0, Range::NonNegative("s"));
+  if (auto a = w.OptionalChild("action")) {
+    p.action = a->AsEnum({"none", "release-payload"}) == "release-payload"
+                   ? guidance::WaypointAction::kReleasePayload
+                   : guidance::WaypointAction::kNone;
+  }
+  // The action fires during the hold: its delay is in [0, hold_s].
+  p.action_delay_s = w.Double("action_delay_s", 0.0, {0.0, p.hold_s, false, false, "s"});
+  return p;
+}
+
+guidance::SinusoidalAltitudeReference ReadReference(const YamlView& r) {
+  r.RequireMap();
+  r.CheckKeys({"type", "n_m", "e_m", "mean_h_m", "amplitude_m", "omega_radps", "psi_deg"});
+  (void)r.Child("type").AsEnum({"sinusoidal-altitude"});
+  guidance::SinusoidalAltitudeReference s;
+  s.north_m = r.Double("n_m", s.north_m, Range::Any("m"));
+  s.east_m = r.Double("e_m", s.east_m, Range::Any("m"));
+  s.mean_altitude_m = r.Double("mean_h_m", s.mean_altitude_m, Range::Any("m"));
+  s.amplitude_m = r.Double("amplitude_m", s.amplitude_m, Range::NonNegative("m"));
+  s.omega_radps = r.Double("omega_radps", s.omega_radps, Range::NonNegative("rad/s"));
+  s.psi_rad = kDegToRad * r.Double("psi_deg", 0.0, {-360.0, 360.0, false, false, "deg"});
+  return s;
+}
+
+scenario::Building ReadBuilding(const YamlView& b) {
+  b.RequireMap();
+  b.CheckKeys({"min_m", "max_m"});
+  const Eigen::VectorXd lo = b.Child("min_m").AsVector(3, Range::Any("m"));
+  const Eigen::VectorXd hi = b.Child("max_m").AsVector(3, Range::Any("m"));
+  if (lo(2) != 0.0) throw b.Child("min_m").Error("the building stands on the ground: h min = 0");
+  if (!(hi(0) > lo(0) && hi(1) > lo(1) && hi(2) > 0.0))
+    throw b.Child("max_m").Error("each of N, E, h must exceed min_m's");
+  return scenario::Building{lo(0), hi(0), lo(1), hi(1), hi(2)};
+}
+
+}  // namespace
+
+MissionFile ReadMissionFile(const YamlView& root) {
+  root.RequireMap();
+  root.CheckKeys({"name", "description", "vehicle", "payload", "wind", "controller", "guidance",
+                  "waypoints", "reference", "start", "simulation", "metrics", "buildings"});
+  MissionFile m;
+  m.name = root.String("name", "mission");
+  m.description = root.String("description", "");
+
+  scenario::FlightConfig c;
+  c.name = m.name;
+  std::optional<vehicle::Payload> vehicle_payload;
+  c.plant = root.Has("vehicle") ? ReadVehicleEntry(root.Child("vehicle"), vehicle_payload)
+                                : vehicle::IrisTable31();
+  // The controller's model is the bare vehicle: the estimates start without the package.
+  c.controller_model = c.plant;
+  c.payload = vehicle_payload;
+  if (auto p = root.OptionalChild("payload")) c.payload = ReadPayload(*p);
+  if (auto w = root.OptionalChild("wind")) c.wind = ParseWindSection(*w);
+
+  const bool has_waypoints = root.Has("waypoints"), has_reference = root.Has("reference");
+  if (has_waypoints == has_reference) {
+    throw root.Error(has_waypoints ? "give either waypoints or reference, not both"
+                                   : "missing key: waypoints (or reference)");
+  }
+  if (has_waypoints) {
+    scenario::WaypointPlan plan;
+    if (auto g = root.OptionalChild("guidance")) plan.config = ReadGuidance(*g);
+    const YamlView list = root.Child("waypoints");
+    for (const YamlView& w : list.Elements()) plan.waypoints.push_back(ReadWaypoint(w));
+    if (plan.waypoints.empty()) throw list.Error("empty list: give at least one waypoint");
+    c.reference = plan;
+  } else {
+    if (root.Has("guidance"))
+      throw root.Child("guidance").Error("guidance applies to waypoints, not to a reference");
+    c.reference = ReadReference(root.Child("reference"));
+  }
+
+  if (auto s = root.OptionalChild("start")) {
+    s->RequireMap();
+    s->CheckKeys({"n_m", "e_m", "h_m", "v_ned_mps", "psi_deg"});
+    c.initial_p_N_m = {s->Double("n_m", 0.0, Range::Any("m")),
+                       s->Double("e_m", 0.0, Range::Any("m")),
+                       -s->Double("h_m", 10.0, Range::Any("m"))};
+    if (auto v = s->OptionalChild("v_ned_mps"))
+      c.initial_v_N_mps = v->AsVector(3, Range::Any("m/s"));
+    c.initial_psi_rad = kDegToRad * s->Double("psi_deg", 0.0, {-360.0, 360.0, false, false, "deg"});
+  }
+  if (auto s = root.OptionalChild("simulation")) {
+    s->RequireMap();
+    s->CheckKeys({"duration_s", "plant_dt_s", "controller_rate_hz", "log_period_s", "max_tilt_deg",
+                  "ground_altitude_m"});
+    c.duration_s = s->Double("duration_s", c.duration_s, {0.0, 1e6, true, false, "s"});
+    c.plant_dt_s = s->Double("plant_dt_s", c.plant_dt_s, {0.0, 0.01, true, false, "s"});
+    c.controller_rate_hz =
+        s->Double("controller_rate_hz", c.controller_rate_hz, Range::Positive("Hz"));
+    c.log_period_s = s->Double("log_period_s", c.log_period_s, Range::Positive("s"));
+    c.max_tilt_deg = s->Double("max_tilt_deg", c.max_tilt_deg, {0.0, 180.0, true, false, "deg"});
+    c.ground_altitude_m = s->Double("ground_altitude_m", c.ground_altitude_m, Range::Any("m"));
+  }
+  if (auto s = root.OptionalChild("metrics")) {
+    s->RequireMap();
+    s->CheckKeys({"thesis_max_position_error_m", "gust_window_s", "late_window_start_s"});
+    c.claimed_max_position_error_m =
+        s->Double("thesis_max_position_error_m", 0.0, Range::NonNegative("m"));
+    if (auto g = s->OptionalChild("gust_window_s")) {
+      const Eigen::VectorXd w = g->AsVector(2, Range::NonNegative("s"));
+      if (!(w(1) >= w(0))) throw g->Error("the window's end must not precede its start");
+      c.gust_window_s = std::make_pair(w(0), w(1));
+    }
+    if (s->Has("late_window_start_s"))
+      c.late_window_start_s = s->Double("late_window_start_s", Range::NonNegative("s"));
+  }
+  if (auto b = root.OptionalChild("buildings")) {
+    for (const YamlView& e : b->Elements()) c.buildings.push_back(ReadBuilding(e));
+  }
+
+  std::vector<autopilot::AutopilotConfig> controllers = {autopilot::DefaultAutopilotConfig()};
+  if (auto ctl = root.OptionalChild("controller")) controllers = ReadController(*ctl);
+  for (const autopilot::AutopilotConfig& a : controllers) {
+    scenario::FlightConfig f = c;
+    f.autopilot = a;
+    try {
+      f.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw root.Error(std::string("inconsistent mission: ") + e.what());
+    }
+    m.flights.push_back(std::move(f));
+  }
+  return m;
+}
+
+MissionFile LoadMissionFile(const std::filesystem::path& path) {
+  const YamlView root = YamlView::LoadFile(path);
+  MissionFile m = ReadMissionFile(root);
+  if (!root.Has("name")) {
+    m.name = path.stem().string();
+    for (scenario::FlightConfig& f : m.flights) f.name = m.name;
+  }
+  return m;
+}
+
+}  // namespace arclmi::config
