@@ -26,8 +26,8 @@ double WrapPi(double a) {
   return a <= -kPi ? a + 2.0 * kPi : a;
 }
 
-Eigen::VectorXd Vec(std::initializer_list<double> v) {
-  Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
+control::ParamVector Vec(std::initializer_list<double> v) {
+  control::ParamVector x(static_cast<Eigen::Index>(v.size()));
   Eigen::Index i = 0;
   for (double e : v) x(i++) = e;
   return x;
@@ -50,7 +50,7 @@ control::ArcChannelConfig AttitudeBase(const AttitudeChannelConfig& c, const Eig
     base.theta_min(i) = lo;
     base.theta_max(i) = hi;
   }
-  base.gamma = Eigen::VectorXd::Constant(3, c.gamma_coefficients);
+  base.gamma = control::ParamVector::Constant(3, c.gamma_coefficients);
   base.input_gain_uncertain = true;
   base.theta_u_min = coef(3) * c.input_gain_min_ratio;
   base.theta_u_max = coef(3) * c.input_gain_max_ratio;
@@ -222,8 +222,8 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
   }
   for (int ch = 0; ch < kChannelCount; ++ch) {
     const Eigen::Index p = st.estimates[ch].theta_hat.size();
-    ap.inputs_[ch].phi_model = Eigen::VectorXd::Zero(p);
-    ap.inputs_[ch].phi_adapt = Eigen::VectorXd::Zero(p);
+    ap.inputs_[ch].phi_model = control::ParamVector::Zero(p);
+    ap.inputs_[ch].phi_adapt = control::ParamVector::Zero(p);
   }
   // The hover trim of the nominal model is the fallback command before any valid step.
   {

@@ -115,7 +115,7 @@ ArcChannelOutput EvaluateArcChannel(const ArcChannelConfig& config, const ArcCha
                                     const ArcChannelInput& input) {
   ArcChannelOutput out;
   const Eigen::Index p = config.theta_min.size();
-  out.theta_hat_dot = Eigen::VectorXd::Zero(p);
+  out.theta_hat_dot = ParamVector::Zero(p);
   if (state.theta_hat.size() != p || input.phi_model.size() != p ||
       input.phi_adapt.size() != p || config.theta_max.size() != p || config.gamma.size() != p) {
     out.valid = false;  // sizes disagree: a wiring bug; command nothing rather than read past ends

@@ -33,6 +33,15 @@ namespace arclmi::control {
 /// kappa of (2.32): the smallest 4-digit value with max_y y (1 - tanh y) <= kappa.
 inline constexpr double kKappa = 0.2785;
 
+/// The largest number p of adapted parameters a channel may have. The quadrotor's attitude
+/// channels have 3, the manipulator 2; 6 leaves room without costing the 1 kHz loop anything.
+inline constexpr int kMaxParams = 6;
+
+/// A parameter-sized vector (size p <= kMaxParams, set at run time) stored inline: copying,
+/// resizing or returning one never touches the heap, so the flight path is allocation-free.
+/// Resizing beyond kMaxParams is a precondition violation (Validate() reports it for configs).
+using ParamVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxParams, 1>;
+
 struct ArcChannelConfig {
   Eigen::RowVector2d K = Eigen::RowVector2d::Zero();  ///< u_s = K z
   Eigen::Matrix2d P = Eigen::Matrix2d::Identity();    ///< Lyapunov matrix P = S^-1
@@ -41,9 +50,9 @@ struct ArcChannelConfig {
   double epsilon = 1.0;       ///< eps of (2.33): bound on eta (rho sgn - S(rho sgn))
   double kappa = kKappa;
 
-  Eigen::VectorXd theta_min;  ///< lower bounds of theta (size p)
-  Eigen::VectorXd theta_max;  ///< upper bounds of theta (size p)
-  Eigen::VectorXd gamma;      ///< diagonal of Gamma (size p), > 0
+  ParamVector theta_min;  ///< lower bounds of theta (size p <= kMaxParams)
+  ParamVector theta_max;  ///< upper bounds of theta (size p)
+  ParamVector gamma;      ///< diagonal of Gamma (size p), > 0
 
   /// Remark 2.2.1: g = g_u theta_u with theta_u uncertain in [theta_u_min, theta_u_max].
   /// When false, theta_u_hat is ignored and u = u_bar / g_u.
@@ -64,7 +73,7 @@ struct ArcChannelConfig {
 
 /// What the channel carries from step to step: its parameter estimates.
 struct ArcChannelState {
-  Eigen::VectorXd theta_hat;  ///< size p, inside [theta_min, theta_max]
+  ParamVector theta_hat;     ///< size p, inside [theta_min, theta_max]
   double theta_u_hat = 1.0;   ///< estimate of the input gain (1 if known)
 };
 
@@ -74,8 +83,8 @@ struct ArcChannelInput {
   double z2 = 0.0;       ///< x2 - xdot_d
   double xdd_d = 0.0;    ///< desired acceleration
   double f_known = 0.0;  ///< known part of the drift
-  Eigen::VectorXd phi_model;  ///< regressor used in u_m (size p)
-  Eigen::VectorXd phi_adapt;  ///< regressor of the non-polytopic remainder, used in rho and adaptation (size p)
+  ParamVector phi_model;  ///< regressor used in u_m (size p)
+  ParamVector phi_adapt;  ///< regressor of the non-polytopic remainder, used in rho and adaptation (size p)
   double delta = 0.0;    ///< bound on |Delta| (2.7)
   double g_u = 1.0;      ///< known input function, nonzero
 };
@@ -88,7 +97,7 @@ struct ArcChannelOutput {
   double u_r = 0.0;
   double rho = 0.0;
   double eta = 0.0;
-  Eigen::VectorXd theta_hat_dot;  ///< projected rates (zero when adaptation is off)
+  ParamVector theta_hat_dot;  ///< projected rates (zero when adaptation is off)
   double theta_u_hat_dot = 0.0;
   /// r of the closed-form rho (errata item 9); 0 when the input gain is known.
   double input_gain_ratio = 0.0;
