@@ -151,6 +151,7 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
   ap.config_ = config;
   ap.model_ = nominal_model;
   ap.coefficients_ = ComputeChannelCoefficients(nominal_model);
+  ap.inverse_mixing_ = vehicle::InverseMixingMatrix(nominal_model);
   const ChannelCoefficients& c = ap.coefficients_;
   const ChannelSwitches sw = SwitchesFor(config.type);
 
@@ -390,7 +391,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   cmd.torque_B_Nm << out[kRoll].u, out[kPitch].u, out[kYaw].u;
 
   // --- Motor mixing (3.19), clamped to the rotor limits (errata 14).
-  const vehicle::RotorCommand rc = vehicle::MixToRotorSpeeds(thrust, cmd.torque_B_Nm, model_);
+  const vehicle::RotorCommand rc = vehicle::MixToRotorSpeeds(thrust, cmd.torque_B_Nm, model_, inverse_mixing_);
   cmd.omega_cmd_radps = rc.omega_radps;
   cmd.rotor_saturated = rc.saturated;
   cmd.any_rotor_saturated = rc.AnySaturated();

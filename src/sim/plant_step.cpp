@@ -30,8 +30,16 @@ QuadrotorState Finish(const QuadrotorStateVector& x) {
 
 QuadrotorState StepPlantRk4(const QuadrotorState& state, double t_s, double dt_s,
                             const PlantInput& input, const QuadrotorParams& params) {
+  // The parameter constants once per step, not at each of the four evaluations.
+  return StepPlantRk4(state, t_s, dt_s, input, params, vehicle::DeriveParams(params));
+}
+
+QuadrotorState StepPlantRk4(const QuadrotorState& state, double t_s, double dt_s,
+                            const PlantInput& input, const QuadrotorParams& params,
+                            const vehicle::QuadrotorDerivedParams& derived) {
   auto f = [&](const QuadrotorStateVector& x, QuadrotorStateVector& dxdt, double t) {
-    dxdt = vehicle::QuadrotorDerivative(t, x, input.omega_cmd_radps, input.v_wind_N, params);
+    dxdt = vehicle::QuadrotorDerivative(t, x, input.omega_cmd_radps, input.v_wind_N, params,
+                                        derived);
   };
   return Finish(Rk4Step(f, vehicle::PackState(state), t_s, dt_s));
 }
@@ -39,8 +47,10 @@ QuadrotorState StepPlantRk4(const QuadrotorState& state, double t_s, double dt_s
 QuadrotorState IntegratePlantAdaptive(const QuadrotorState& state, double t0_s, double t1_s,
                                       const PlantInput& input, const QuadrotorParams& params,
                                       double abs_tol, double rel_tol) {
+  const vehicle::QuadrotorDerivedParams derived = vehicle::DeriveParams(params);
   auto f = [&](const QuadrotorStateVector& x, QuadrotorStateVector& dxdt, double t) {
-    dxdt = vehicle::QuadrotorDerivative(t, x, input.omega_cmd_radps, input.v_wind_N, params);
+    dxdt = vehicle::QuadrotorDerivative(t, x, input.omega_cmd_radps, input.v_wind_N, params,
+                                        derived);
   };
   return Finish(IntegrateAdaptive(f, vehicle::PackState(state), t0_s, t1_s, abs_tol, rel_tol));
 }

@@ -89,11 +89,25 @@ RotorWrench RotorWrenchFromSpeeds(const Vector4d& omega_radps, const QuadrotorPa
   return {w(0), w.tail<3>()};
 }
 
+QuadrotorDerivedParams DeriveParams(const QuadrotorParams& params) {
+  QuadrotorDerivedParams d;
+  d.inertia_kgm2 = params.InertiaMatrix();
+  d.inverse_inertia_per_kgm2 = params.InverseInertiaMatrix();
+  d.mixing = MixingMatrix(params);
+  d.inverse_mixing = InverseMixingMatrix(params);
+  return d;
+}
+
 RotorCommand MixToRotorSpeeds(double thrust_newton, const Vector3d& tau_B,
                               const QuadrotorParams& params) {
+  return MixToRotorSpeeds(thrust_newton, tau_B, params, InverseMixingMatrix(params));
+}
+
+RotorCommand MixToRotorSpeeds(double thrust_newton, const Vector3d& tau_B,
+                              const QuadrotorParams& params, const Matrix4d& inverse_mixing) {
   Vector4d wrench;
   wrench << thrust_newton, tau_B;
-  const Vector4d omega_sq = InverseMixingMatrix(params) * wrench;
+  const Vector4d omega_sq = inverse_mixing * wrench;
   RotorCommand cmd;
   for (int i = 0; i < 4; ++i) {
     bool sat = false;
@@ -146,9 +160,16 @@ Vector3d DragForceNed(const Vector3d& v_rel_N, const Matrix3d& R_NB, const Quadr
   return -(k.array() * v_rel_N.array() * v_rel_N.array().abs()).matrix();
 }
 
-QuadrotorStateVector QuadrotorDerivative(double /*t_s*/, const QuadrotorStateVector& x,
+QuadrotorStateVector QuadrotorDerivative(double t_s, const QuadrotorStateVector& x,
                                          const Vector4d& omega_cmd_radps, const Vector3d& v_wind_N,
                                          const QuadrotorParams& p) {
+  return QuadrotorDerivative(t_s, x, omega_cmd_radps, v_wind_N, p, DeriveParams(p));
+}
+
+QuadrotorStateVector QuadrotorDerivative(double /*t_s*/, const QuadrotorStateVector& x,
+                                         const Vector4d& omega_cmd_radps, const Vector3d& v_wind_N,
+                                         const QuadrotorParams& p,
+                                         const QuadrotorDerivedParams& derived) {
   namespace si = state_index;
   const Vector3d v_N = x.segment<3>(si::kVelocity);
   const double qw = x(si::kQuaternion + 0);
@@ -166,23 +187,24 @@ QuadrotorStateVector QuadrotorDerivative(double /*t_s*/, const QuadrotorStateVec
   const Vector4d omega_dot = p.k_m_per_s * (omega_cmd - omega);
 
   // Rotor thrust and torques (3.16)-(3.18).
-  const RotorWrench wrench = RotorWrenchFromSpeeds(omega, p);
+  const Vector4d wrench = derived.mixing * omega.array().square().matrix();
+  const double thrust_newton = wrench(0);
 
   // Translation (3.4): m a = m g e3 + R (-T e3) + F_drag.
   const Vector3d f_drag_N = DragForceNed(v_N - v_wind_N, R_NB, p);
   const Vector3d a_N =
-      Vector3d(0.0, 0.0, p.g_mps2) + (R_NB.col(2) * (-wrench.thrust_newton) + f_drag_N) / p.mass_kg;
+      Vector3d(0.0, 0.0, p.g_mps2) + (R_NB.col(2) * (-thrust_newton) + f_drag_N) / p.mass_kg;
 
   // Rotation (3.8): gyroscopic moment I_r Omega_r (w x e3) = I_r Omega_r [q, -p, 0] (errata 10).
   const double omega_r = RelativeRotorSpeed(omega);
-  Vector3d tau_B = wrench.tau_B;
+  Vector3d tau_B = wrench.tail<3>();
   tau_B += p.i_r_kgm2 * omega_r * Vector3d(w_B.y(), -w_B.x(), 0.0);
   if (p.rotor_reaction_torque) {
     // The rotors' momentum along z_B is -I_r Omega_r; its rate reacts on the body.
     tau_B.z() += p.i_r_kgm2 * RelativeRotorSpeed(omega_dot);
   }
-  const Matrix3d I = p.InertiaMatrix();
-  const Vector3d w_dot = p.InverseInertiaMatrix() * (tau_B - w_B.cross(I * w_B));
+  const Vector3d w_dot =
+      derived.inverse_inertia_per_kgm2 * (tau_B - w_B.cross(derived.inertia_kgm2 * w_B));
 
   // Attitude kinematics q_dot = 1/2 q (x) (0, w_B); norm-preserving in exact arithmetic.
   const double wx = w_B.x();

@@ -28,6 +28,21 @@ QuadrotorStateVector Derivative(const QuadrotorState& s, const Vector4d& cmd,
   return QuadrotorDerivative(0.0, PackState(s), cmd, wind, p);
 }
 
+// The precomputed constants are the defining matrices of their own parameter set: I I^-1 = 1
+// and M M^-1 = 1 (fails if DeriveParams mixed up fields or parameter sets), for a changed mass
+// and a larger I_xz so that no entry is the Table 3.1 default.
+TEST(DeriveParams, ConstantsInvertEachOther) {
+  QuadrotorParams p = IrisTable31();
+  p.mass_kg += 0.5;
+  p.ixz_kgm2 *= 3.0;
+  p.l_phi_b_m = 0.19;
+  const QuadrotorDerivedParams d = DeriveParams(p);
+  EXPECT_TRUE((d.inertia_kgm2 * d.inverse_inertia_per_kgm2).isIdentity(kRoundOff));
+  EXPECT_TRUE((d.mixing * d.inverse_mixing).isIdentity(kRoundOff));
+  EXPECT_EQ(d.inertia_kgm2(0, 2), -p.ixz_kgm2);
+  EXPECT_EQ(d.mixing(1, 2), p.l_phi_b_m * p.k_t_ns2);
+}
+
 TEST(HoverTrim, RotorSpeedsMatchTheThesisAndErrata14) {
   const QuadrotorParams p = IrisTable31();
   // Issue/errata: about 426 rad/s mean; front 430.7, back 421.1 rad/s.

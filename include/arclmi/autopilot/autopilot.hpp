@@ -288,6 +288,7 @@ class Autopilot {
   AutopilotState state_;
   AutopilotState initial_state_;
   std::array<control::ArcChannelInput, kChannelCount> inputs_;  ///< preallocated regressors
+  Eigen::Matrix4d inverse_mixing_ = Eigen::Matrix4d::Identity();  ///< (3.19) of model_, once
 };
 
 }  // namespace arclmi::autopilot

@@ -26,6 +26,13 @@ struct PlantInput {
 [[nodiscard]] vehicle::QuadrotorState StepPlantRk4(const vehicle::QuadrotorState& state, double t_s,
                                                    double dt_s, const PlantInput& input,
                                                    const vehicle::QuadrotorParams& params);
+/// The same with the parameter constants precomputed (`derived` = vehicle::DeriveParams(params),
+/// computed once per parameter set, e.g. again at a payload release): saves their computation at
+/// every step. Bit-identical to the form above.
+[[nodiscard]] vehicle::QuadrotorState StepPlantRk4(const vehicle::QuadrotorState& state, double t_s,
+                                                   double dt_s, const PlantInput& input,
+                                                   const vehicle::QuadrotorParams& params,
+                                                   const vehicle::QuadrotorDerivedParams& derived);
 
 /// Reference integration from t0_s to t1_s with the adaptive Dormand-Prince 5(4) stepper, input
 /// held constant; for accuracy checks of the fixed-step plant. Quaternion renormalised at the end.

@@ -71,6 +71,20 @@ struct RotorWrench {
 /// The closed form (3.19)-(3.22), the exact inverse of MixingMatrix.
 [[nodiscard]] Eigen::Matrix4d InverseMixingMatrix(const QuadrotorParams& params);
 
+/// The constants of the plant derivative that depend only on the parameters: computed once per
+/// parameter set (DeriveParams) instead of at every derivative evaluation. Holding them apart
+/// keeps QuadrotorDerivative a pure function of (state, input, params, derived).
+struct QuadrotorDerivedParams {
+  Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Identity();  ///< [kg m^2] I of (3.7)
+  Eigen::Matrix3d inverse_inertia_per_kgm2 = Eigen::Matrix3d::Identity();  ///< I^-1 (3.9)
+  Eigen::Matrix4d mixing = Eigen::Matrix4d::Identity();  ///< M of (3.18)
+  Eigen::Matrix4d inverse_mixing = Eigen::Matrix4d::Identity();  ///< (3.19)-(3.22)
+};
+
+/// The constants above for `params` (InertiaMatrix, InverseInertiaMatrix, MixingMatrix,
+/// InverseMixingMatrix): the same numbers, bit for bit, as computing them at each use.
+[[nodiscard]] QuadrotorDerivedParams DeriveParams(const QuadrotorParams& params);
+
 /// [rad/s] rotor speed commands after clamping to [omega_min, omega_max].
 struct RotorCommand {
   Eigen::Vector4d omega_radps = Eigen::Vector4d::Zero();  ///< [rad/s] clamped commands
@@ -85,6 +99,10 @@ struct RotorCommand {
 /// errata 14). Never throws; NaN inputs give omega_min with every rotor flagged.
 [[nodiscard]] RotorCommand MixToRotorSpeeds(double thrust_newton, const Eigen::Vector3d& tau_B,
                                             const QuadrotorParams& params);
+/// The same with the inverse mixing matrix of `params` precomputed (InverseMixingMatrix).
+[[nodiscard]] RotorCommand MixToRotorSpeeds(double thrust_newton, const Eigen::Vector3d& tau_B,
+                                            const QuadrotorParams& params,
+                                            const Eigen::Matrix4d& inverse_mixing);
 
 /// Clamps commanded speeds [rad/s] to [omega_min, omega_max] and flags the clamped rotors; a NaN
 /// command becomes omega_min (flagged). This is what the plant applies before the motor lag.
@@ -109,6 +127,13 @@ struct RotorCommand {
                                                        const Eigen::Vector4d& omega_cmd_radps,
                                                        const Eigen::Vector3d& v_wind_N,
                                                        const QuadrotorParams& params);
+/// The same with the constants of `params` precomputed: `derived` must be DeriveParams(params).
+/// This is the form a fixed-step integrator calls (four times per RK4 step).
+[[nodiscard]] QuadrotorStateVector QuadrotorDerivative(double t_s, const QuadrotorStateVector& x,
+                                                       const Eigen::Vector4d& omega_cmd_radps,
+                                                       const Eigen::Vector3d& v_wind_N,
+                                                       const QuadrotorParams& params,
+                                                       const QuadrotorDerivedParams& derived);
 
 /// [N] the drag force in N for air-relative velocity v_rel_N = v_N - v_wind_N, in the frame
 /// params.drag_frame selects ((3.4) or (B.1)); R_NB is the attitude.
