@@ -411,7 +411,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
 
   // --- Advance: estimates (projection + clamp), command filter, cross-term memory.
   for (int ch = 0; ch < kChannelCount; ++ch) {
-    est[ch] = control::AdvanceEstimates(cfg[ch].config, est[ch], out[ch], dt_s);
+    control::AdvanceEstimatesInPlace(cfg[ch].config, out[ch], dt_s, &est[ch]);
   }
   if (fc.enabled) {
     if (dt_s != state_.filter_dt_s) {  // the step is constant in a mission: one exp per change

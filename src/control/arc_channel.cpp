@@ -189,24 +189,29 @@ ArcChannelOutput EvaluateArcChannel(const ArcChannelConfig& config, const ArcCha
 ArcChannelState AdvanceEstimates(const ArcChannelConfig& config, const ArcChannelState& state,
                                  const ArcChannelOutput& output, double dt_s) {
   ArcChannelState next = state;
+  AdvanceEstimatesInPlace(config, output, dt_s, &next);
+  return next;
+}
+
+void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOutput& output,
+                             double dt_s, ArcChannelState* state) {
   const Eigen::Index p = config.theta_min.size();
   if (!config.adaptation || !(dt_s > 0.0) || !std::isfinite(dt_s) ||
-      state.theta_hat.size() != p || output.theta_hat_dot.size() != p ||
+      state->theta_hat.size() != p || output.theta_hat_dot.size() != p ||
       config.theta_max.size() != p) {
-    return next;
+    return;
   }
   for (Eigen::Index i = 0; i < p; ++i) {
     const double rate = output.theta_hat_dot(i);
     if (!std::isfinite(rate)) continue;
     // Forward Euler, then the clamp of errata item 8 (one step can overshoot a bound).
-    next.theta_hat(i) =
-        std::clamp(state.theta_hat(i) + dt_s * rate, config.theta_min(i), config.theta_max(i));
+    state->theta_hat(i) =
+        std::clamp(state->theta_hat(i) + dt_s * rate, config.theta_min(i), config.theta_max(i));
   }
   if (config.input_gain_uncertain && std::isfinite(output.theta_u_hat_dot)) {
-    next.theta_u_hat = std::clamp(state.theta_u_hat + dt_s * output.theta_u_hat_dot,
-                                  config.theta_u_min, config.theta_u_max);
+    state->theta_u_hat = std::clamp(state->theta_u_hat + dt_s * output.theta_u_hat_dot,
+                                    config.theta_u_min, config.theta_u_max);
   }
-  return next;
 }
 
 }  // namespace arclmi::control

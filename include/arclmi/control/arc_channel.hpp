@@ -119,6 +119,9 @@ struct ArcChannelOutput {
 [[nodiscard]] ArcChannelState AdvanceEstimates(const ArcChannelConfig& config,
                                                const ArcChannelState& state,
                                                const ArcChannelOutput& output, double dt_s);
+/// The same step applied to `state` in place (what a 1 kHz loop calls: no copy of the state).
+void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOutput& output,
+                             double dt_s, ArcChannelState* state);
 
 /// Discontinuous projection (2.20) with the bounds theta_min/theta_max (errata item 6) and
 /// >= / <= switching (errata item 8).
