@@ -1,6 +1,9 @@
 // Mission files (scenarios/*.yaml, config/mission_file.hpp): each shipped file flies exactly as its
 // built-in mission, and broken files get a located, precise message.
 #include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -116,6 +119,53 @@ TEST(MissionFile, BrokenFilesAreLocatedAndPrecise) {
     EXPECT_NE(e.find(c.expect_a), std::string::npos) << e << "\n--- for:\n" << c.text;
     EXPECT_NE(e.find(c.expect_b), std::string::npos) << e << "\n--- for:\n" << c.text;
   }
+}
+
+// A bounded, seeded mutation fuzz of the parser (the issue's libFuzzer run is not set up): every
+// mutant of the shipped files either parses or raises ConfigError with a location; never another
+// exception or a crash. Mutations: delete, duplicate or replace one byte, or swap in a token
+// that YAML or our ranges find hard.
+TEST(MissionFile, MutatedFilesRaiseOnlyConfigErrors) {
+  std::mt19937 rng(20261213);
+  const char* tokens[] = {"-1", "1e308",  ".nan", "[",  "]",        "{",   ":",
+                          "\"", "~",      "[]",   "{}", "x",        "\n",  "  ",
+                          "- ", "1e-320", "&a",   "*a", "!!binary", "0x10"};
+  int parsed = 0, rejected = 0;
+  for (const char* name : {"package-delivery", "controller-comparison", "building-inspection"}) {
+    std::ifstream in(Shipped(name));
+    std::stringstream buf;
+    buf << in.rdbuf();
+    const std::string text = buf.str();
+    for (int i = 0; i < 300; ++i) {
+      std::string m = text;
+      const std::size_t at = std::uniform_int_distribution<std::size_t>(0, m.size() - 1)(rng);
+      switch (i % 4) {
+        case 0:
+          m.erase(at, 1);
+          break;
+        case 1:
+          m.insert(at, 1, m[at]);
+          break;
+        case 2:
+          m[at] = static_cast<char>(std::uniform_int_distribution<int>(32, 126)(rng));
+          break;
+        default:
+          m.insert(at, tokens[i % (sizeof tokens / sizeof *tokens)]);
+          break;
+      }
+      try {
+        (void)config::ReadMissionFile(config::YamlView::LoadString(m, "fuzz.yaml"));
+        ++parsed;
+      } catch (const config::ConfigError& e) {
+        ++rejected;
+        EXPECT_EQ(std::string(e.what()).rfind("fuzz.yaml", 0), 0u) << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "not a ConfigError: " << e.what() << "\n--- for:\n" << m;
+      }
+    }
+  }
+  EXPECT_GT(rejected, 0);  // the mutations do break files
+  EXPECT_GT(parsed, 0);    // and some survive (comments, values in range)
 }
 
 }  // namespace
