@@ -6,6 +6,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "arclmi/report/time_series_log.hpp"
@@ -28,7 +29,8 @@ std::string Quote(const fs::path& p) {
 }
 
 Result RunWindCli(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / "arclmi_wind_cli_stderr.txt";
+  const fs::path err =
+      fs::temp_directory_path() / ("arclmi_wind_cli_stderr_" + std::to_string(::getpid()) + ".txt");
   std::string cmd = Quote(ARCLMI_CLI_PATH);
   cmd.append(" wind ").append(args).append(" >/dev/null 2>").append(Quote(err));
   const int rc = std::system(cmd.c_str());
@@ -40,7 +42,8 @@ Result RunWindCli(const std::string& args) {
 class WindCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "arclmi_wind_cli_test";
+    // One directory per process: CTest runs the tests of this fixture in parallel.
+    dir_ = fs::temp_directory_path() / ("arclmi_wind_cli_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "arclmi/config/wind_file.hpp"
 
@@ -121,7 +122,8 @@ TEST(WindFile, ErrorsNameTheFieldTheRangeAndThePlace) {
 }
 
 TEST(WindFile, ScenarioFileOrBareSection) {
-  const auto dir = std::filesystem::temp_directory_path() / "arclmi_wind_file_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("arclmi_wind_file_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   {
     std::ofstream(dir / "scenario.yaml") << "vehicle: iris\nmission: {anything: 1}\nwind:\n  "
