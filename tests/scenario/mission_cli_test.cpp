@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../support/cli_runner.hpp"
 #include "arclmi/report/gnuplot.hpp"
 #include "arclmi/report/time_series_log.hpp"
 
@@ -23,29 +24,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Cli {
-  int exit_code;
-  std::string out;  // stdout + stderr
-};
-
-Cli RunCli(const std::string& args) {
-  const fs::path log =
-      fs::temp_directory_path() / ("arclmi_mission_cli_" + std::to_string(::getpid()) + ".txt");
-  const std::string cmd =
-      std::string("'") + ARCLMI_CLI_PATH + "' " + args + " > '" + log.string() + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  fs::remove(log);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, text};
-}
+using Cli = arclmi::testing::CliResult;
+using arclmi::testing::RunCli;
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("arclmi_mission_cli_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d;
+  return arclmi::testing::FreshDir("arclmi_mission_cli", name);
 }
 
 nlohmann::json ReadJson(const fs::path& p) {

@@ -8,32 +8,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/cli_runner.hpp"
 #include "arclmi/report/time_series_log.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Cli {
-  int exit_code;
-  std::string out;  // stdout + stderr
-};
-
-Cli RunCli(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("arclmi_cli_" + std::to_string(::getpid()) + ".txt");
-  const std::string cmd = std::string("'") + ARCLMI_CLI_PATH + "' " + args + " > '" + log.string() + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  fs::remove(log);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, text};
-}
+using Cli = arclmi::testing::CliResult;
+using arclmi::testing::RunCli;
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("arclmi_cli_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d;
+  return arclmi::testing::FreshDir("arclmi_cli_test", name);
 }
 
 TEST(RunManipulatorCli, WritesLogSummaryAndFigures) {
@@ -44,9 +30,9 @@ TEST(RunManipulatorCli, WritesLogSummaryAndFigures) {
   ASSERT_TRUE(fs::exists(out / "summary.json"));
 
   const auto log = arclmi::report::TimeSeriesLog::ReadCsv(out / "log.csv");
-  for (const char* c : {"t_s", "x1_rad", "x2_radps", "x_d_rad", "z1_rad", "z2_radps", "norm_z",
-                        "bound", "u_Nm", "u_m_Nm", "u_s_Nm", "u_r_Nm", "theta_hat_1_per_s2",
-                        "theta_hat_2_per_rad", "d_Nm"}) {
+  for (const char* c :
+       {"t_s", "x1_rad", "x2_radps", "x_d_rad", "z1_rad", "z2_radps", "norm_z", "bound", "u_Nm",
+        "u_m_Nm", "u_s_Nm", "u_r_Nm", "theta_hat_1_per_s2", "theta_hat_2_per_rad", "d_Nm"}) {
     EXPECT_NO_THROW((void)log.ColumnIndex(c)) << c;
   }
   EXPECT_EQ(log.rows(), 25001u);  // 1 ms over 25 s, both ends
@@ -97,7 +83,7 @@ TEST(RunManipulatorCli, FlagsReachTheRun) {
   EXPECT_EQ(s.at("robust_term"), false);
   EXPECT_EQ(s.at("theta_hat_final")[0], 5.25);
   EXPECT_FALSE(fs::exists(out / "fig_2_2_tracking_error.png"));
-  EXPECT_FALSE(fs::exists(out / "report.html"));  // --no-report
+  EXPECT_FALSE(fs::exists(out / "report.html"));    // --no-report
   ASSERT_TRUE(fs::exists(out / "log.mat"));         // --mat
   EXPECT_GT(fs::file_size(out / "log.mat"), 128u);  // the MAT 5 header is 128 bytes
   const auto log = arclmi::report::TimeSeriesLog::ReadCsv(out / "log.csv");
@@ -143,7 +129,9 @@ TEST(RunManipulatorCli, UnwritableOutputIsAnIoError) {
   { std::ofstream(out.parent_path() / "file") << "x"; }
   // The parent of --out is a regular file: nothing can be created there.
   EXPECT_EQ(RunCli("run manipulator --no-plots --duration-s 0.1 --out '" +
-                   (out.parent_path() / "file" / "sub").string() + "'").exit_code, 4);
+                   (out.parent_path() / "file" / "sub").string() + "'")
+                .exit_code,
+            4);
   fs::remove_all(out.parent_path());
 }
 
