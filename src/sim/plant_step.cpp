@@ -30,15 +30,8 @@ QuadrotorState Finish(const QuadrotorStateVector& x) {
 
 QuadrotorState StepPlantRk4(const QuadrotorState& state, double t_s, double dt_s,
                             const PlantInput& input, const QuadrotorParams& params) {
-  // The parameter constants once per step, not at each of the four evaluations. The body is
-  // repeated below rather than shared: with one call site each, Rk4Step is inlined (~5 % of the
-  // step is lost when both overloads share one instantiation).
-  const vehicle::QuadrotorDerivedParams derived = vehicle::DeriveParams(params);
-  auto f = [&](const QuadrotorStateVector& x, QuadrotorStateVector& dxdt, double t) {
-    dxdt = vehicle::QuadrotorDerivative(t, x, input.omega_cmd_radps, input.v_wind_N, params,
-                                        derived);
-  };
-  return Finish(Rk4Step(f, vehicle::PackState(state), t_s, dt_s));
+  // The parameter constants once per step, not at each of the four evaluations.
+  return StepPlantRk4(state, t_s, dt_s, input, params, vehicle::DeriveParams(params));
 }
 
 QuadrotorState StepPlantRk4(const QuadrotorState& state, double t_s, double dt_s,
