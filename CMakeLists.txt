@@ -11,6 +11,7 @@ endif()
 
 option(ARCLMI_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARCLMI_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ARCLMI_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (Clang only; scripts/fuzz.sh)" OFF)
 set(ARCLMI_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address;undefined")
 
 # Warnings for our own targets only (applied through arclmi_warnings).
@@ -47,4 +48,8 @@ endif()
 if(ARCLMI_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(ARCLMI_BUILD_FUZZERS)
+  enable_testing()  # ctest --test-dir <build> -L fuzz
+  add_subdirectory(fuzz)
 endif()

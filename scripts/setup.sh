@@ -9,6 +9,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libmatio-dev gnuplot-nox
+  clang libclang-rt-14-dev   # scripts/fuzz.sh: clang++ with libFuzzer, ASan and UBSan
 )
 
 missing=()

@@ -13,3 +13,4 @@ if ! command -v chromium >/dev/null 2>&1; then
 fi
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+bash scripts/fuzz.sh 60   # libFuzzer on the mission-file parser for a bounded minute (build-fuzz/)

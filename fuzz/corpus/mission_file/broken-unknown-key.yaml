@@ -1,0 +1,3 @@
+waypionts:
+  - {n_m: 1, e_m: 0, h_m: 10}
+controller: {type: [drc, drc]}

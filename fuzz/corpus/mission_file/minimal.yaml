@@ -1,0 +1,2 @@
+waypoints:
+  - {n_m: 1, e_m: 0, h_m: 10}
