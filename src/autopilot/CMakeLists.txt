@@ -4,5 +4,5 @@ add_library(arclmi_autopilot STATIC
   channels.cpp)
 target_include_directories(arclmi_autopilot PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arclmi_autopilot
-  PUBLIC arclmi_control arclmi_lmi arclmi_vehicle Eigen3::Eigen
+  PUBLIC arclmi_control arclmi_guidance arclmi_lmi arclmi_vehicle Eigen3::Eigen
   PRIVATE arclmi_warnings)

@@ -26,17 +26,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   throw std::invalid_argument(msg.str());
 }
 
-autopilot::Reference ToAutopilot(const guidance::Reference& r) {
-  autopilot::Reference a;
-  a.p_d_N_m = r.p_d_N_m;
-  a.v_d_N_mps = r.v_d_N_mps;
-  a.a_d_N_mps2 = r.a_d_N_mps2;
-  a.psi_d_rad = r.psi_d_rad;
-  a.psi_dot_d_radps = r.psi_dot_d_radps;
-  a.psi_ddot_d_radps2 = r.psi_ddot_d_radps2;
-  return a;
-}
-
 autopilot::Measurement Measure(double t_s, const vehicle::QuadrotorState& s) {
   autopilot::Measurement m;
   m.t_s = t_s;
@@ -198,6 +187,8 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
   const vehicle::QuadrotorParams released_params =
       config.payload ? vehicle::ParamsAfterRelease(base, *config.payload) : base;
   bool payload_on_board = config.payload.has_value() && config.payload->mass_kg > 0.0;
+  // The plant's parameter constants, recomputed only when the parameters change (the release).
+  vehicle::QuadrotorDerivedParams derived = vehicle::DeriveParams(params);
 
   // The controller, designed for the bare Table 3.1 model with the plant's rotor limits.
   vehicle::QuadrotorParams model = config.controller_model;
@@ -252,6 +243,7 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
     payload_on_board = false;
     m.mass_error_before_release = std::abs(last_mass_estimate - params.mass_kg) / params.mass_kg;
     params = released_params;
+    derived = vehicle::DeriveParams(params);
     m.release_time_s = t_s;
   };
 
@@ -278,7 +270,7 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
     } else {
       ref = sinusoid->Evaluate(t_s);
     }
-    const autopilot::Command cmd = ap.Update(meas, ToAutopilot(ref), control_dt);
+    const autopilot::Command cmd = ap.Update(meas, ref, control_dt);
     last_mass_estimate = cmd.mass_estimate_kg;
 
     const double position_error = (ref.p_d_N_m - s.p_N).norm();
@@ -343,7 +335,8 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
                   const ControlOutput& out) {
     const env::WindSample air = wind.Step(t_s, s.p_N, s.v_N, dt_s);
     last_wind_N = air.v_wind_N;
-    return sim::StepPlantRk4(s, t_s, dt_s, {out.omega_cmd_radps, air.v_wind_N}, params);
+    return sim::StepPlantRk4(s, t_s, dt_s, {out.omega_cmd_radps, air.v_wind_N}, params,
+                             derived);
   };
 
   // Runs every plant step: keep it cheap (no streams unless the run stops).

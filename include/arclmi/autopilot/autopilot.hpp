@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 
 #include "arclmi/control/arc_channel.hpp"
+#include "arclmi/guidance/reference.hpp"
 #include "arclmi/lmi/synthesis.hpp"
 #include "arclmi/vehicle/quadrotor_params.hpp"
 
@@ -198,15 +199,9 @@ struct Measurement {
   Eigen::Vector4d omega_radps = Eigen::Vector4d::Zero();  ///< [rad/s] rotor speeds, for Omega_r
 };
 
-/// Guidance output at one step (NED; h_d = -p_d_N.z()).
-struct Reference {
-  Eigen::Vector3d p_d_N_m = Eigen::Vector3d::Zero();     ///< [m]
-  Eigen::Vector3d v_d_N_mps = Eigen::Vector3d::Zero();   ///< [m/s]
-  Eigen::Vector3d a_d_N_mps2 = Eigen::Vector3d::Zero();  ///< [m/s^2]
-  double psi_d_rad = 0.0;                                ///< [rad] desired heading
-  double psi_dot_d_radps = 0.0;    ///< [rad/s] (used when the command filter is off)
-  double psi_ddot_d_radps2 = 0.0;  ///< [rad/s^2] (used when the command filter is off)
-};
+/// Guidance output at one step: the one struct guidance produces (include/arclmi/guidance/
+/// reference.hpp; the autopilot depends on guidance, not the reverse).
+using Reference = guidance::Reference;
 
 /// Telemetry of one channel at one step.
 struct ChannelTelemetry {

@@ -26,19 +26,10 @@
 #include <Eigen/Core>
 
 #include "arclmi/guidance/heading.hpp"
+#include "arclmi/guidance/reference.hpp"
 #include "arclmi/guidance/trajectory.hpp"
 
 namespace arclmi::guidance {
-
-/// The desired motion handed to the autopilot (same content as autopilot::Reference).
-struct Reference {
-  Eigen::Vector3d p_d_N_m = Eigen::Vector3d::Zero();     ///< [m] desired position in N (NED)
-  Eigen::Vector3d v_d_N_mps = Eigen::Vector3d::Zero();   ///< [m/s] desired velocity in N
-  Eigen::Vector3d a_d_N_mps2 = Eigen::Vector3d::Zero();  ///< [m/s^2] desired acceleration in N
-  double psi_d_rad = 0.0;          ///< [rad] desired heading (unwrapped, continuous)
-  double psi_dot_d_radps = 0.0;    ///< [rad/s] its rate
-  double psi_ddot_d_radps2 = 0.0;  ///< [rad/s^2] its acceleration
-};
 
 /// What a waypoint asks for on arrival.
 enum class WaypointAction {
