@@ -111,22 +111,31 @@ double LyapunovLevelBound(const ArcChannelConfig& config, double t_s) {
   return config.epsilon / config.alpha * -std::expm1(-2.0 * config.alpha * t_s);
 }
 
-ArcChannelOutput EvaluateArcChannel(const ArcChannelConfig& config, const ArcChannelState& state,
-                                    const ArcChannelInput& input) {
-  ArcChannelOutput out;
-  const Eigen::Index p = config.theta_min.size();
-  out.theta_hat_dot = ParamVector::Zero(p);
-  if (state.theta_hat.size() != p || input.phi_model.size() != p ||
-      input.phi_adapt.size() != p || config.theta_max.size() != p || config.gamma.size() != p) {
-    out.valid = false;  // sizes disagree: a wiring bug; command nothing rather than read past ends
-    return out;
-  }
+namespace {
+
+/// The law for a channel with kP adapted parameters known at compile time (kP > 0: the loops
+/// unroll), or any p (kP = 0). One body for both, so the arithmetic cannot drift apart.
+template <int kP>
+void EvaluateImpl(const ArcChannelConfig& config, const ArcChannelState& state,
+                  const ArcChannelInput& input, ArcChannelOutput& out) {
+  const Eigen::Index p = kP > 0 ? kP : config.theta_min.size();
+  out.theta_hat_dot.resize(p);
+  for (Eigen::Index i = 0; i < p; ++i) out.theta_hat_dot(i) = 0.0;
   const Eigen::Vector2d z(input.z1, input.z2);
 
   // eta = [0 1] P z (2.29): the Lyapunov gradient along the input direction.
   out.eta = config.P(1, 0) * z(0) + config.P(1, 1) * z(1);
   // u_m (2.23): feedback-linearising model compensation with the current estimates.
-  out.u_m = input.xdd_d - input.f_known - input.phi_model.dot(state.theta_hat);
+  double model_term;
+  if constexpr (kP > 0 && kP <= 3) {
+    // Summed left to right: for p <= 3 exactly the order of Eigen's dot() on ParamVector
+    // (((phi_0 th_0 + phi_1 th_1) + phi_2 th_2), one SSE2 packet then the tail).
+    model_term = input.phi_model(0) * state.theta_hat(0);
+    for (Eigen::Index i = 1; i < p; ++i) model_term += input.phi_model(i) * state.theta_hat(i);
+  } else {
+    model_term = input.phi_model.dot(state.theta_hat);
+  }
+  out.u_m = input.xdd_d - input.f_known - model_term;
   // u_s = +K z (2.25), thesis sign (errata item 3): K has negative entries.
   out.u_s = config.K.dot(z);
 
@@ -161,28 +170,58 @@ ArcChannelOutput EvaluateArcChannel(const ArcChannelConfig& config, const ArcCha
 
   out.valid = std::isfinite(out.u) && std::isfinite(out.rho) && std::isfinite(out.eta) &&
               input.delta >= 0.0 && gain != 0.0;
-  if (!config.adaptation || !out.valid) return out;  // rates stay zero: estimates protected
+  if (!config.adaptation || !out.valid) return;  // rates stay zero: estimates protected
 
   // (2.35) with (2.20): theta_hat_dot = Proj(Gamma phi_adapt eta). From the Lyapunov
   // function V = z^T P z / 2 + theta_tilde^T Gamma^-1 theta_tilde / 2 the cross term is
   // eta phi_adapt^T theta_tilde, and theta_tilde_dot = -theta_hat_dot cancels it.
+  bool rates_finite = true;
   for (Eigen::Index i = 0; i < p; ++i) {
     out.theta_hat_dot(i) = ProjectRate(state.theta_hat(i), config.gamma(i) * input.phi_adapt(i) * out.eta,
                                        config.theta_min(i), config.theta_max(i));
+    rates_finite = rates_finite && std::isfinite(out.theta_hat_dot(i));
   }
   if (config.input_gain_uncertain) {
     // Regressor of theta_u_tilde is phi_u = g_u u (above): theta_u_hat_dot = Proj(gamma_u g_u u eta).
     out.theta_u_hat_dot = ProjectRate(state.theta_u_hat, config.gamma_u * input.g_u * out.u * out.eta,
                                       config.theta_u_min, config.theta_u_max);
   }
-  for (Eigen::Index i = 0; i < p; ++i) {
-    if (!std::isfinite(out.theta_hat_dot(i))) out.valid = false;
-  }
-  if (!std::isfinite(out.theta_u_hat_dot)) out.valid = false;
-  if (!out.valid) {
-    out.theta_hat_dot.setZero();
+  if (!rates_finite || !std::isfinite(out.theta_u_hat_dot)) {
+    out.valid = false;
+    for (Eigen::Index i = 0; i < p; ++i) out.theta_hat_dot(i) = 0.0;
     out.theta_u_hat_dot = 0.0;
   }
+}
+
+}  // namespace
+
+void EvaluateArcChannelInto(const ArcChannelConfig& config, const ArcChannelState& state,
+                            const ArcChannelInput& input, ArcChannelOutput* out) {
+  *out = ArcChannelOutput{};
+  const Eigen::Index p = config.theta_min.size();
+  if (state.theta_hat.size() != p || input.phi_model.size() != p ||
+      input.phi_adapt.size() != p || config.theta_max.size() != p || config.gamma.size() != p) {
+    out->theta_hat_dot = ParamVector::Zero(p);
+    out->valid = false;  // sizes disagree: a wiring bug; command nothing rather than read past ends
+    return;
+  }
+  // The channel sizes in use (quadrotor 1 and 3, manipulator 2) get unrolled loops.
+  switch (p) {
+    case 1:
+      return EvaluateImpl<1>(config, state, input, *out);
+    case 2:
+      return EvaluateImpl<2>(config, state, input, *out);
+    case 3:
+      return EvaluateImpl<3>(config, state, input, *out);
+    default:
+      return EvaluateImpl<0>(config, state, input, *out);
+  }
+}
+
+ArcChannelOutput EvaluateArcChannel(const ArcChannelConfig& config, const ArcChannelState& state,
+                                    const ArcChannelInput& input) {
+  ArcChannelOutput out;
+  EvaluateArcChannelInto(config, state, input, &out);
   return out;
 }
 
@@ -193,14 +232,12 @@ ArcChannelState AdvanceEstimates(const ArcChannelConfig& config, const ArcChanne
   return next;
 }
 
-void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOutput& output,
-                             double dt_s, ArcChannelState* state) {
-  const Eigen::Index p = config.theta_min.size();
-  if (!config.adaptation || !(dt_s > 0.0) || !std::isfinite(dt_s) ||
-      state->theta_hat.size() != p || output.theta_hat_dot.size() != p ||
-      config.theta_max.size() != p) {
-    return;
-  }
+namespace {
+
+template <int kP>
+void AdvanceImpl(const ArcChannelConfig& config, const ArcChannelOutput& output, double dt_s,
+                 ArcChannelState* state) {
+  const Eigen::Index p = kP > 0 ? kP : config.theta_min.size();
   for (Eigen::Index i = 0; i < p; ++i) {
     const double rate = output.theta_hat_dot(i);
     if (!std::isfinite(rate)) continue;
@@ -211,6 +248,28 @@ void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOut
   if (config.input_gain_uncertain && std::isfinite(output.theta_u_hat_dot)) {
     state->theta_u_hat = std::clamp(state->theta_u_hat + dt_s * output.theta_u_hat_dot,
                                     config.theta_u_min, config.theta_u_max);
+  }
+}
+
+}  // namespace
+
+void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOutput& output,
+                             double dt_s, ArcChannelState* state) {
+  const Eigen::Index p = config.theta_min.size();
+  if (!config.adaptation || !(dt_s > 0.0) || !std::isfinite(dt_s) ||
+      state->theta_hat.size() != p || output.theta_hat_dot.size() != p ||
+      config.theta_max.size() != p) {
+    return;
+  }
+  switch (p) {  // unrolled loops for the sizes in use, as in EvaluateArcChannelInto
+    case 1:
+      return AdvanceImpl<1>(config, output, dt_s, state);
+    case 2:
+      return AdvanceImpl<2>(config, output, dt_s, state);
+    case 3:
+      return AdvanceImpl<3>(config, output, dt_s, state);
+    default:
+      return AdvanceImpl<0>(config, output, dt_s, state);
   }
 }
 

@@ -37,11 +37,15 @@ QuadrotorState StepPlantRk4(const QuadrotorState& state, double t_s, double dt_s
 QuadrotorState StepPlantRk4(const QuadrotorState& state, double t_s, double dt_s,
                             const PlantInput& input, const QuadrotorParams& params,
                             const vehicle::QuadrotorDerivedParams& derived) {
-  auto f = [&](const QuadrotorStateVector& x, QuadrotorStateVector& dxdt, double t) {
-    dxdt = vehicle::QuadrotorDerivative(t, x, input.omega_cmd_radps, input.v_wind_N, params,
-                                        derived);
+  // The command is held over the step: clamp it once, not at each of the four evaluations.
+  const Eigen::Vector4d omega_cmd =
+      vehicle::ClampRotorCommand(input.omega_cmd_radps, params).omega_radps;
+  auto f = [&](const QuadrotorStateVector& x, double /*t*/) {
+    return vehicle::QuadrotorDerivativeClampedCommand(x, omega_cmd, input.v_wind_N, params,
+                                                      derived);
   };
-  return Finish(Rk4Step(f, vehicle::PackState(state), t_s, dt_s));
+  // Rk4Step's arithmetic without Odeint's machinery (bit-identical, integrators.hpp).
+  return Finish(Rk4StepUnrolled(f, vehicle::PackState(state), t_s, dt_s));
 }
 
 QuadrotorState IntegratePlantAdaptive(const QuadrotorState& state, double t0_s, double t1_s,

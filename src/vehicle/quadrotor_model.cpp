@@ -170,6 +170,16 @@ QuadrotorStateVector QuadrotorDerivative(double /*t_s*/, const QuadrotorStateVec
                                          const Vector4d& omega_cmd_radps, const Vector3d& v_wind_N,
                                          const QuadrotorParams& p,
                                          const QuadrotorDerivedParams& derived) {
+  // Motors (3.23) are driven by the clamped command (errata 14).
+  return QuadrotorDerivativeClampedCommand(x, ClampRotorCommand(omega_cmd_radps, p).omega_radps,
+                                           v_wind_N, p, derived);
+}
+
+QuadrotorStateVector QuadrotorDerivativeClampedCommand(const QuadrotorStateVector& x,
+                                                       const Vector4d& omega_cmd,
+                                                       const Vector3d& v_wind_N,
+                                                       const QuadrotorParams& p,
+                                                       const QuadrotorDerivedParams& derived) {
   namespace si = state_index;
   const Vector3d v_N = x.segment<3>(si::kVelocity);
   const double qw = x(si::kQuaternion + 0);
@@ -183,7 +193,6 @@ QuadrotorStateVector QuadrotorDerivative(double /*t_s*/, const QuadrotorStateVec
   const Matrix3d R_NB = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
 
   // Motors (3.23) driven by the clamped command (errata 14).
-  const Vector4d omega_cmd = ClampRotorCommand(omega_cmd_radps, p).omega_radps;
   const Vector4d omega_dot = p.k_m_per_s * (omega_cmd - omega);
 
   // Rotor thrust and torques (3.16)-(3.18).

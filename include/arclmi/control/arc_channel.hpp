@@ -114,6 +114,11 @@ struct ArcChannelOutput {
                                                   const ArcChannelState& state,
                                                   const ArcChannelInput& input);
 
+/// The same evaluation written into `*out` (every field overwritten): what a 1 kHz loop calls,
+/// so the result is not copied out of a temporary. Bit-identical to EvaluateArcChannel().
+void EvaluateArcChannelInto(const ArcChannelConfig& config, const ArcChannelState& state,
+                            const ArcChannelInput& input, ArcChannelOutput* out);
+
 /// One forward-Euler step of the estimates over dt, then a clamp into [theta_min, theta_max]
 /// (errata item 8: a fixed step can overshoot a bound by one step).
 [[nodiscard]] ArcChannelState AdvanceEstimates(const ArcChannelConfig& config,

@@ -26,6 +26,28 @@ template <class State, class System>
   return out;
 }
 
+/// The same step as Rk4Step, written out: Odeint's runge_kutta4 operation for operation
+/// (stage sums 1 x + (a_ij dt) k_j including its zero coefficients, weights (1/6) dt, (1/3) dt),
+/// so the result is bit-identical, without Odeint's state and resizer machinery (what a 1 kHz
+/// plant loop pays for). `f(const State& x, double t) -> State` returns the derivative. For
+/// Eigen vector states (the sums are Eigen coefficient-wise expressions, as in Odeint's
+/// vector_space_algebra).
+template <class State, class Derivative>
+[[nodiscard]] State Rk4StepUnrolled(Derivative&& f, const State& x, double t_s, double dt_s) {
+  // Odeint's Butcher tableau of runge_kutta4, the coefficients formed as it forms them.
+  constexpr double kHalf = 1.0 / 2.0, kSixth = 1.0 / 6.0, kThird = 1.0 / 3.0;
+  const double a_half = kHalf * dt_s, a_zero = 0.0 * dt_s, a_one = 1.0 * dt_s;
+  const State k1 = f(x, t_s);
+  State x_tmp = 1.0 * x + a_half * k1;
+  const State k2 = f(x_tmp, t_s + kHalf * dt_s);
+  x_tmp = 1.0 * x + a_zero * k1 + a_half * k2;
+  const State k3 = f(x_tmp, t_s + kHalf * dt_s);
+  x_tmp = 1.0 * x + a_zero * k1 + a_zero * k2 + a_one * k3;
+  const State k4 = f(x_tmp, t_s + 1.0 * dt_s);
+  return 1.0 * x + (kSixth * dt_s) * k1 + (kThird * dt_s) * k2 + (kThird * dt_s) * k3 +
+         (kSixth * dt_s) * k4;
+}
+
 /// Integrates from t0 to t1 with the error-controlled Dormand-Prince 5(4) stepper (dense
 /// output), for reference runs against which fixed-step results are checked.
 template <class State, class System>

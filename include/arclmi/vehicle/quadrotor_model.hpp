@@ -134,6 +134,14 @@ struct RotorCommand {
                                                        const Eigen::Vector3d& v_wind_N,
                                                        const QuadrotorParams& params,
                                                        const QuadrotorDerivedParams& derived);
+/// The same with the command already clamped: `omega_cmd_clamped_radps` must be
+/// ClampRotorCommand(omega_cmd_radps, params).omega_radps. The command is held over a step, so a
+/// fixed-step integrator clamps it once per step instead of at each of its four evaluations;
+/// bit-identical to the forms above.
+[[nodiscard]] QuadrotorStateVector QuadrotorDerivativeClampedCommand(
+    const QuadrotorStateVector& x, const Eigen::Vector4d& omega_cmd_clamped_radps,
+    const Eigen::Vector3d& v_wind_N, const QuadrotorParams& params,
+    const QuadrotorDerivedParams& derived);
 
 /// [N] the drag force in N for air-relative velocity v_rel_N = v_N - v_wind_N, in the frame
 /// params.drag_frame selects ((3.4) or (B.1)); R_NB is the attitude.
