@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <limits>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -17,6 +20,20 @@ namespace arclmi::config {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// [s] smallest plant step: 1e6 s of flight stays within an int64 step count, and the controller
+// period N dt (rate >= 1 Hz) within an int N (found by the mission-file fuzzer).
+constexpr double kMinPlantDtS = 1e-6;
+
+// A number for a message, at full precision (0.001, 3.3333333333333335).
+std::string FormatNumber(double v) {
+  std::ostringstream out;
+  out << std::setprecision(17) << v;
+  std::string s = out.str();
+  std::ostringstream shortest;
+  shortest << v;  // 6 significant digits, when that is exact
+  return std::stod(shortest.str()) == v ? shortest.str() : s;
+}
 
 // A numeric key bound to a member, for the design-value overrides.
 struct NumberKey {
@@ -242,9 +259,28 @@ MissionFile ReadMissionFile(const YamlView& root) {
     s->CheckKeys({"duration_s", "plant_dt_s", "controller_rate_hz", "log_period_s", "max_tilt_deg",
                   "ground_altitude_m"});
     c.duration_s = s->Double("duration_s", c.duration_s, {0.0, 1e6, true, false, "s"});
-    c.plant_dt_s = s->Double("plant_dt_s", c.plant_dt_s, {0.0, 0.01, true, false, "s"});
+    c.plant_dt_s =
+        s->Double("plant_dt_s", c.plant_dt_s, {kMinPlantDtS, 0.01, false, false, "s"});
+    // At least one plant step (a shorter duration rounds to a flight of no step at all).
+    if (s->Has("duration_s") && c.duration_s < c.plant_dt_s) {
+      throw s->Child("duration_s")
+          .Error("duration_s = " + FormatNumber(c.duration_s) + " is shorter than one plant step (" +
+                 FormatNumber(c.plant_dt_s) + "); allowed: value >= plant_dt_s [s]");
+    }
     c.controller_rate_hz =
-        s->Double("controller_rate_hz", c.controller_rate_hz, Range::Positive("Hz"));
+        s->Double("controller_rate_hz", c.controller_rate_hz, {1.0, kInf, false, false, "Hz"});
+    // The loop calls the controller every N plant steps (sim::LoopTiming::FromRates, same
+    // tolerance), so the rate must be 1/(N plant_dt_s); 1 Hz <= rate and dt >= 1 us keep N an int.
+    const double ratio = 1.0 / (c.controller_rate_hz * c.plant_dt_s);
+    const double n = std::round(ratio);
+    if (n < 1.0 || std::abs(ratio - n) > 1e-9 * n) {
+      const YamlView at =
+          s->Has("controller_rate_hz") ? s->Child("controller_rate_hz") : s->Child("plant_dt_s");
+      throw at.Error("controller_rate_hz = " + FormatNumber(c.controller_rate_hz) +
+                     " Hz is not 1/(N plant_dt_s) for an integer N >= 1 (plant_dt_s = " +
+                     FormatNumber(c.plant_dt_s) + " s, 1/plant_dt_s = " +
+                     FormatNumber(1.0 / c.plant_dt_s) + " Hz); allowed: 1/(N plant_dt_s) [Hz]");
+    }
     c.log_period_s = s->Double("log_period_s", c.log_period_s, Range::Positive("s"));
     c.max_tilt_deg = s->Double("max_tilt_deg", c.max_tilt_deg, {0.0, 180.0, true, false, "deg"});
     c.ground_altitude_m = s->Double("ground_altitude_m", c.ground_altitude_m, Range::Any("m"));

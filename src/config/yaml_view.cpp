@@ -15,6 +15,40 @@ std::string FormatNumber(double v) {
   return s.str();
 }
 
+// User text in a one-line message: control characters (a newline in a block scalar, a NUL that
+// yaml-cpp quotes in "unknown escape character: ") become \n, \t, \r or \xNN. Bytes >= 0x80 stay
+// (UTF-8). Found by the mission-file fuzzer (fuzz/regressions/mission_file/).
+std::string OneLine(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f) {
+      out += ch;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 0xf];
+    }
+  }
+  return out;
+}
+
+// A value quoted from the file, cut to a length a message can carry.
+std::string Quoted(std::string_view text) {
+  constexpr std::size_t kMaxQuotedChars = 60;
+  if (text.size() <= kMaxQuotedChars) return "'" + std::string(text) + "'";
+  return "'" + std::string(text.substr(0, kMaxQuotedChars)) + "...' (" +
+         std::to_string(text.size()) + " characters)";
+}
+
 std::string Location(const std::string& file, int line, int column) {
   std::string out = file;
   if (line > 0) out += ":" + std::to_string(line);
@@ -47,12 +81,13 @@ std::size_t EditDistance(std::string_view a, std::string_view b) {
 
 ConfigError::ConfigError(std::string file, int line, int column, std::string key_path,
                          std::string message)
-    : std::runtime_error(ComposeMessage(file, line, column, key_path, message)),
-      file_(std::move(file)),
+    : std::runtime_error(
+          ComposeMessage(OneLine(file), line, column, OneLine(key_path), OneLine(message))),
+      file_(OneLine(file)),
       line_(line),
       column_(column),
-      key_path_(std::move(key_path)),
-      message_(std::move(message)) {}
+      key_path_(OneLine(key_path)),
+      message_(OneLine(message)) {}
 
 bool Range::Contains(double v) const {
   if (!std::isfinite(v)) return false;
@@ -112,7 +147,7 @@ ConfigError YamlView::Error(const std::string& message) const {
 
 std::string YamlView::Found() const {
   if (!node_ || node_.IsNull()) return "found nothing (null)";
-  if (node_.IsScalar()) return "found '" + node_.Scalar() + "'";
+  if (node_.IsScalar()) return "found " + Quoted(node_.Scalar());
   if (node_.IsSequence()) return "found a list of " + std::to_string(node_.size()) + " items";
   if (node_.IsMap()) return "found a mapping";
   return "found an undefined value";
@@ -132,7 +167,7 @@ void YamlView::CheckKeys(const std::vector<std::string>& allowed) const {
     const std::string key = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     const YamlView at(kv.first, source_, key_path_.empty() ? key : key_path_ + "." + key);
-    std::string msg = "unknown key '" + key + "'";
+    std::string msg = "unknown key " + Quoted(key);
     const std::string near = NearestWord(key, allowed);
     if (!near.empty()) msg += "; did you mean '" + near + "'?";
     std::string list;
@@ -228,7 +263,7 @@ std::string YamlView::AsEnum(std::initializer_list<std::string_view> choices) co
   if (!node_.IsScalar()) throw Error("expected one of " + joined + ", " + Found());
   const std::string s = node_.Scalar();
   if (std::find(list.begin(), list.end(), s) != list.end()) return s;
-  std::string msg = "unknown value '" + s + "'";
+  std::string msg = "unknown value " + Quoted(s);
   const std::string near = NearestWord(s, list);
   if (!near.empty()) msg += "; did you mean '" + near + "'?";
   throw Error(msg + " (allowed: " + joined + ")");

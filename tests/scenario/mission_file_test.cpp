@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../../fuzz/mission_file_oracle.hpp"
 #include "arclmi/config/mission_file.hpp"
 #include "arclmi/scenario/missions.hpp"
 
@@ -16,6 +17,7 @@ namespace arclmi::scenario {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace std::string_literals;
 
 fs::path Shipped(const std::string& name) {
   return fs::path(ARCLMI_SOURCE_DIR) / "scenarios" / (name + ".yaml");
@@ -112,16 +114,38 @@ TEST(MissionFile, BrokenFilesAreLocatedAndPrecise) {
       {"waypoints: [\n", "m.yaml", ""},                                      // malformed YAML
       {"", "m.yaml", ""},                                                    // empty file
       {std::string(kMinimal) + "start: {h_m: -1}\n", "m.yaml", "altitude"},  // inconsistent
+      // Found by libFuzzer (scripts/fuzz.sh; inputs in fuzz/regressions/mission_file/):
+      // control characters from the file are escaped, so the message stays one line
+      {"\r", "m.yaml:1:1: expected a mapping", "found '\\r'"},
+      {"-c\0\nway0ointJs: !!seq\n  - {n_}: 0x10}\n"s, "m.yaml:2:1: malformed YAML",
+       "unknown escape character: \\n"},
+      {std::string(kMinimal) + "wind: {turbulence: {model: \"dryden\\tx\"}}\n",
+       "wind.turbulence.model", "unknown value 'dryden\\tx'"},
+      // a scalar too long for a message is cut
+      {"x" + std::string(5000, 'y'), "m.yaml:1:1", "...' (5001 characters)"},
+      // timing the loop cannot represent: N = 1/(rate dt) past an int (UB in LoopTiming), more
+      // plant steps than an int64, a flight of zero steps, a rate that is not 1/(N dt)
+      {std::string(kMinimal) + "simulation: {controller_rate_hz: 1e-9}\n",
+       "m.yaml:3:34: simulation.controller_rate_hz", "value >= 1 [Hz]"},
+      {std::string(kMinimal) + "simulation: {plant_dt_s: 1e-300}\n", "simulation.plant_dt_s",
+       "1e-06 <= value <= 0.01 [s]"},
+      {std::string(kMinimal) + "simulation: {duration_s: 1e-9}\n", "simulation.duration_s",
+       "shorter than one plant step"},
+      {std::string(kMinimal) + "simulation: {plant_dt_s: 0.0003}\n", "simulation.plant_dt_s",
+       "controller_rate_hz = 1000 Hz is not 1/(N plant_dt_s)"},
+      {std::string(kMinimal) + "simulation: {plant_dt_s: 0.001, controller_rate_hz: 300}\n",
+       "simulation.controller_rate_hz", "1/plant_dt_s = 1000 Hz"},
   };
   for (const Case& c : cases) {
     const std::string e = ErrorOf(c.text);
     ASSERT_FALSE(e.empty()) << "accepted:\n" << c.text;
     EXPECT_NE(e.find(c.expect_a), std::string::npos) << e << "\n--- for:\n" << c.text;
     EXPECT_NE(e.find(c.expect_b), std::string::npos) << e << "\n--- for:\n" << c.text;
+    EXPECT_EQ(e.find_first_of("\n\r"), std::string::npos) << "not one line: " << e;
   }
 }
 
-// A bounded, seeded mutation fuzz of the parser (the libFuzzer run is not set up): every
+// A bounded, seeded mutation fuzz of the parser in every build (libFuzzer: scripts/fuzz.sh): every
 // mutant of the shipped files either parses or raises ConfigError with a location; never another
 // exception or a crash. Mutations: delete, duplicate or replace one byte, or swap in a token
 // that YAML or our ranges find hard.
@@ -166,6 +190,40 @@ TEST(MissionFile, MutatedFilesRaiseOnlyConfigErrors) {
   }
   EXPECT_GT(rejected, 0);  // the mutations do break files
   EXPECT_GT(parsed, 0);    // and some survive (comments, values in range)
+}
+
+std::string ReadBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+// The libFuzzer findings (fuzz/regressions/mission_file/, scripts/fuzz.sh) and its seed corpus,
+// replayed through the fuzzer's own oracle (fuzz/mission_file_oracle.hpp) in the normal build.
+TEST(MissionFile, FuzzRegressionsAndSeedsPassTheFuzzOracle) {
+  std::size_t regressions = 0;
+  for (const char* dir : {"fuzz/regressions/mission_file", "fuzz/corpus/mission_file"}) {
+    for (const fs::directory_entry& e : fs::directory_iterator(fs::path(ARCLMI_SOURCE_DIR) / dir)) {
+      const auto finding = fuzz::CheckMissionText(ReadBytes(e.path()));
+      EXPECT_FALSE(finding.has_value()) << e.path() << ": " << finding.value_or("");
+      regressions += std::string(dir).find("regressions") != std::string::npos;
+    }
+  }
+  EXPECT_GT(regressions, 0u);  // the findings are there to be replayed
+}
+
+// The oracle itself: it accepts located errors and valid files, flags an unlocated message.
+TEST(MissionFile, FuzzOracleTellsLocatedFromUnlocatedErrors) {
+  using fuzz::oracle_detail::StartsWithLocation;
+  EXPECT_TRUE(StartsWithLocation("fuzz.yaml:3:1: waypoints: missing"));
+  EXPECT_TRUE(StartsWithLocation("fuzz.yaml: the file is empty"));
+  EXPECT_FALSE(StartsWithLocation("fuzz.yaml: malformed YAML: end of map not found"));
+  EXPECT_FALSE(StartsWithLocation("fuzz.yaml:0:1: x"));
+  EXPECT_FALSE(StartsWithLocation("fuzz.yaml:3: x"));
+  EXPECT_FALSE(StartsWithLocation("other.yaml:3:1: x"));
+  EXPECT_EQ(fuzz::CheckMissionText(kMinimal), std::nullopt);
+  EXPECT_EQ(fuzz::CheckMissionText("waypoints: []\n"), std::nullopt);  // a located ConfigError
 }
 
 }  // namespace
