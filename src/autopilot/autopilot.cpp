@@ -100,6 +100,8 @@ void RequireInside(const std::string& what, double value, double lo, double hi,
   }
 }
 
+/// kP: the channel's number of estimates (3 attitude, 1 altitude and position).
+template <int kP>
 void FillTelemetry(const control::ArcChannelInput& in, const control::ArcChannelOutput& out,
                    const control::ArcChannelState& st, ChannelTelemetry* t) {
   t->z1 = in.z1;
@@ -110,10 +112,7 @@ void FillTelemetry(const control::ArcChannelInput& in, const control::ArcChannel
   t->u_r = out.u_r;
   t->rho = out.rho;
   t->u = out.u;
-  t->theta_hat.setZero();
-  for (Eigen::Index i = 0; i < std::min<Eigen::Index>(3, st.theta_hat.size()); ++i) {
-    t->theta_hat(i) = st.theta_hat(i);
-  }
+  for (int i = 0; i < 3; ++i) t->theta_hat(i) = i < kP ? st.theta_hat(i) : 0.0;
   t->theta_u_hat = st.theta_u_hat;
   t->valid = out.valid;
 }
@@ -251,10 +250,12 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
       ref.p_d_N_m.allFinite() && ref.v_d_N_mps.allFinite() && ref.a_d_N_mps2.allFinite() &&
       std::isfinite(ref.psi_d_rad) && std::isfinite(ref.psi_dot_d_radps) &&
       std::isfinite(ref.psi_ddot_d_radps2) && std::isfinite(dt_s) && dt_s > 0.0;
+  // One Command object on every path, so it is built in the caller's (named return value).
+  Command cmd;
   if (!design_.ok || !finite) {
-    Command flagged = state_.last_command;
-    flagged.valid = false;
-    return flagged;
+    cmd = state_.last_command;
+    cmd.valid = false;
+    return cmd;
   }
   const auto& cfg = design_.channels;
   const ChannelCoefficients& c = coefficients_;
@@ -270,8 +271,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   const double theta_dot = q * cf - r * sf;
   const double psi_dot = (q * sf + r * cf) / ct;
 
-  Command cmd;
-  std::array<control::ArcChannelOutput, kChannelCount> out;
+  auto& out = outputs_;
   auto& in = inputs_;
   auto& est = state_.estimates;
 
@@ -287,7 +287,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     a.phi_adapt(0) = a.phi_model(0);
     a.delta = config_.altitude.delta_mps2;
     a.g_u = std::max(cf * ct, config_.min_thrust_direction);
-    out[kAltitude] = control::EvaluateArcChannel(cfg[kAltitude].config, est[kAltitude], a);
+    control::EvaluateArcChannelFixed<1>(cfg[kAltitude].config, est[kAltitude], a, &out[kAltitude]);
   }
   const double thrust = out[kAltitude].u;
   cmd.thrust_newton = thrust;
@@ -307,7 +307,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     a.phi_adapt(0) = a.phi_model(0);
     a.delta = (ch == kNorth ? config_.north : config_.east).delta_mps2;
     a.g_u = -thrust_for_position;
-    out[ch] = control::EvaluateArcChannel(cfg[ch].config, est[ch], a);
+    control::EvaluateArcChannelFixed<1>(cfg[ch].config, est[ch], a, &out[ch]);
   }
   cmd.u2_u4 << out[kNorth].u, out[kEast].u;
 
@@ -360,7 +360,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     a.phi_adapt << 0.0, q * r, omega_r * q;
     a.delta = config_.roll.delta_radps2;
     a.g_u = 1.0;
-    out[kRoll] = control::EvaluateArcChannel(cfg[kRoll].config, est[kRoll], a);
+    control::EvaluateArcChannelFixed<3>(cfg[kRoll].config, est[kRoll], a, &out[kRoll]);
   }
   // --- Pitch (3.54): no polytope, all three coefficients adapted (errata 16).
   {
@@ -373,7 +373,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     a.phi_adapt = a.phi_model;
     a.delta = config_.pitch.delta_radps2;
     a.g_u = 1.0;
-    out[kPitch] = control::EvaluateArcChannel(cfg[kPitch].config, est[kPitch], a);
+    control::EvaluateArcChannelFixed<3>(cfg[kPitch].config, est[kPitch], a, &out[kPitch]);
   }
   // --- Yaw (3.55), errata 11, 16: c2r polytopic; Ixz tau_phi / gamma compensated (this step's).
   {
@@ -386,7 +386,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     a.phi_adapt << p * q, 0.0, omega_r * q;
     a.delta = config_.yaw.delta_radps2;
     a.g_u = 1.0;
-    out[kYaw] = control::EvaluateArcChannel(cfg[kYaw].config, est[kYaw], a);
+    control::EvaluateArcChannelFixed<3>(cfg[kYaw].config, est[kYaw], a, &out[kYaw]);
   }
   cmd.torque_B_Nm << out[kRoll].u, out[kPitch].u, out[kYaw].u;
 
@@ -399,19 +399,28 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
 
   bool all_valid = cmd.omega_cmd_radps.allFinite();
   for (int ch = 0; ch < kChannelCount; ++ch) {
-    FillTelemetry(in[ch], out[ch], est[ch], &cmd.channels[ch]);
+    if (ch <= kYaw) {
+      FillTelemetry<3>(in[ch], out[ch], est[ch], &cmd.channels[ch]);
+    } else {
+      FillTelemetry<1>(in[ch], out[ch], est[ch], &cmd.channels[ch]);
+    }
     all_valid = all_valid && out[ch].valid;
   }
   if (!all_valid) {
-    Command flagged = state_.last_command;
-    flagged.valid = false;
-    flagged.channels = cmd.channels;
-    return flagged;
+    const std::array<ChannelTelemetry, kChannelCount> channels = cmd.channels;
+    cmd = state_.last_command;
+    cmd.valid = false;
+    cmd.channels = channels;
+    return cmd;
   }
 
   // --- Advance: estimates (projection + clamp), command filter, cross-term memory.
   for (int ch = 0; ch < kChannelCount; ++ch) {
-    control::AdvanceEstimatesInPlace(cfg[ch].config, out[ch], dt_s, &est[ch]);
+    if (ch <= kYaw) {
+      control::AdvanceEstimatesFixed<3>(cfg[ch].config, out[ch], dt_s, &est[ch]);
+    } else {
+      control::AdvanceEstimatesFixed<1>(cfg[ch].config, out[ch], dt_s, &est[ch]);
+    }
   }
   if (fc.enabled) {
     if (dt_s != state_.filter_dt_s) {  // the step is constant in a mission: one exp per change

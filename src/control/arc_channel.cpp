@@ -86,19 +86,6 @@ void ArcChannelConfig::Validate() const {
   }
 }
 
-double ProjectRate(double theta_hat, double rate, double theta_min, double theta_max) {
-  // (2.20) with >= / <= (errata item 8): after a clamp the estimate sits exactly on the
-  // bound, and a discrete step may even leave it a rounding error outside.
-  if (theta_hat >= theta_max && rate > 0.0) return 0.0;
-  if (theta_hat <= theta_min && rate < 0.0) return 0.0;
-  return rate;
-}
-
-double SmoothedRobustTerm(double rho, double eta, double epsilon, double kappa) {
-  // (2.32): S(rho sgn eta) = rho tanh(kappa rho eta / eps); u_r = -S (2.28).
-  return -rho * std::tanh(kappa * rho * eta / epsilon);
-}
-
 double ErrorBound(const ArcChannelConfig& config, double t_s) {
   if (!(t_s > 0.0)) return 0.0;
   // -expm1(-x) = 1 - exp(-x) without cancellation for small t.
@@ -113,8 +100,8 @@ double LyapunovLevelBound(const ArcChannelConfig& config, double t_s) {
 
 namespace {
 
-/// The law for a channel with kP adapted parameters known at compile time (kP > 0: the loops
-/// unroll), or any p (kP = 0). One body for both, so the arithmetic cannot drift apart.
+/// The law for any p (kP = 0), the body EvaluateArcChannelFixed() repeats for p = 1..3 with
+/// compile-time loops (tests/control check the two bit for bit).
 template <int kP>
 void EvaluateImpl(const ArcChannelConfig& config, const ArcChannelState& state,
                   const ArcChannelInput& input, ArcChannelOutput& out) {
@@ -208,11 +195,11 @@ void EvaluateArcChannelInto(const ArcChannelConfig& config, const ArcChannelStat
   // The channel sizes in use (quadrotor 1 and 3, manipulator 2) get unrolled loops.
   switch (p) {
     case 1:
-      return EvaluateImpl<1>(config, state, input, *out);
+      return EvaluateArcChannelFixed<1>(config, state, input, out);
     case 2:
-      return EvaluateImpl<2>(config, state, input, *out);
+      return EvaluateArcChannelFixed<2>(config, state, input, out);
     case 3:
-      return EvaluateImpl<3>(config, state, input, *out);
+      return EvaluateArcChannelFixed<3>(config, state, input, out);
     default:
       return EvaluateImpl<0>(config, state, input, *out);
   }
@@ -263,11 +250,11 @@ void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOut
   }
   switch (p) {  // unrolled loops for the sizes in use, as in EvaluateArcChannelInto
     case 1:
-      return AdvanceImpl<1>(config, output, dt_s, state);
+      return AdvanceEstimatesFixed<1>(config, output, dt_s, state);
     case 2:
-      return AdvanceImpl<2>(config, output, dt_s, state);
+      return AdvanceEstimatesFixed<2>(config, output, dt_s, state);
     case 3:
-      return AdvanceImpl<3>(config, output, dt_s, state);
+      return AdvanceEstimatesFixed<3>(config, output, dt_s, state);
     default:
       return AdvanceImpl<0>(config, output, dt_s, state);
   }

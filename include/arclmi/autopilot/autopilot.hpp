@@ -283,6 +283,8 @@ class Autopilot {
   AutopilotState state_;
   AutopilotState initial_state_;
   std::array<control::ArcChannelInput, kChannelCount> inputs_;  ///< preallocated regressors
+  /// Scratch for the channel outputs of one Update() (every field rewritten each step).
+  std::array<control::ArcChannelOutput, kChannelCount> outputs_;
   Eigen::Matrix4d inverse_mixing_ = Eigen::Matrix4d::Identity();  ///< (3.19) of model_, once
 };
 

@@ -26,6 +26,9 @@
 /// needs the cap inactive: (theta_u_max - theta_u_min) / theta_u_min <= max_input_gain_ratio
 /// (ArcChannelOutput::input_gain_ratio_capped reports when it is not).
 
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/Core>
 
 namespace arclmi::control {
@@ -130,10 +133,123 @@ void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOut
 
 /// Discontinuous projection (2.20) with the bounds theta_min/theta_max (errata item 6) and
 /// >= / <= switching (errata item 8).
-[[nodiscard]] double ProjectRate(double theta_hat, double rate, double theta_min, double theta_max);
+[[nodiscard]] inline double ProjectRate(double theta_hat, double rate, double theta_min,
+                                        double theta_max) {
+  // (2.20) with >= / <= (errata item 8): after a clamp the estimate sits exactly on the
+  // bound, and a discrete step may even leave it a rounding error outside.
+  if (theta_hat >= theta_max && rate > 0.0) return 0.0;
+  if (theta_hat <= theta_min && rate < 0.0) return 0.0;
+  return rate;
+}
 
 /// u_r = -rho tanh(kappa rho eta / eps) (2.32).
-[[nodiscard]] double SmoothedRobustTerm(double rho, double eta, double epsilon, double kappa = kKappa);
+[[nodiscard]] inline double SmoothedRobustTerm(double rho, double eta, double epsilon,
+                                               double kappa = kKappa) {
+  // (2.32): S(rho sgn eta) = rho tanh(kappa rho eta / eps); u_r = -S (2.28).
+  return -rho * std::tanh(kappa * rho * eta / epsilon);
+}
+
+/// EvaluateArcChannelInto() for a channel whose size p = kP (1..3) is known at compile time:
+/// the loops unroll and, being inline, a controller's channels are scheduled together.
+/// Bit-identical to EvaluateArcChannel() (the same body; the dot product is summed left to
+/// right, which for p <= 3 is the order of Eigen's dot() on ParamVector). Precondition (not
+/// checked): every vector of config, state and input has size kP, as a controller that built
+/// them guarantees; EvaluateArcChannelInto() checks and dispatches here.
+template <int kP>
+inline void EvaluateArcChannelFixed(const ArcChannelConfig& config, const ArcChannelState& state,
+                                    const ArcChannelInput& input, ArcChannelOutput* out_ptr) {
+  static_assert(kP >= 1 && kP <= 3, "the summation order is Eigen's only for p <= 3");
+  ArcChannelOutput& out = *out_ptr;
+  out.theta_hat_dot.resize(kP);
+  for (int i = 0; i < kP; ++i) out.theta_hat_dot(i) = 0.0;
+  out.theta_u_hat_dot = 0.0;
+  const double z1 = input.z1, z2 = input.z2;
+
+  // eta = [0 1] P z (2.29): the Lyapunov gradient along the input direction.
+  out.eta = config.P(1, 0) * z1 + config.P(1, 1) * z2;
+  // u_m (2.23): feedback-linearising model compensation with the current estimates.
+  double model_term = input.phi_model(0) * state.theta_hat(0);
+  for (int i = 1; i < kP; ++i) model_term += input.phi_model(i) * state.theta_hat(i);
+  out.u_m = input.xdd_d - input.f_known - model_term;
+  // u_s = +K z (2.25), thesis sign (errata item 3): K has negative entries.
+  out.u_s = config.K(0) * z1 + config.K(1) * z2;
+
+  // rho0 (2.31): |phi_adapt|^T (theta_max - theta_min) + delta >= |phi_adapt^T theta_tilde + Delta|.
+  double rho0 = input.delta;
+  for (int i = 0; i < kP; ++i) {
+    rho0 += std::abs(input.phi_adapt(i)) * (config.theta_max(i) - config.theta_min(i));
+  }
+
+  // Input gain of the plant: g = g_u theta_u.
+  double gain = input.g_u;
+  if (config.input_gain_uncertain) {
+    // Remark 2.2.1 and errata item 9. With u = u_bar / (g_u theta_u_hat),
+    //   g_u theta_u u = u_bar + (g_u u) theta_u_tilde,   theta_u_tilde = theta_u - theta_u_hat,
+    // so the extra uncertainty is |g_u u| |theta_u_tilde| <= r |u_m + u_s + u_r| with
+    // r = (theta_u_max - theta_u_min) / theta_u_hat. Using |u_r| <= rho,
+    //   rho >= rho0 + r (|u_m + u_s| + rho)  <=>  rho >= (rho0 + r |u_m + u_s|) / (1 - r).
+    const double r_raw = (config.theta_u_max - config.theta_u_min) / state.theta_u_hat;
+    out.input_gain_ratio = std::min(r_raw, config.max_input_gain_ratio);
+    out.input_gain_ratio_capped = r_raw > config.max_input_gain_ratio;
+    out.rho = (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) /
+              (1.0 - out.input_gain_ratio);
+    gain *= state.theta_u_hat;
+  } else {
+    out.input_gain_ratio = 0.0;
+    out.input_gain_ratio_capped = false;
+    out.rho = rho0;
+  }
+
+  out.u_r = config.robust_term ? SmoothedRobustTerm(out.rho, out.eta, config.epsilon, config.kappa)
+                               : 0.0;
+  out.u_bar = out.u_m + out.u_s + out.u_r;
+  out.u = out.u_bar / gain;  // (2.34) / Remark 2.2.1
+
+  out.valid = std::isfinite(out.u) && std::isfinite(out.rho) && std::isfinite(out.eta) &&
+              input.delta >= 0.0 && gain != 0.0;
+  if (!config.adaptation || !out.valid) return;  // rates stay zero: estimates protected
+
+  // (2.35) with (2.20): theta_hat_dot = Proj(Gamma phi_adapt eta). From the Lyapunov
+  // function V = z^T P z / 2 + theta_tilde^T Gamma^-1 theta_tilde / 2 the cross term is
+  // eta phi_adapt^T theta_tilde, and theta_tilde_dot = -theta_hat_dot cancels it.
+  bool rates_finite = true;
+  for (int i = 0; i < kP; ++i) {
+    out.theta_hat_dot(i) = ProjectRate(state.theta_hat(i),
+                                       config.gamma(i) * input.phi_adapt(i) * out.eta,
+                                       config.theta_min(i), config.theta_max(i));
+    rates_finite = rates_finite && std::isfinite(out.theta_hat_dot(i));
+  }
+  if (config.input_gain_uncertain) {
+    // Regressor of theta_u_tilde is phi_u = g_u u (above): theta_u_hat_dot = Proj(gamma_u g_u u eta).
+    out.theta_u_hat_dot = ProjectRate(state.theta_u_hat,
+                                      config.gamma_u * input.g_u * out.u * out.eta,
+                                      config.theta_u_min, config.theta_u_max);
+  }
+  if (!rates_finite || !std::isfinite(out.theta_u_hat_dot)) {
+    out.valid = false;
+    for (int i = 0; i < kP; ++i) out.theta_hat_dot(i) = 0.0;
+    out.theta_u_hat_dot = 0.0;
+  }
+}
+
+/// AdvanceEstimatesInPlace() for a channel of compile-time size kP (1..3), inline. The same
+/// arithmetic; the same precondition as EvaluateArcChannelFixed() (sizes kP, not checked).
+template <int kP>
+inline void AdvanceEstimatesFixed(const ArcChannelConfig& config, const ArcChannelOutput& output,
+                                  double dt_s, ArcChannelState* state) {
+  if (!config.adaptation || !(dt_s > 0.0) || !std::isfinite(dt_s)) return;
+  for (int i = 0; i < kP; ++i) {
+    const double rate = output.theta_hat_dot(i);
+    if (!std::isfinite(rate)) continue;
+    // Forward Euler, then the clamp of errata item 8 (one step can overshoot a bound).
+    state->theta_hat(i) =
+        std::clamp(state->theta_hat(i) + dt_s * rate, config.theta_min(i), config.theta_max(i));
+  }
+  if (config.input_gain_uncertain && std::isfinite(output.theta_u_hat_dot)) {
+    state->theta_u_hat = std::clamp(state->theta_u_hat + dt_s * output.theta_u_hat_dot,
+                                    config.theta_u_min, config.theta_u_max);
+  }
+}
 
 /// The prescribed bound (2.40), errata item 4:
 /// ||z(t)|| <= sqrt(eps / (lambda_min(P) alpha) (1 - exp(-2 alpha t))), valid for z(0) = 0.
