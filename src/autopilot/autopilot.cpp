@@ -244,12 +244,17 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
 void Autopilot::Reset() { state_ = initial_state_; }
 
 Command Autopilot::Update(const Measurement& meas, const Reference& ref, double dt_s) {
-  const bool finite =
-      std::isfinite(meas.t_s) && meas.p_N_m.allFinite() && meas.v_N_mps.allFinite() &&
-      meas.euler_rad.allFinite() && meas.w_B_radps.allFinite() && meas.omega_radps.allFinite() &&
-      ref.p_d_N_m.allFinite() && ref.v_d_N_mps.allFinite() && ref.a_d_N_mps2.allFinite() &&
-      std::isfinite(ref.psi_d_rad) && std::isfinite(ref.psi_dot_d_radps) &&
-      std::isfinite(ref.psi_ddot_d_radps2) && std::isfinite(dt_s) && dt_s > 0.0;
+  // Every input finite, in one test: x * 0 is NaN exactly when x is NaN or infinite, and a sum
+  // of (signed) zeros is zero, so the sum is finite exactly when every input is.
+  double zero_if_finite = 0.0 * meas.t_s + 0.0 * ref.psi_d_rad + 0.0 * ref.psi_dot_d_radps +
+                          0.0 * ref.psi_ddot_d_radps2 + 0.0 * dt_s;
+  for (int i = 0; i < 3; ++i) {
+    zero_if_finite += 0.0 * meas.p_N_m(i) + 0.0 * meas.v_N_mps(i) + 0.0 * meas.euler_rad(i) +
+                      0.0 * meas.w_B_radps(i) + 0.0 * ref.p_d_N_m(i) + 0.0 * ref.v_d_N_mps(i) +
+                      0.0 * ref.a_d_N_mps2(i);
+  }
+  for (int i = 0; i < 4; ++i) zero_if_finite += 0.0 * meas.omega_radps(i);
+  const bool finite = std::isfinite(zero_if_finite) && dt_s > 0.0;
   // One Command object on every path, so it is built in the caller's (named return value).
   Command cmd;
   if (!design_.ok || !finite) {

@@ -30,8 +30,7 @@ HeadingProfile::HeadingProfile(double psi_i_rad, double dpsi_rad, double a_per_s
 
 HeadingSample HeadingProfile::Evaluate(double t_s) const {
   const double t = t_s > 0.0 ? t_s : 0.0;
-  const double e = std::exp(-a_ * t);
-  return {psi_i_ + dpsi_ * (1.0 - e), dpsi_ * a_ * e, -dpsi_ * a_ * a_ * e};
+  return EvaluateWithDecay(std::exp(-a_ * t));
 }
 
 double HeadingProfile::MaxRate() const { return std::abs(dpsi_) * a_; }

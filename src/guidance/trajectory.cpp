@@ -32,14 +32,7 @@ AxisTrajectory::AxisTrajectory(double x_i, double x_dot_i, double x_f, double a_
 
 AxisSample AxisTrajectory::Evaluate(double t_s) const {
   const double t = t_s > 0.0 ? t_s : 0.0;
-  const double a = a_;
-  const double move = x_f_ - x_i_;
-  const double e = std::exp(-a * t);
-  AxisSample s;
-  s.x = x_f_ - move * (1.0 + a * t) * e + x_dot_i_ * t * e;                   // (3.81)
-  s.x_dot = e * (x_dot_i_ + a * t * (move * a - x_dot_i_));                   // (3.82)
-  s.x_ddot = -a * e * (move * a * (a * t - 1.0) + x_dot_i_ * (2.0 - a * t));  // (3.83)
-  return s;
+  return EvaluateWithDecay(t, std::exp(-a_ * t));
 }
 
 double AxisTrajectory::InitialAcceleration() const {

@@ -92,14 +92,24 @@ void WaypointGuidance::Restart(double t_s, const Eigen::Vector3d& p, const Eigen
 
 Reference WaypointGuidance::Evaluate(double t_s) const {
   const double tau = t_s - t_start_;
+  const double t = tau > 0.0 ? tau : 0.0;  // as Evaluate(tau) clamps
+  // exp(-a t) once per distinct a: in fixed mode the three axes and the heading share it.
+  double last_a = std::numeric_limits<double>::quiet_NaN(), last_decay = 0.0;
+  auto decay = [&](double a) {
+    if (!(a == last_a)) {
+      last_a = a;
+      last_decay = std::exp(-a * t);
+    }
+    return last_decay;
+  };
   Reference r;
   for (int i = 0; i < 3; ++i) {
-    const AxisSample s = axes_[i].Evaluate(tau);
+    const AxisSample s = axes_[i].EvaluateWithDecay(t, decay(axes_[i].a_per_s()));
     r.p_d_N_m[i] = s.x;
     r.v_d_N_mps[i] = s.x_dot;
     r.a_d_N_mps2[i] = s.x_ddot;
   }
-  const HeadingSample h = heading_.Evaluate(tau);
+  const HeadingSample h = heading_.EvaluateWithDecay(decay(heading_.a_per_s()));
   r.psi_d_rad = h.psi_rad;
   r.psi_dot_d_radps = h.psi_dot_radps;
   r.psi_ddot_d_radps2 = h.psi_ddot_radps2;

@@ -29,6 +29,12 @@ double ClampSquaredSpeed(double omega_sq, double lo, double hi, bool& saturated)
   return std::sqrt(omega_sq);
 }
 
+/// (3.4): the drag with components in N (params.drag_frame = kInertial).
+Vector3d InertialDragNed(const Vector3d& v_rel_N, const QuadrotorParams& p) {
+  const Vector3d k(p.k_s_kg_per_m, p.k_s_kg_per_m, p.k_u_kg_per_m);
+  return -(k.array() * v_rel_N.array() * v_rel_N.array().abs()).matrix();
+}
+
 }  // namespace
 
 Vector3d QuadrotorState::VelocityBody() const {
@@ -156,8 +162,7 @@ Vector3d DragForceNed(const Vector3d& v_rel_N, const Matrix3d& R_NB, const Quadr
     const Vector3d f_B = -(k.array() * v_rel_B.array() * v_rel_B.array().abs()).matrix();
     return R_NB * f_B;
   }
-  // (3.4): components in N.
-  return -(k.array() * v_rel_N.array() * v_rel_N.array().abs()).matrix();
+  return InertialDragNed(v_rel_N, p);
 }
 
 QuadrotorStateVector QuadrotorDerivative(double t_s, const QuadrotorStateVector& x,
@@ -200,7 +205,9 @@ QuadrotorStateVector QuadrotorDerivativeClampedCommand(const QuadrotorStateVecto
   const double thrust_newton = wrench(0);
 
   // Translation (3.4): m a = m g e3 + R (-T e3) + F_drag.
-  const Vector3d f_drag_N = DragForceNed(v_N - v_wind_N, R_NB, p);
+  const Vector3d f_drag_N = p.drag_frame == DragFrame::kBody
+                                ? DragForceNed(v_N - v_wind_N, R_NB, p)
+                                : InertialDragNed(v_N - v_wind_N, p);  // R not needed
   const Vector3d a_N =
       Vector3d(0.0, 0.0, p.g_mps2) + (R_NB.col(2) * (-thrust_newton) + f_drag_N) / p.mass_kg;
 

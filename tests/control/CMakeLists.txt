@@ -1,3 +1,4 @@
 # Tests of the control domain.
-arclmi_add_test(test_arc_channel SOURCES test_arc_channel.cpp LIBS arclmi_control)
+arclmi_add_test(test_arc_channel SOURCES test_arc_channel.cpp test_arc_channel_fixed.cpp
+  LIBS arclmi_control)
 arclmi_add_test(test_channel_design SOURCES test_channel_design.cpp LIBS arclmi_control)

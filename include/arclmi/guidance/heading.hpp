@@ -32,6 +32,12 @@ class HeadingProfile {
 
   /// [rad, rad/s, rad/s^2] t_s seconds after the start (t_s < 0 is clamped to 0).
   [[nodiscard]] HeadingSample Evaluate(double t_s) const;
+  /// The same at t = max(t_s, 0) with decay = exp(-a t) supplied by the caller (shared with the
+  /// axes when their a is the same): bit-identical to Evaluate(t_s).
+  [[nodiscard]] HeadingSample EvaluateWithDecay(double decay) const {
+    const double e = decay;
+    return {psi_i_ + dpsi_ * (1.0 - e), dpsi_ * a_ * e, -dpsi_ * a_ * a_ * e};
+  }
   /// [rad/s] the largest |psi_dot_d| of this manoeuvre, |dpsi| a (at t = 0).
   [[nodiscard]] double MaxRate() const;
 

@@ -30,6 +30,19 @@ class AxisTrajectory {
 
   /// [m, m/s, m/s^2] the desired state t_s seconds after the start (t_s < 0 is clamped to 0).
   [[nodiscard]] AxisSample Evaluate(double t_s) const;
+  /// The same at t = max(t_s, 0) with decay = exp(-a t) supplied by the caller, who may share one
+  /// exp between axes (and the heading) with the same a: bit-identical to Evaluate(t_s).
+  [[nodiscard]] AxisSample EvaluateWithDecay(double t_clamped_s, double decay) const {
+    const double t = t_clamped_s;
+    const double a = a_;
+    const double move = x_f_ - x_i_;
+    const double e = decay;
+    AxisSample s;
+    s.x = x_f_ - move * (1.0 + a * t) * e + x_dot_i_ * t * e;                   // (3.81)
+    s.x_dot = e * (x_dot_i_ + a * t * (move * a - x_dot_i_));                   // (3.82)
+    s.x_ddot = -a * e * (move * a * (a * t - 1.0) + x_dot_i_ * (2.0 - a * t));  // (3.83)
+    return s;
+  }
   /// [m/s^2] xddot_d(0) = (x_f - x_i) a^2 - 2 xdot_i a, (3.84).
   [[nodiscard]] double InitialAcceleration() const;
 
