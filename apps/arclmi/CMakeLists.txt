@@ -2,6 +2,8 @@ add_executable(arclmi
   main.cpp
   cmd_design.cpp
   cmd_run.cpp
+  cmd_compare.cpp
+  run_support.cpp
   cmd_wind.cpp
   cmd_report.cpp
   cmd_list.cpp)

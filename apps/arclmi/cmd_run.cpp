@@ -5,11 +5,6 @@
 // still committed), 2 bad flags, 4 if the output cannot be written, 5 internal error, 128 + the
 // signal number (130 SIGINT, 143 SIGTERM) for an interrupted quadrotor run (only the staging
 // directory .NAME.partial is left). Progress goes to stderr when it is a terminal.
-#include <signal.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -23,72 +18,10 @@
 #include "arclmi/scenario/manipulator.hpp"
 #include "arclmi/scenario/missions.hpp"
 #include "commands.hpp"
+#include "run_support.hpp"
 
 namespace arclmi::app {
 namespace {
-
-// ------------------------------------------------------------------ interruption and progress
-
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void OnStopSignal(int sig) { g_signal = sig; }
-
-// SIGINT / SIGTERM set g_signal (the run then stops at its next progress call and keeps what it
-// logged); SA_RESETHAND: a second signal kills at once. Restores the old handlers on exit.
-class StopSignals {
- public:
-  StopSignals() {
-    g_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = OnStopSignal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
-
-const char* SignalName(int sig) { return sig == SIGTERM ? "SIGTERM" : "SIGINT"; }
-
-// A one-line `\r` percentage of simulated time on stderr, at most 10 updates per wall second,
-// only when stderr is a terminal. Returns false (abort) once a stop signal arrived.
-class ProgressLine {
- public:
-  explicit ProgressLine(std::string name) : name_(std::move(name)), tty_(isatty(STDERR_FILENO)) {}
-  bool operator()(const scenario::RunProgress& p) {
-    if (g_signal != 0) return false;
-    if (!tty_) return true;
-    const auto now = std::chrono::steady_clock::now();
-    if (shown_ && now - last_ < std::chrono::milliseconds(100)) return true;
-    last_ = now;
-    shown_ = true;
-    std::fprintf(stderr, "\r%s: %3.0f %%  %s %5.1f / %.0f s simulated\033[K", name_.c_str(),
-                 100.0 * p.Fraction(), p.label.c_str(), p.t_s, p.duration_s);
-    std::fflush(stderr);
-    return true;
-  }
-  // Erases the line before the run's own messages.
-  void Clear() {
-    if (shown_) std::fprintf(stderr, "\r\033[K");
-    shown_ = false;
-  }
-
- private:
-  std::string name_;
-  bool tty_ = false;
-  bool shown_ = false;
-  std::chrono::steady_clock::time_point last_{};
-};
 
 // ------------------------------------------------------------------ manipulator (Section 2.3)
 
@@ -128,6 +61,11 @@ void AddManipulatorMission(CLI::App& run) {
       ->check(CLI::Range(1e-7, 1e-2));
   cmd->add_option("--duration-s", flags->options.duration_s, "Simulated time [s], > 0")
       ->default_val(defaults.duration_s)
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--log-every", flags->options.log_every_steps,
+                  "Write every N-th control step to log.csv [-], >= 1 (the summary and the "
+                  "bound check use every step; 10 gives a 1 MB log instead of 9 MB)")
+      ->default_val(defaults.log_every_steps)
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-robust", flags->no_robust,
                 "Turn the robust term u_r off (the thesis's direct adaptive comparison); "
@@ -186,46 +124,6 @@ void AddManipulatorMission(CLI::App& run) {
 // ------------------------------------------------------------------ quadrotor missions
 // (Section 3.3) Rows of scenario::BuiltInMissions(): package-delivery, controller-comparison,
 // building-inspection.
-
-// Runs a quadrotor mission with the progress line and the stop signals, prints its message and
-// sets the exit code (0 completed, 1 failed, 4 I/O, 5 internal, 128 + signal interrupted).
-void RunAndReport(
-    const std::string& who, const std::string& name, scenario::MissionRunOptions options,
-    const std::function<scenario::MissionRunReport(const scenario::MissionRunOptions&)>& runner) {
-  StopSignals signals;
-  auto progress = std::make_shared<ProgressLine>(name);
-  options.progress = [progress](const scenario::RunProgress& p) { return (*progress)(p); };
-  scenario::MissionRunReport report;
-  try {
-    report = runner(options);
-  } catch (const std::invalid_argument& e) {
-    progress->Clear();
-    std::cerr << who << ": " << e.what() << "\n";
-    PendingExitCode() = kExitInternal;  // the flags and files were checked: a bug
-    return;
-  } catch (const std::exception& e) {
-    progress->Clear();
-    if (g_signal != 0) {  // e.g. gnuplot killed by the same Ctrl-C
-      std::cerr << who << ": interrupted by " << SignalName(g_signal) << " (" << e.what()
-                << "); nothing committed to " << options.out_dir.string() << "\n";
-      PendingExitCode() = 128 + g_signal;
-      return;
-    }
-    std::cerr << who << ": cannot write " << options.out_dir.string() << ": " << e.what() << "\n";
-    PendingExitCode() = kExitIoError;
-    return;
-  }
-  progress->Clear();
-  for (const auto& w : report.warnings) std::cerr << who << ": warning: " << w << "\n";
-  if (!report.committed) {
-    const int sig = g_signal != 0 ? g_signal : SIGINT;
-    std::cerr << who << ": interrupted by " << SignalName(sig) << "\n" << report.message;
-    PendingExitCode() = 128 + sig;
-    return;
-  }
-  (report.ok ? std::cout : std::cerr) << report.message;
-  PendingExitCode() = report.ok ? kExitOk : kExitRunFailed;
-}
 
 void AddBuiltInMission(CLI::App& run, const scenario::BuiltInMission& mission) {
   auto options = std::make_shared<scenario::MissionRunOptions>();
@@ -305,26 +203,9 @@ void AddMissionFileMode(CLI::App& run) {
       PendingExitCode() = kExitUsage;
       return;
     }
-    if (!std::filesystem::is_regular_file(f->file)) {
-      const std::string ext = std::filesystem::path(f->file).extension().string();
-      if (ext != ".yaml" && ext != ".yml") {  // a mistyped mission name, not a file
-        std::cerr << "arclmi run: unknown mission '" << f->file
-                  << "' (`arclmi list` shows them) and no such mission file\n";
-        PendingExitCode() = kExitUsage;
-        return;
-      }
-      std::cerr << who << ": cannot read the file (no such file)\n";
-      PendingExitCode() = kExitIoError;
-      return;
-    }
-    config::MissionFile mission;
-    try {
-      mission = config::LoadMissionFile(f->file);
-    } catch (const config::ConfigError& e) {
-      std::cerr << "arclmi run: " << e.what() << "\n";
-      PendingExitCode() = kExitBadInput;
-      return;
-    }
+    std::optional<config::MissionFile> loaded = LoadMissionFileOrReport("arclmi run", f->file);
+    if (!loaded) return;
+    config::MissionFile& mission = *loaded;
     if (seed->count() > 0) {
       for (scenario::FlightConfig& c : mission.flights) {
         if (!c.wind.turbulence) {

@@ -24,6 +24,7 @@ int& PendingExitCode();
 
 void RegisterDesignCommand(CLI::App& app);  // arclmi design FILE.yaml
 void RegisterRunCommand(CLI::App& app);     // arclmi run NAME --out DIR
+void RegisterCompareCommand(CLI::App& app);  // arclmi compare MISSION --controllers ... --out DIR
 void RegisterWindCommand(CLI::App& app);    // arclmi wind FILE.yaml --out DIR
 void RegisterReportCommand(CLI::App& app);  // arclmi report DIR
 void RegisterListCommand(CLI::App& app);    // arclmi list

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "arclmi 0.1.0");
   RegisterDesignCommand(app);
   RegisterRunCommand(app);
+  RegisterCompareCommand(app);
   RegisterWindCommand(app);
   RegisterReportCommand(app);
   RegisterListCommand(app);

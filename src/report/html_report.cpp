@@ -841,6 +841,82 @@ std::string JsonTable(const json& j, int depth) {
 // ----------------------------------------------------------------------------------------------
 // The page
 
+// The comparison table of `arclmi compare` (comparison.json, scenario/comparison.hpp): a row per
+// flight linked to its report, the best value of each column in bold, and over several seeds
+// the mean (worst) per controller. `sub_runs`: the run directories beside this report, to link a
+// row to <controller>/ or seed-<N>/<controller>/.
+std::string ComparisonHtml(const json& table, const json& sub_runs) {
+  if (!table.is_object() || !table.contains("rows") || !table.contains("metrics")) return "";
+  const json& metrics = table["metrics"];
+  if (!metrics.is_array() || !table["rows"].is_array()) return "";
+  auto has_sub = [&](const std::string& n) {
+    return sub_runs.is_array() && std::find(sub_runs.begin(), sub_runs.end(), json(n)) != sub_runs.end();
+  };
+  auto cell = [](const json& v) {
+    return v.is_number() ? FormatNumber(v.get<double>(), 4) : std::string("–");
+  };
+  auto heading = [](const json& m) {
+    return HtmlEscape(m.value("label", m.value("key", "")) + " [" + m.value("unit", "-") + "]");
+  };
+  const bool seeded = table.contains("seeds");
+  std::ostringstream o;
+  o << "<section id=\"comparison\"><h2>Comparison</h2><div class=\"card\"><table class=\"stats\">"
+    << "<tr><th>controller</th>" << (seeded ? "<th>seed</th>" : "") << "<th>status</th>";
+  for (const json& m : metrics) o << "<th>" << heading(m) << "</th>";
+  o << "</tr>";
+  for (const json& row : table["rows"]) {
+    const std::string controller = row.value("controller", "");
+    std::string link;
+    if (has_sub(controller)) {
+      link = controller;
+    } else if (seeded && row.contains("seed")) {
+      const std::string group = "seed-" + row["seed"].dump();
+      if (has_sub(group)) link = group + "/" + controller;
+    }
+    o << "<tr><td>"
+      << (link.empty() ? HtmlEscape(controller)
+                       : "<a href=\"" + HtmlEscape(link) + "/report.html\">" +
+                             HtmlEscape(controller) + "</a>")
+      << "</td>";
+    if (seeded) o << "<td>" << (row.contains("seed") ? row["seed"].dump() : "") << "</td>";
+    std::string status = row.value("status", "");
+    if (row.value("ran_to_end", false) && !row.value("completed", true)) status = "unfinished";
+    o << "<td class=\"" << (row.value("completed", false) ? "ok" : "bad") << "\" title=\""
+      << HtmlEscape(row.value("reason", "")) << "\">" << HtmlEscape(status) << "</td>";
+    const json best = row.value("best", json::array());
+    for (const json& m : metrics) {
+      const std::string key = m.value("key", "");
+      const json v = row.contains("values") ? row["values"].value(key, json(nullptr)) : json();
+      const bool bold = std::find(best.begin(), best.end(), json(key)) != best.end();
+      o << "<td>" << (bold ? "<b>" + cell(v) + "</b>" : cell(v)) << "</td>";
+    }
+    o << "</tr>";
+  }
+  o << "</table><p class=\"note\">bold: the best" << (seeded ? " of its seed" : "")
+    << " among the flights that ran to the end; hover a status for its reason.</p>";
+  if (seeded && table.contains("aggregate") && table["aggregate"].is_array()) {
+    o << "<table class=\"stats\"><tr><th>over the seeds: mean (worst)</th><th>ran to the end</th>"
+      << "<th>completed</th>";
+    for (const json& m : metrics) o << "<th>" << heading(m) << "</th>";
+    o << "</tr>";
+    for (const json& a : table["aggregate"]) {
+      const std::string of = "/" + a.value("flights", json(0)).dump();
+      o << "<tr><td>" << HtmlEscape(a.value("controller", "")) << "</td><td>"
+        << a.value("ran_to_end", json(0)).dump() << of << "</td><td>"
+        << a.value("completed", json(0)).dump() << of << "</td>";
+      for (const json& m : metrics) {
+        const std::string key = m.value("key", "");
+        o << "<td>" << cell(a.value("mean", json::object()).value(key, json(nullptr))) << " ("
+          << cell(a.value("worst", json::object()).value(key, json(nullptr))) << ")</td>";
+      }
+      o << "</tr>";
+    }
+    o << "</table>";
+  }
+  o << "</div></section>\n";
+  return o.str();
+}
+
 constexpr const char* kCss = R"css(
 :root { --fg:#1d232a; --muted:#5b6670; --line:#d9dee3; --bad:#b3261e; --ok:#1e7d32; }
 * { box-sizing: border-box; }
@@ -1308,7 +1384,13 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
     << "</style>\n<script>";
   for (std::string_view chunk : internal::PlotlyJs()) o << chunk;
   o << "</script>\n</head>\n<body>\n";
-  o << "<h1>" << HtmlEscape(title) << "</h1>\n<p class=\"meta\">" << rows << " samples";
+  o << "<h1>" << HtmlEscape(title) << "</h1>\n<p class=\"meta\">";
+  const json* index_of = rows == 0 ? Find(scene, {"sub_runs"}) : nullptr;
+  if (index_of != nullptr && index_of->is_array() && log.columns().size() <= 1) {
+    o << "An index of " << index_of->size()
+      << " runs (linked below); this directory has no log of its own.</p>\n";
+  } else {
+  o << rows << " samples";
   if (has_time && rows > 0) {
     o << " over " << HtmlEscape(cols[jt].name) << " = " << FormatNumber(t.front()) << " … "
       << FormatNumber(t.back()) << " s";
@@ -1317,6 +1399,7 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
     << " samples are thinned keeping each interval's minimum and maximum; the column table below "
        "uses every "
        "sample.</p>\n";
+  }
   if (!status.empty()) {
     std::string why;
     if (const json* r = Find(summary, {"reason", "status_reason", "message", "crash_reason"});
@@ -1332,6 +1415,7 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
       << "</div>\n";
   }
   o << "<nav><a href=\"#summary\">summary</a>";
+  if (Find(scene, {"comparison"}) != nullptr) o << "<a href=\"#comparison\">comparison</a>";
   if (has_path) o << "<a href=\"#path\">flight path</a>";
   for (const auto& [id, name] : nav)
     o << "<a href=\"#" << id << "\">" << HtmlEscape(name) << "</a>";
@@ -1349,6 +1433,10 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
       << path_html << "</section>\n";
   }
   o << "</div>\n";
+  if (const json* table = Find(scene, {"comparison"}); table != nullptr) {
+    const json* subs = Find(scene, {"sub_runs"});
+    o << ComparisonHtml(*table, subs != nullptr ? *subs : json());
+  }
   if (const json* subs = Find(scene, {"sub_runs"});
       subs != nullptr && subs->is_array() && !subs->empty()) {
     o << "<section id=\"runs\"><h2>Runs in this directory</h2><p>";
@@ -1375,20 +1463,27 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
 fs::path WriteHtmlReport(const fs::path& run_dir, const HtmlReportOptions& options) {
   const fs::path log_path = run_dir / "log.csv";
   std::error_code ec;
-  if (!fs::is_regular_file(log_path, ec)) {
-    throw ReportIoError("no log.csv in " + run_dir.string() + " (looked for " + log_path.string() +
-                        ")");
+  // Sub-runs (a comparison keeps one run directory per controller, or per seed).
+  std::vector<std::string> subs;
+  for (const auto& entry : fs::directory_iterator(run_dir, ec)) {
+    if (entry.is_directory(ec) && fs::is_regular_file(entry.path() / "log.csv", ec)) {
+      subs.push_back(entry.path().filename().string());
+    }
   }
-  {
+  std::sort(subs.begin(), subs.end());
+  TimeSeriesLog log({"t_s"});
+  if (fs::is_regular_file(log_path, ec)) {
     std::ifstream probe(log_path);
     if (!probe) throw ReportIoError("cannot read " + log_path.string());
-  }
-  TimeSeriesLog log({"t_s"});
-  try {
-    log = TimeSeriesLog::ReadCsv(log_path);
-  } catch (const std::exception& e) {
-    throw ReportInputError(e.what());
-  }
+    try {
+      log = TimeSeriesLog::ReadCsv(log_path);
+    } catch (const std::exception& e) {
+      throw ReportInputError(e.what());
+    }
+  } else if (subs.empty()) {
+    throw ReportIoError("no log.csv in " + run_dir.string() + " (looked for " + log_path.string() +
+                        ") and no sub-directory with one");
+  }  // else: an index page of the sub-runs
   auto read_json = [](const fs::path& p) -> json {
     std::error_code e2;
     if (!fs::is_regular_file(p, e2)) return nullptr;
@@ -1402,6 +1497,8 @@ fs::path WriteHtmlReport(const fs::path& run_dir, const HtmlReportOptions& optio
   };
   const json summary = read_json(run_dir / "summary.json");
   json scene = summary.is_object() ? summary : json::object();
+  if (const json table = read_json(run_dir / "comparison.json"); table.is_object())
+    scene["comparison"] = table;
   for (const char* extra : {"mission.json", "events.json"}) {
     const json j = read_json(run_dir / extra);
     if (j.is_object()) {
@@ -1428,14 +1525,6 @@ fs::path WriteHtmlReport(const fs::path& run_dir, const HtmlReportOptions& optio
     if (!scene.contains("events") || !scene["events"].is_array()) scene["events"] = json::array();
     scene["events"].push_back(e);
   }
-  // Sub-runs (a comparison keeps one run directory per controller).
-  std::vector<std::string> subs;
-  for (const auto& entry : fs::directory_iterator(run_dir, ec)) {
-    if (entry.is_directory(ec) && fs::is_regular_file(entry.path() / "log.csv", ec)) {
-      subs.push_back(entry.path().filename().string());
-    }
-  }
-  std::sort(subs.begin(), subs.end());
   if (!subs.empty()) scene["sub_runs"] = subs;
   HtmlReportOptions opts = options;
   if (opts.title.empty()) {

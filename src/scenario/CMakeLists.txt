@@ -6,7 +6,7 @@ target_link_libraries(arclmi_scenario
   PUBLIC arclmi_control arclmi_lmi arclmi_sim arclmi_report arclmi_config Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json arclmi_warnings)
 # The quadrotor missions of Section 3.3 (closed-loop runner, mission definitions, outputs).
-target_sources(arclmi_scenario PRIVATE flight.cpp missions.cpp mission_output.cpp)
+target_sources(arclmi_scenario PRIVATE flight.cpp missions.cpp mission_output.cpp comparison.cpp)
 target_link_libraries(arclmi_scenario PUBLIC arclmi_autopilot arclmi_env arclmi_guidance arclmi_vehicle)
 # Mission files (scenarios/*.yaml): the reader builds FlightConfig, so it is compiled here (header
 # include/arclmi/config/mission_file.hpp, beside the other user-file readers of arclmi_config).

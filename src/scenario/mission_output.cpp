@@ -317,14 +317,16 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
                                              const std::vector<FlightResult>& flights, bool plots) {
   if (flights.empty()) return report::TimeSeriesLog({"t_s"});
   std::vector<std::string> cols{"t_s", "h_d_m"};
-  std::vector<std::string> keys;
+  std::vector<std::string> keys, names;
   for (const FlightResult& f : flights) {
-    std::string key = autopilot::ToString(f.config.autopilot.type);
+    names.push_back(autopilot::ToString(f.config.autopilot.type));
+    std::string key = names.back();
     for (char& ch : key)
       if (ch == '-') ch = '_';
     keys.push_back(key);
     cols.push_back("h_" + key + "_m");
     cols.push_back("altitude_error_" + key + "_m");
+    cols.push_back("position_error_" + key + "_m");
     cols.push_back("mass_estimate_" + key + "_kg");
   }
   cols.push_back("mass_true_kg");
@@ -337,10 +339,11 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
   const auto t = longest.log.Column("t_s");
   const auto hd = longest.log.Column("h_d_m");
   const auto mt = longest.log.Column("mass_true_kg");
-  std::vector<std::vector<double>> h, he, mh;
+  std::vector<std::vector<double>> h, he, pe, mh;
   for (const FlightResult& f : flights) {
     h.push_back(f.log.Column("h_m"));
     he.push_back(f.log.Column("altitude_error_m"));
+    pe.push_back(f.log.Column("position_error_m"));
     mh.push_back(f.log.Column("mass_estimate_kg"));
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -353,6 +356,7 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
       const bool have = r < h[k].size();
       row[c++] = have ? h[k][r] : nan;
       row[c++] = have ? he[k][r] : nan;
+      row[c++] = have ? pe[k][r] : nan;
       row[c++] = have ? mh[k][r] : nan;
     }
     row[c++] = mt[r];
@@ -361,56 +365,123 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
   log.WriteCsv(dir / "log.csv");
   if (!plots || rows < 2) return log;
 
+  // Context drawn on every overlay: the gust window shaded, the release as a red dashed line
+  // (of the first flight that released; by a clock they coincide), the mission's name.
+  const FlightConfig& base = flights.front().config;
+  std::ostringstream context;
+  if (base.gust_window_s) {
+    context << "set object 1 rect from " << base.gust_window_s->first << ", graph 0 to "
+            << base.gust_window_s->second << ", graph 1 fc rgb '#eeeeee' behind\n";
+  }
+  for (const FlightResult& f : flights) {
+    if (!f.metrics.release_time_s) continue;
+    context << "set arrow 1 from " << *f.metrics.release_time_s << ", graph 0 to "
+            << *f.metrics.release_time_s << ", graph 1 nohead dt 2 lc rgb 'red'\n";
+    break;
+  }
+  std::string marks;
+  if (base.gust_window_s) marks += "gust shaded";
+  if (context.str().find("arrow") != std::string::npos)
+    marks += std::string(marks.empty() ? "" : ", ") + "release dashed";
+  const std::string note = marks.empty() ? "" : " (" + marks + ")";
+  const std::string title = base.name.empty() ? "comparison" : base.name;
   const std::string csv = "'log.csv'";
   std::ostringstream gp;
-  // Figure 3.16: altitude tracking with the package drop and the gust.
-  gp << report::GnuplotPngPreamble("comparison_altitude.png")
-     << "set title 'controller comparison: altitude (1 m/s NW wind, 7 m/s gust 5-12 s, drop at "
-        "10 s)'\nset xlabel 't [s]'\nset ylabel 'h [m]'\n"
-     << "set object 1 rect from 5, graph 0 to 12, graph 1 fc rgb '#eeeeee' behind\n"
-     << "set arrow 1 from 10, graph 0 to 10, graph 1 nohead dt 2 lc rgb 'red'\n"
+
+  // Altitude tracking (the thesis's Figure 3.16 for the controller comparison).
+  gp << report::GnuplotPngPreamble("comparison_altitude.png") << "set title '" << title
+     << ": altitude" << note << "' noenhanced\nset xlabel 't [s]'\nset ylabel 'h [m]'\n"
+     << context.str()
      << "plot " << csv << " using 't_s':'h_d_m' with lines dt 2 lw 2 lc rgb 'black' title 'h_d'";
-  for (const std::string& k : keys) {
-    gp << ", " << csv << " using 't_s':'h_" << k << "_m' with lines title '" << k << "' noenhanced";
-  }
-  gp << "\n";
-  report::RunGnuplot(gp.str(), dir);
-
-  // Figure 3.17: absolute altitude error, linear and logarithmic.
-  gp.str("");
-  gp << report::GnuplotPngPreamble("comparison_altitude_error.png", 1000, 900)
-     << "max(a,b) = (a > b ? a : b)\n"
-     << "set multiplot layout 2,1 title 'controller comparison: |h_e| = |h - h_d| (gust 5-12 s "
-        "shaded, drop at 10 s)'\n"
-     << "set object 1 rect from 5, graph 0 to 12, graph 1 fc rgb '#eeeeee' behind\n"
-     << "set arrow 1 from 10, graph 0 to 10, graph 1 nohead dt 2 lc rgb 'red'\n"
-     << "set ylabel '|h_e| [m]'\nunset xlabel\n";
-  for (int pass = 0; pass < 2; ++pass) {
-    if (pass == 1) gp << "set logscale y\nset ylabel '|h_e| [m] (log)'\nset xlabel 't [s]'\n";
-    gp << "plot ";
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      gp << (i ? ", " : "") << csv << " using 't_s':(max(column('altitude_error_" << keys[i]
-         << "_m'),1e-7)) with lines title '" << keys[i] << "' noenhanced";
-    }
-    gp << "\n";
-  }
-  gp << "unset multiplot\n";
-  report::RunGnuplot(gp.str(), dir);
-
-  // Mass estimates.
-  gp.str("");
-  gp << report::GnuplotPngPreamble("comparison_mass.png")
-     << "set title 'controller comparison: total mass estimate'\nset xlabel 't [s]'\n"
-        "set ylabel 'mass [kg]'\n"
-     << "plot " << csv
-     << " using 't_s':'mass_true_kg' with lines dt 2 lw 2 lc rgb 'black' "
-        "title 'true'";
-  for (const std::string& k : keys) {
-    gp << ", " << csv << " using 't_s':'mass_estimate_" << k << "_kg' with lines title '" << k
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    gp << ", " << csv << " using 't_s':'h_" << keys[i] << "_m' with lines title '" << names[i]
        << "' noenhanced";
   }
   gp << "\n";
   report::RunGnuplot(gp.str(), dir);
+
+  // An error overlaid, linear above and logarithmic below (Figure 3.17 for |h_e|).
+  auto error_figure = [&](const std::string& png, const std::string& column,
+                          const std::string& symbol, double bound_m) {
+    gp.str("");
+    gp << report::GnuplotPngPreamble(png, 1000, 900) << "max(a,b) = (a > b ? a : b)\n"
+       << "set multiplot layout 2,1 title '" << title << ": " << symbol << note
+       << "' noenhanced\n"
+       << context.str() << "set ylabel '" << symbol << " [m]' noenhanced\nunset xlabel\n";
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) {
+        gp << "set logscale y\nset ylabel '" << symbol
+           << " [m] (log)' noenhanced\nset xlabel 't [s]'\n";
+      }
+      gp << "plot ";
+      for (std::size_t i = 0; i < keys.size(); ++i) {
+        gp << (i ? ", " : "") << csv << " using 't_s':(max(column('" << column << keys[i]
+           << "_m'),1e-7)) with lines title '" << names[i] << "' noenhanced";
+      }
+      if (bound_m > 0.0) {
+        gp << ", " << bound_m << " with lines dt 2 lw 2 lc rgb 'red' title 'thesis bound "
+           << bound_m << " m'";
+      }
+      gp << "\n";
+    }
+    gp << "unset multiplot\n";
+    report::RunGnuplot(gp.str(), dir);
+  };
+  error_figure("comparison_altitude_error.png", "altitude_error_", "|h_e| = |h - h_d|", 0.0);
+  error_figure("comparison_position_error.png", "position_error_", "||xi_d - xi||",
+               base.claimed_max_position_error_m);
+
+  // Mass estimates.
+  gp.str("");
+  gp << report::GnuplotPngPreamble("comparison_mass.png") << "set title '" << title
+     << ": total mass estimate' noenhanced\nset xlabel 't [s]'\nset ylabel 'mass [kg]'\n"
+     << context.str() << "plot " << csv
+     << " using 't_s':'mass_true_kg' with lines dt 2 lw 2 lc rgb 'black' title 'true'";
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    gp << ", " << csv << " using 't_s':'mass_estimate_" << keys[i] << "_kg' with lines title '"
+       << names[i] << "' noenhanced";
+  }
+  gp << "\n";
+  report::RunGnuplot(gp.str(), dir);
+
+  // The horizontal paths of a waypoint mission, from each controller's own log.csv (written by
+  // the runner into <controller>/ beside this directory's log) and the buildings.
+  if (std::holds_alternative<WaypointPlan>(base.reference)) {
+    gp.str("");
+    gp << report::GnuplotPngPreamble("comparison_path.png", 900, 800) << "set title '" << title
+       << ": horizontal path' noenhanced\nset xlabel 'E [m]'\nset ylabel 'N [m]'\n"
+       << "set size ratio -1\nset key outside right\n";
+    // gnuplot's autoscale ignores objects: frame the waypoints and the buildings, 1 m margin.
+    const auto& wps = std::get<WaypointPlan>(base.reference).waypoints;
+    double n_lo = base.initial_p_N_m.x(), n_hi = n_lo, e_lo = base.initial_p_N_m.y(), e_hi = e_lo;
+    auto extend = [&](double n, double e) {
+      n_lo = std::min(n_lo, n), n_hi = std::max(n_hi, n);
+      e_lo = std::min(e_lo, e), e_hi = std::max(e_hi, e);
+    };
+    for (const guidance::Waypoint& w : wps) extend(w.north_m, w.east_m);
+    for (const Building& b : base.buildings) {
+      extend(b.north_min_m, b.east_min_m);
+      extend(b.north_max_m, b.east_max_m);
+    }
+    gp << "set xrange [" << e_lo - 1.0 << ":" << e_hi + 1.0 << "]\nset yrange [" << n_lo - 1.0
+       << ":" << n_hi + 1.0 << "]\n";
+    int object = 10;
+    for (const Building& b : base.buildings) {
+      gp << "set object " << object++ << " rect from " << b.east_min_m << ", " << b.north_min_m
+         << " to " << b.east_max_m << ", " << b.north_max_m
+         << " fc rgb '#cccccc' fs solid 0.5 border lc rgb '#888888' behind\n";
+    }
+    gp << "plot 'waypoints.csv' using 'e_m':'n_m' with points pt 7 ps 1.5 lc rgb 'black' "
+          "title 'waypoints'";
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (!fs::exists(dir / names[i] / "log.csv")) continue;
+      gp << ", '" << names[i] << "/log.csv' using 'e_m':'n_m' with lines title '" << names[i]
+         << "' noenhanced";
+    }
+    gp << "\n";
+    WriteWaypointsCsv(dir, flights.front());
+    report::RunGnuplot(gp.str(), dir);
+  }
   return log;
 }
 

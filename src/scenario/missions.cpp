@@ -277,14 +277,22 @@ bool StillWanted(const MissionRunOptions& options, const std::vector<FlightJob>&
                                       last.config.duration_s, last.config.duration_s});
 }
 
+// What makes a run a success (exit 0): a mission run, that its flight completed the mission
+// (every waypoint and hold); a comparison, that every flight ran to the end: a controller that
+// is too slow to finish its waypoints in time is a result of the comparison, a crash is not.
+enum class Success { kMissionCompleted, kEveryFlightRanToTheEnd };
+
 MissionRunReport Finish(const std::string& name, report::StagedDirectory& staged,
                         nlohmann::json summary, const std::vector<FlightResult>& flights,
                         bool aborted, const std::string& details,
-                        std::vector<std::string> warnings) {
+                        std::vector<std::string> warnings, Success success) {
   MissionRunReport r;
   r.status = aborted ? "aborted" : WorstStatus(flights);
   r.ok = !aborted && !flights.empty();
-  for (const FlightResult& f : flights) r.ok = r.ok && f.metrics.completed;
+  for (const FlightResult& f : flights) {
+    r.ok = r.ok && (success == Success::kMissionCompleted ? f.metrics.completed
+                                                          : f.metrics.status == FlightStatus::kOk);
+  }
   r.summary = std::move(summary);
   r.warnings = std::move(warnings);
   std::ostringstream msg;
@@ -297,7 +305,9 @@ MissionRunReport Finish(const std::string& name, report::StagedDirectory& staged
   } else {
     r.out_dir = staged.Commit();
     r.committed = true;
-    msg << name << ": " << (r.ok ? "completed" : "FAILED (" + r.status + ")") << "\n"
+    // A flight that ran to the end without finishing its waypoints has status "completed".
+    const std::string why = r.status == "completed" ? "mission not completed" : r.status;
+    msg << name << ": " << (r.ok ? "completed" : "FAILED (" + why + ")") << "\n"
         << details << "results in " << r.out_dir.string() << "\n";
   }
   r.message = msg.str();
@@ -326,7 +336,8 @@ MissionRunReport RunSingleFlight(const std::string& name, FlightConfig config,
     summary["reason"] = "interrupted after the flight, while writing the results";
     report::WriteJsonFile(staged.path() / "summary.json", summary);
   }
-  return Finish(name, staged, summary, flights, aborted, OneLine(f), std::move(warnings));
+  return Finish(name, staged, summary, flights, aborted, OneLine(f), std::move(warnings),
+                Success::kMissionCompleted);
 }
 
 }  // namespace
@@ -364,40 +375,97 @@ MissionRunReport RunFlights(const std::string& name, std::vector<FlightConfig> c
       extra["dryden_seed"] = configs.front().wind.turbulence->seed;
     return RunSingleFlight(name, std::move(configs.front()), options, extra);
   }
+  ComparisonPlan plan;
+  for (const FlightConfig& c : configs) plan.controllers.push_back(c.autopilot.type);
+  return RunComparison(name, configs.front(), plan, options);
+}
+
+MissionRunReport RunComparison(const std::string& name, const FlightConfig& base,
+                               const ComparisonPlan& plan, const MissionRunOptions& options) {
+  std::vector<FlightConfig> configs = ComparisonFlights(base, plan);  // validates the plan
+  const bool seeded = !plan.seeds.empty();
+  const std::size_t per_seed = plan.controllers.size();
+  auto seed_of = [&](std::size_t i) { return plan.seeds[i / per_seed]; };
   std::vector<FlightJob> jobs;
-  for (FlightConfig& c : configs) {
-    ApplyOptions(options, c);
-    jobs.push_back({autopilot::ToString(c.autopilot.type), std::move(c)});
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    ApplyOptions(options, configs[i]);
+    std::string label = autopilot::ToString(configs[i].autopilot.type);
+    if (seeded) label = "seed " + std::to_string(seed_of(i)) + " " + label;
+    jobs.push_back({label, std::move(configs[i])});
   }
   report::StagedDirectory staged(options.out_dir);
   bool aborted = false;
   const std::vector<FlightResult> flights = FlyAll(jobs, options, aborted);
+  const bool plots = options.plots && !aborted;
+
   nlohmann::json summary = nlohmann::json::object();
   summary["mission"] = name;
+  if (seeded) {
+    summary["controllers"] = nlohmann::json::array();
+    for (autopilot::ControllerType t : plan.controllers)
+      summary["controllers"].push_back(autopilot::ToString(t));
+    summary["seeds"] = plan.seeds;
+  }
   std::ostringstream details, reasons;
-  for (const FlightResult& f : flights) {
-    const std::string controller = autopilot::ToString(f.config.autopilot.type);
-    summary[controller] = SummaryJson(f);
-    const std::filesystem::path sub = staged.path() / controller;
-    std::filesystem::create_directories(sub);
-    WriteFlightOutputs(sub, f, options.plots && !aborted, &summary[controller]);
-    if (options.mat) WriteMat(sub, f.log);
-    if (!f.metrics.completed)
-      reasons << (reasons.tellp() > 0 ? "; " : "") << controller << ": " << f.metrics.reason;
-    details << " " << controller << ":\n" << OneLine(f);
-    if (f.config.gust_window_s) {
-      details << "  max |h_e| in the gust (" << f.config.gust_window_s->first << "-"
-              << f.config.gust_window_s->second << " s) " << f.metrics.max_altitude_error_gust_m
-              << " m\n";
+  std::vector<std::filesystem::path> report_dirs;  // every directory that gets a report.html
+  for (std::size_t first = 0; first < flights.size(); first += per_seed) {
+    const std::vector<FlightResult> group(
+        flights.begin() + static_cast<std::ptrdiff_t>(first),
+        flights.begin() + static_cast<std::ptrdiff_t>(std::min(flights.size(), first + per_seed)));
+    const std::filesystem::path dir =
+        seeded ? staged.path() / ("seed-" + std::to_string(seed_of(first))) : staged.path();
+    std::filesystem::create_directories(dir);
+    nlohmann::json group_summary = nlohmann::json::object();
+    if (seeded) {
+      group_summary["mission"] = name;
+      group_summary["dryden_seed"] = seed_of(first);
     }
-    if (f.config.late_window_start_s) {
-      details << "  mean |h_e| after " << *f.config.late_window_start_s << " s "
-              << f.metrics.mean_altitude_error_after_m << " m\n";
+    nlohmann::json& per_controller = seeded ? group_summary : summary;
+    std::ostringstream group_reasons;
+    for (const FlightResult& f : group) {
+      const std::string controller = autopilot::ToString(f.config.autopilot.type);
+      nlohmann::json s = SummaryJson(f);
+      if (f.config.wind.turbulence) s["dryden_seed"] = f.config.wind.turbulence->seed;
+      per_controller[controller] = s;
+      const std::filesystem::path sub = dir / controller;
+      std::filesystem::create_directories(sub);
+      WriteFlightOutputs(sub, f, plots, &s);
+      if (options.mat) WriteMat(sub, f.log);
+      report_dirs.push_back(sub);
+      const std::string label = seeded ? "seed " + std::to_string(seed_of(first)) + " " +
+                                             controller
+                                       : controller;
+      if (!f.metrics.completed) {
+        reasons << (reasons.tellp() > 0 ? "; " : "") << label << ": " << f.metrics.reason;
+        group_reasons << (group_reasons.tellp() > 0 ? "; " : "") << controller << ": "
+                      << f.metrics.reason;
+      }
+      details << " " << label << ":\n" << OneLine(f);
+      if (f.config.gust_window_s) {
+        details << "  max |h_e| in the gust (" << f.config.gust_window_s->first << "-"
+                << f.config.gust_window_s->second << " s) "
+                << f.metrics.max_altitude_error_gust_m << " m\n";
+      }
+      if (f.config.late_window_start_s) {
+        details << "  mean |h_e| after " << *f.config.late_window_start_s << " s "
+                << f.metrics.mean_altitude_error_after_m << " m\n";
+      }
+    }
+    const report::TimeSeriesLog combined = WriteComparisonOutputs(dir, group, plots);
+    if (options.mat && combined.rows() > 0) WriteMat(dir, combined);
+    if (seeded) {
+      group_summary["status"] = WorstStatus(group);
+      group_summary["reason"] =
+          group_reasons.str().empty() ? "every controller ran to the end" : group_reasons.str();
+      report::WriteJsonFile(dir / "summary.json", group_summary);
+      const ComparisonPlan one_seed{plan.controllers, {seed_of(first)}};
+      report::WriteJsonFile(dir / "comparison.json", ComparisonTableJson(name, group, one_seed));
+      report_dirs.push_back(dir);
     }
   }
-  const report::TimeSeriesLog combined =
-      WriteComparisonOutputs(staged.path(), flights, options.plots && !aborted);
-  if (options.mat && combined.rows() > 0) WriteMat(staged.path(), combined);
+  const nlohmann::json table = ComparisonTableJson(name, flights, plan);
+  report::WriteJsonFile(staged.path() / "comparison.json", table);
+  report::WriteTextFile(staged.path() / "comparison.md", ComparisonTableMarkdown(table));
   summary["status"] = aborted ? std::string("aborted") : WorstStatus(flights);
   summary["reason"] = aborted                 ? "interrupted"
                       : reasons.str().empty() ? "every controller ran to the end"
@@ -405,11 +473,10 @@ MissionRunReport RunFlights(const std::string& name, std::vector<FlightConfig> c
   report::WriteJsonFile(staged.path() / "summary.json", summary);
   std::vector<std::string> warnings;
   if (!aborted && options.html_report) {
-    for (const FlightResult& f : flights) {
-      const std::string controller = autopilot::ToString(f.config.autopilot.type);
-      TryHtmlReport(staged.path() / controller, controller, warnings);
-    }
-    TryHtmlReport(staged.path(), name, warnings);
+    report_dirs.push_back(staged.path());
+    for (const std::filesystem::path& d : report_dirs)
+      TryHtmlReport(d, d == staged.path() ? name : d.lexically_relative(staged.path()).string(),
+                    warnings);
   }
   // Last chance for an interruption during the writing (gnuplot, reports) before the commit.
   if (!aborted && !StillWanted(options, jobs)) {
@@ -418,21 +485,23 @@ MissionRunReport RunFlights(const std::string& name, std::vector<FlightConfig> c
     summary["reason"] = "interrupted after the flights, while writing the results";
     report::WriteJsonFile(staged.path() / "summary.json", summary);
   }
-  return Finish(name, staged, summary, flights, aborted, details.str(), std::move(warnings));
+  return Finish(name, staged, summary, flights, aborted, details.str(), std::move(warnings),
+                Success::kEveryFlightRanToTheEnd);
 }
 
 const std::vector<BuiltInMission>& BuiltInMissions() {
   static const std::vector<BuiltInMission> kMissions = {
       {"package-delivery",
        "Section 3.3.1: 10 m -> 5 m, release 0.5 kg, back to 10 m in a 1 m/s wind",
-       RunPackageDelivery},
+       RunPackageDelivery, PackageDeliveryConfig},
       {"controller-comparison",
        "Figures 3.16-3.17: sinusoidal altitude, 7 m/s gust, drop at 10 s; arc-lmi, "
        "direct-adaptive, drc",
-       RunControllerComparison},
+       RunControllerComparison,
+       [] { return ControllerComparisonConfig(autopilot::ControllerType::kArcLmi); }},
       {"building-inspection",
        "Section 3.3.2: 0.25 kg around a building corner in Dryden turbulence and a 7 m/s gust",
-       RunBuildingInspection},
+       RunBuildingInspection, [] { return BuildingInspectionConfig(); }},
   };
   return kMissions;
 }

@@ -547,6 +547,84 @@ TEST(ReportCommand, RegeneratesTheReportAndUsesTheDocumentedExitCodes) {
   EXPECT_EQ(run(""), 2) << "DIR is required";
 }
 
+namespace {
+
+// A comparison directory as `arclmi compare --seeds 1,7` writes it: no log.csv of its own,
+// comparison.json (scenario/comparison.hpp's format) and one directory per seed with a log.
+json ComparisonTable() {
+  json metric = {{"key", "max_position_error_m"}, {"label", "max |xi_e|"}, {"unit", "m"},
+                 {"lower_is_better", true}, {"ranked", true}};
+  auto row = [](const char* c, int seed, double v, bool best, bool completed) {
+    return json{{"controller", c},
+                {"seed", seed},
+                {"status", completed ? "completed" : "crashed"},
+                {"reason", completed ? "ran 45 s" : "ground contact at 3 s"},
+                {"completed", completed},
+                {"ran_to_end", completed},
+                {"values", {{"max_position_error_m", v}}},
+                {"best", best ? json::array({"max_position_error_m"}) : json::array()}};
+  };
+  return {{"mission", "inspection"},
+          {"controllers", {"arc-lmi", "drc"}},
+          {"seeds", {1, 7}},
+          {"metrics", {metric}},
+          {"rows",
+           {row("arc-lmi", 1, 0.11, true, true), row("drc", 1, 0.25, false, true),
+            row("arc-lmi", 7, 0.0778, true, true), row("drc", 7, 9.5, false, false)}},
+          {"aggregate",
+           {{{"controller", "arc-lmi"}, {"flights", 2}, {"ran_to_end", 2}, {"completed", 2},
+             {"mean", {{"max_position_error_m", 0.0939}}},
+             {"worst", {{"max_position_error_m", 0.11}}}},
+            {{"controller", "drc"}, {"flights", 2}, {"ran_to_end", 1}, {"completed", 1},
+             {"mean", {{"max_position_error_m", 0.25}}},
+             {"worst", {{"max_position_error_m", 0.25}}}}}}};
+}
+
+fs::path WriteComparisonDir(const std::string& name) {
+  const fs::path dir = FreshDir(name);
+  arclmi::report::WriteJsonFile(dir / "comparison.json", ComparisonTable());
+  arclmi::report::WriteJsonFile(dir / "summary.json",
+                                {{"mission", "inspection"}, {"status", "crashed"},
+                                 {"reason", "seed 7 drc: ground contact at 3 s"}});
+  for (const char* seed : {"seed-1", "seed-7"}) {
+    fs::create_directories(dir / seed);
+    TimeSeriesLog log({"t_s", "h_d_m", "h_arc_lmi_m", "position_error_arc_lmi_m"});
+    for (int i = 0; i < 50; ++i) log.Append({0.1 * i, 10.0, 10.0 + 0.01 * i, 0.001 * i});
+    log.WriteCsv(dir / seed / "log.csv");
+  }
+  return dir;
+}
+
+}  // namespace
+
+TEST(HtmlReport, ComparisonIndexLinksEveryFlightAndBoldsTheBest) {
+  const fs::path dir = WriteComparisonDir("comparison_index");
+  ASSERT_FALSE(fs::exists(dir / "log.csv"));
+  const std::string html = ReadFile(arclmi::report::WriteHtmlReport(dir));
+  EXPECT_NE(html.find("An index of 2 runs"), std::string::npos);
+  EXPECT_NE(html.find("id=\"comparison\""), std::string::npos);
+  // Rows link to seed-<N>/<controller>/report.html (the seed directories are the sub-runs).
+  EXPECT_NE(html.find("href=\"seed-7/drc/report.html\""), std::string::npos);
+  EXPECT_NE(html.find("href=\"seed-1/arc-lmi/report.html\""), std::string::npos);
+  EXPECT_NE(html.find("<b>0.11</b>"), std::string::npos);  // best of seed 1
+  EXPECT_EQ(html.find("<b>0.25</b>"), std::string::npos);  // not best
+  EXPECT_NE(html.find("class=\"bad\" title=\"ground contact at 3 s\">crashed"),
+            std::string::npos);
+  EXPECT_NE(html.find("0.0939 (0.11)"), std::string::npos);  // mean (worst) over the seeds
+  EXPECT_NE(html.find("max |xi_e| [m]"), std::string::npos);
+  EXPECT_EQ(FiguresOf(html).size(), 0u);  // an index draws no plot of its own
+
+  // The seed directory's own report has its log's plots.
+  const std::string seed = ReadFile(arclmi::report::WriteHtmlReport(dir / "seed-1"));
+  EXPECT_GT(FiguresOf(seed).size(), 0u);
+  EXPECT_EQ(seed.find("An index of"), std::string::npos);
+
+  // Neither a log nor a sub-run: nothing to report.
+  const fs::path empty = FreshDir("comparison_empty");
+  arclmi::report::WriteJsonFile(empty / "comparison.json", ComparisonTable());
+  EXPECT_THROW((void)arclmi::report::WriteHtmlReport(empty), arclmi::report::ReportIoError);
+}
+
 // ---------------------------------------------------------------------------------------------
 // In the browser
 
@@ -642,6 +720,10 @@ TEST(HtmlReportInChromium, ManipulatorReportRendersWithoutConsoleErrors) {
   ExpectCleanRender(WriteRun("browser_manip", ManipulatorLog(),
                              {{"scenario", "manipulator"}, {"status", "completed"}}),
                     "report_manipulator", false);
+}
+
+TEST(HtmlReportInChromium, ComparisonIndexRendersWithoutConsoleErrors) {
+  ExpectCleanRender(WriteComparisonDir("browser_comparison"), "report_comparison_index", false);
 }
 
 TEST(HtmlReportInChromium, TheCheckerSeesAConsoleError) {

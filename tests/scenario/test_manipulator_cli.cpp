@@ -92,6 +92,29 @@ TEST(RunManipulatorCli, FlagsReachTheRun) {
   fs::remove_all(out.parent_path());
 }
 
+TEST(RunManipulatorCli, LogEveryThinsTheLogNotTheSummary) {
+  const fs::path full = FreshDir("full"), thin = FreshDir("thin");
+  const std::string common = " --duration-s 2 --no-plots --no-report";
+  ASSERT_EQ(RunCli("run manipulator --out '" + full.string() + "'" + common).exit_code, 0);
+  ASSERT_EQ(RunCli("run manipulator --log-every 10 --out '" + thin.string() + "'" + common)
+                .exit_code,
+            0);
+  const auto a = arclmi::report::TimeSeriesLog::ReadCsv(full / "log.csv");
+  const auto b = arclmi::report::TimeSeriesLog::ReadCsv(thin / "log.csv");
+  EXPECT_EQ(a.rows(), 2001u);
+  EXPECT_EQ(b.rows(), 201u);  // every 10th step and the last
+  for (std::size_t i = 0; i < b.rows(); ++i) ASSERT_EQ(b.Row(i)[0], a.Row(10 * i)[0]) << i;
+  auto read = [](const fs::path& p) {
+    std::ifstream in(p);
+    return nlohmann::json::parse(in);
+  };
+  // The figures of merit use every step either way.
+  EXPECT_EQ(read(full / "summary.json").at("max_error_norm"),
+            read(thin / "summary.json").at("max_error_norm"));
+  EXPECT_EQ(RunCli("run manipulator --log-every 0 --out '" + thin.string() + "2'").exit_code, 2);
+  fs::remove_all(full.parent_path());
+}
+
 // alpha = 1000 1/s: the synthesis reports the LMIs of Lemma 2.1.1 infeasible for the polytope
 // (2.52)-(2.54) (a certificate excludes every solution below norm ~1e12). The run fails with
 // status infeasible and the channel, still commits its directory, and exits 1.

@@ -41,7 +41,10 @@
 /// `{"center_m": [N, E, h0], "size_m": [dN, dE, height]}`), `status` (+ `reason`), the rotor
 /// limit (`rotor_speed_limit_radps`, `omega_max_radps`), the thesis's error bound
 /// (`thesis_max_position_error_m`), and shows every key in a table. Sub-directories holding a
-/// log.csv (one per controller in a comparison) are linked as `<name>/report.html`.
+/// log.csv (one per controller in a comparison) are linked as `<name>/report.html`. A
+/// `comparison.json` (`arclmi compare`, scenario/comparison.hpp) becomes a comparison table whose
+/// rows link to the flights' reports. A directory without log.csv but with such sub-directories
+/// gets an index page (summary, comparison, links).
 
 #include <cstddef>
 #include <filesystem>
@@ -88,10 +91,10 @@ struct HtmlReportOptions {
                                            const nlohmann::json& scene,
                                            const HtmlReportOptions& options = {});
 
-/// Reads `run_dir/log.csv` and, when present, `run_dir/summary.json` (+ mission.json, events.json),
-/// and writes `run_dir/report.html` (via a temporary file and a rename). Returns its path.
-/// Throws ReportIoError (no log.csv, cannot write) or ReportInputError (malformed file), both
-/// naming the path.
+/// Reads `run_dir/log.csv` and, when present, `run_dir/summary.json` (+ comparison.json,
+/// mission.json, events.json), and writes `run_dir/report.html` (via a temporary file and a
+/// rename). Returns its path. Throws ReportIoError (neither log.csv nor a sub-directory with one,
+/// cannot write) or ReportInputError (malformed file), both naming the path.
 std::filesystem::path WriteHtmlReport(const std::filesystem::path& run_dir,
                                       const HtmlReportOptions& options = {});
 

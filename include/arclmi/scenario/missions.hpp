@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/scenario/comparison.hpp"
 #include "arclmi/scenario/flight.hpp"
 
 namespace arclmi::scenario {
@@ -66,7 +67,9 @@ struct MissionRunOptions {
 
 /// What a mission run reports to the CLI.
 struct MissionRunReport {
-  bool ok = false;  ///< every flight ran to the end and completed its mission
+  /// a single flight: it completed its mission (every waypoint and hold); a comparison: every
+  /// flight ran to the end (no crash, no infeasible design)
+  bool ok = false;
   /// "completed", "crashed", "infeasible" or "aborted" (the worst over the flights).
   std::string status;
   bool committed = false;             ///< the results are in out_dir (false: aborted, staging kept)
@@ -99,17 +102,35 @@ MissionRunReport RunPackageDelivery(const MissionRunOptions& options);
 MissionRunReport RunControllerComparison(const MissionRunOptions& options);
 MissionRunReport RunBuildingInspection(const MissionRunOptions& options);
 /// Flights of a mission file: one is run like package-delivery (summary.json of the flight, plus
-/// dryden_seed with turbulence); several (one per controller type, distinct) like the comparison
-/// (a sub-directory per controller, combined log and figures). options.seed is not applied
-/// (set it in the configs). RunControllerComparison is this with ControllerComparisonConfig.
+/// dryden_seed with turbulence); several (one per controller type, distinct, otherwise the same
+/// config) are RunComparison of the first with their types. options.seed is not applied (set it
+/// in the configs). RunControllerComparison is this with ControllerComparisonConfig.
 MissionRunReport RunFlights(const std::string& name, std::vector<FlightConfig> flights,
                             const MissionRunOptions& options);
 
-/// A built-in mission: name, one-line description, runner.
+/// `arclmi compare`: flies ComparisonFlights(base, plan) and writes, into a StagedDirectory
+/// committed at the end (also when a flight crashed):
+///   comparison.json, comparison.md   the table (ComparisonTableJson / ComparisonTableMarkdown)
+///   summary.json                     mission, status (worst flight), reason; without seeds one
+///                                    object per controller (as the controller comparison)
+///   report.html                      the table, links to every flight's report
+/// and per seed group (the run directory itself without seeds, `seed-<N>/` with seeds):
+///   <controller>/                    the flight's own outputs (log.csv, summary.json, figures,
+///                                    report.html, log.mat with options.mat)
+///   log.csv, comparison_*.png        the overlaid errors, altitudes, mass estimates, paths
+///   summary.json, report.html        (seed groups only) that seed's flights
+/// options.payload_mass_kg applies to every flight; options.seed is not used (plan.seeds is).
+/// Throws std::invalid_argument for an invalid plan (before anything is written).
+MissionRunReport RunComparison(const std::string& name, const FlightConfig& base,
+                               const ComparisonPlan& plan, const MissionRunOptions& options);
+
+/// A built-in mission: name, one-line description, runner, and the flight `arclmi compare NAME`
+/// starts from (the comparison's: its arc-lmi flight; the inspection's: the default seed).
 struct BuiltInMission {
   std::string name;
   std::string description;
   std::function<MissionRunReport(const MissionRunOptions&)> run;
+  std::function<FlightConfig()> config;
 };
 /// package-delivery, controller-comparison, building-inspection.
 [[nodiscard]] const std::vector<BuiltInMission>& BuiltInMissions();

@@ -1,0 +1,129 @@
+// arclmi compare MISSION --controllers arc-lmi,direct-adaptive,drc [--seeds 1,7,42] --out DIR:
+// one mission flown by each controller, seed for seed; writes comparison.json, comparison.md,
+// overlay figures of the errors and every flight's own results (scenario::RunComparison).
+// MISSION is a mission file or a built-in mission name. Exit codes as `arclmi run`.
+#include <algorithm>
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "arclmi/scenario/comparison.hpp"
+#include "arclmi/scenario/missions.hpp"
+#include "commands.hpp"
+#include "run_support.hpp"
+
+namespace arclmi::app {
+namespace {
+
+struct CompareFlags {
+  std::string mission;
+  std::string out;
+  std::vector<std::string> controllers;
+  std::vector<std::uint64_t> seeds;
+  bool no_plots = false, no_report = false, mat = false;
+  double payload_kg = 0.0;
+};
+
+// The base flight and the file's own controller list (empty for a built-in mission), or nullopt
+// with the exit code set.
+struct Base {
+  std::string name;
+  scenario::FlightConfig flight;
+  std::vector<autopilot::ControllerType> file_controllers;
+};
+
+std::optional<Base> LoadBase(const std::string& who, const std::string& mission) {
+  for (const scenario::BuiltInMission& m : scenario::BuiltInMissions()) {
+    if (m.name == mission) return Base{m.name, m.config(), {}};
+  }
+  std::optional<config::MissionFile> file = LoadMissionFileOrReport(who, mission);
+  if (!file) return std::nullopt;
+  Base b{file->name, file->flights.front(), {}};
+  if (file->flights.size() > 1) {
+    for (const scenario::FlightConfig& f : file->flights)
+      b.file_controllers.push_back(f.autopilot.type);
+  }
+  return b;
+}
+
+}  // namespace
+
+void RegisterCompareCommand(CLI::App& app) {
+  auto f = std::make_shared<CompareFlags>();
+  auto* cmd = app.add_subcommand(
+      "compare",
+      "Fly one mission with several controllers, seed for seed, and compare them: writes "
+      "comparison.md and comparison.json (one row per flight, the best in bold), overlay "
+      "figures of the errors, report.html, and each flight's own results (docs/missions.md)");
+  std::string builtin;
+  for (const scenario::BuiltInMission& m : scenario::BuiltInMissions())
+    builtin += (builtin.empty() ? "" : ", ") + m.name;
+  cmd->add_option("MISSION", f->mission,
+                  "Mission file (YAML, e.g. scenarios/building-inspection.yaml) or built-in "
+                  "mission (" +
+                      builtin + ") [path or name]")
+      ->required();
+  cmd->add_option("--out", f->out, "Output directory (replaced atomically) [path]")->required();
+  cmd->add_option("--controllers", f->controllers,
+                  "Controllers to fly, comma-separated, distinct, in table order: arc-lmi, "
+                  "direct-adaptive, drc [-]; default: the file's controller list when it names "
+                  "several, else all three")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"arc-lmi", "direct-adaptive", "drc"}));
+  cmd->add_option("--seeds", f->seeds,
+                  "Dryden turbulence seeds, comma-separated, distinct [-]: every controller flies "
+                  "every seed (needs turbulence in the mission's wind); default: the mission's "
+                  "own wind, one flight per controller")
+      ->delimiter(',');
+  auto* payload =
+      cmd->add_option("--payload-kg", f->payload_kg,
+                      "Payload mass [kg], >= 0, for every flight (default: the mission's)")
+          ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_flag("--no-plots", f->no_plots, "Skip the PNG figures (default: write them)");
+  cmd->add_flag("--no-report", f->no_report, "Skip the report.html files (default: write them)");
+  cmd->add_flag("--mat", f->mat,
+                "Also write log.mat (MATLAB/Octave) beside every log.csv; default: off");
+  cmd->footer(
+      "Exit status: 0 every flight completed, 1 a flight crashed or was infeasible (the results "
+      "are still written), 2 bad flags, 3 bad mission file, 4 I/O error, 130/143 interrupted.");
+  cmd->callback([f, payload] {
+    const std::string who = "arclmi compare";
+    std::optional<Base> base = LoadBase(who, f->mission);
+    if (!base) return;
+    scenario::ComparisonPlan plan;
+    if (f->controllers.empty()) {
+      plan.controllers = base->file_controllers.empty() ? scenario::ComparisonControllers()
+                                                        : base->file_controllers;
+    } else {
+      for (const std::string& c : f->controllers)
+        plan.controllers.push_back(autopilot::ParseControllerType(c));
+    }
+    plan.seeds = f->seeds;
+    try {
+      (void)scenario::ComparisonFlights(base->flight, plan);  // checks the plan before flying
+    } catch (const std::invalid_argument& e) {
+      std::cerr << who << ": --" << e.what() << "\n";
+      PendingExitCode() = kExitUsage;
+      return;
+    }
+    scenario::MissionRunOptions options;
+    options.out_dir = f->out;
+    options.plots = !f->no_plots;
+    options.html_report = !f->no_report;
+    options.mat = f->mat;
+    if (payload->count() > 0) options.payload_mass_kg = f->payload_kg;
+    const std::string name = base->name;
+    auto flight = std::make_shared<scenario::FlightConfig>(base->flight);
+    RunAndReport(who + " " + name, name, options,
+                 [name, flight, plan](const scenario::MissionRunOptions& o) {
+                   return scenario::RunComparison(name, *flight, plan, o);
+                 });
+    if (PendingExitCode() == kExitOk || PendingExitCode() == kExitRunFailed)
+      std::cout << "table: " << (std::filesystem::path(f->out) / "comparison.md").string() << "\n";
+  });
+}
+
+}  // namespace arclmi::app

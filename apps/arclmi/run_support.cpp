@@ -1,0 +1,150 @@
+// Shared by `arclmi run` and `arclmi compare` (run_support.hpp).
+#include "run_support.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "commands.hpp"
+
+namespace arclmi::app {
+namespace {
+
+// ------------------------------------------------------------------ interruption and progress
+
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void OnStopSignal(int sig) { g_signal = sig; }
+
+// SIGINT / SIGTERM set g_signal (the run then stops at its next progress call and keeps what it
+// logged); SA_RESETHAND: a second signal kills at once. Restores the old handlers on exit.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = OnStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+const char* SignalName(int sig) { return sig == SIGTERM ? "SIGTERM" : "SIGINT"; }
+
+// A one-line `\r` percentage of simulated time on stderr, at most 10 updates per wall second,
+// only when stderr is a terminal. Returns false (abort) once a stop signal arrived.
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::string name) : name_(std::move(name)), tty_(isatty(STDERR_FILENO)) {}
+  bool operator()(const scenario::RunProgress& p) {
+    if (g_signal != 0) return false;
+    if (!tty_) return true;
+    const auto now = std::chrono::steady_clock::now();
+    if (shown_ && now - last_ < std::chrono::milliseconds(100)) return true;
+    last_ = now;
+    shown_ = true;
+    std::fprintf(stderr, "\r%s: %3.0f %%  %s %5.1f / %.0f s simulated\033[K", name_.c_str(),
+                 100.0 * p.Fraction(), p.label.c_str(), p.t_s, p.duration_s);
+    std::fflush(stderr);
+    return true;
+  }
+  // Erases the line before the run's own messages.
+  void Clear() {
+    if (shown_) std::fprintf(stderr, "\r\033[K");
+    shown_ = false;
+  }
+
+ private:
+  std::string name_;
+  bool tty_ = false;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+
+// Runs a quadrotor mission with the progress line and the stop signals, prints its message and
+// sets the exit code (0 completed, 1 failed, 4 I/O, 5 internal, 128 + signal interrupted).
+}  // namespace
+
+void RunAndReport(
+    const std::string& who, const std::string& name, scenario::MissionRunOptions options,
+    const std::function<scenario::MissionRunReport(const scenario::MissionRunOptions&)>& runner) {
+  StopSignals signals;
+  auto progress = std::make_shared<ProgressLine>(name);
+  options.progress = [progress](const scenario::RunProgress& p) { return (*progress)(p); };
+  scenario::MissionRunReport report;
+  try {
+    report = runner(options);
+  } catch (const std::invalid_argument& e) {
+    progress->Clear();
+    std::cerr << who << ": " << e.what() << "\n";
+    PendingExitCode() = kExitInternal;  // the flags and files were checked: a bug
+    return;
+  } catch (const std::exception& e) {
+    progress->Clear();
+    if (g_signal != 0) {  // e.g. gnuplot killed by the same Ctrl-C
+      std::cerr << who << ": interrupted by " << SignalName(g_signal) << " (" << e.what()
+                << "); nothing committed to " << options.out_dir.string() << "\n";
+      PendingExitCode() = 128 + g_signal;
+      return;
+    }
+    std::cerr << who << ": cannot write " << options.out_dir.string() << ": " << e.what() << "\n";
+    PendingExitCode() = kExitIoError;
+    return;
+  }
+  progress->Clear();
+  for (const auto& w : report.warnings) std::cerr << who << ": warning: " << w << "\n";
+  if (!report.committed) {
+    const int sig = g_signal != 0 ? g_signal : SIGINT;
+    std::cerr << who << ": interrupted by " << SignalName(sig) << "\n" << report.message;
+    PendingExitCode() = 128 + sig;
+    return;
+  }
+  (report.ok ? std::cout : std::cerr) << report.message;
+  PendingExitCode() = report.ok ? kExitOk : kExitRunFailed;
+}
+
+
+std::optional<config::MissionFile> LoadMissionFileOrReport(const std::string& who,
+                                                           const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext != ".yaml" && ext != ".yml") {  // a mistyped mission name, not a file
+      std::cerr << who << ": unknown mission '" << path
+                << "' (`arclmi list` shows them) and no such mission file\n";
+      PendingExitCode() = kExitUsage;
+      return std::nullopt;
+    }
+    std::cerr << who << " " << path << ": cannot read the file (no such file)\n";
+    PendingExitCode() = kExitIoError;
+    return std::nullopt;
+  }
+  try {
+    return config::LoadMissionFile(path);
+  } catch (const config::ConfigError& e) {
+    std::cerr << who << ": " << e.what() << "\n";
+    PendingExitCode() = kExitBadInput;
+    return std::nullopt;
+  }
+}
+
+}  // namespace arclmi::app

@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// What `arclmi run` and `arclmi compare` share: stop signals, the progress line, running a
+/// quadrotor mission runner with both and turning its report into a message and an exit code,
+/// and reading a mission file with the documented exit codes.
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "arclmi/config/mission_file.hpp"
+#include "arclmi/scenario/missions.hpp"
+
+namespace arclmi::app {
+
+/// Runs `runner(options)` with a progress line on a terminal and SIGINT / SIGTERM turned into an
+/// abort (the run keeps its staging directory), prints its message to stdout (completed) or
+/// stderr, and sets the exit code: 0 completed, 1 failed (results committed), 4 I/O, 5 internal,
+/// 128 + signal when interrupted. `who` prefixes every message ("arclmi run NAME").
+void RunAndReport(
+    const std::string& who, const std::string& name, scenario::MissionRunOptions options,
+    const std::function<scenario::MissionRunReport(const scenario::MissionRunOptions&)>& runner);
+
+/// Reads a mission file for `who`; on failure prints why and sets the exit code: 2 when `path`
+/// is neither a file nor named like one (a mistyped mission name), 4 for a missing or unreadable
+/// file, 3 for a malformed or inconsistent one (ConfigError with file:line:column).
+[[nodiscard]] std::optional<config::MissionFile> LoadMissionFileOrReport(const std::string& who,
+                                                                         const std::string& path);
+
+}  // namespace arclmi::app

@@ -1,0 +1,360 @@
+// The comparison of controllers on one mission: which flights, which figures of merit, the table.
+#include "arclmi/scenario/comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+
+namespace arclmi::scenario {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// A payload is released if the mission carries one and drops it by the clock or a waypoint.
+bool ReleasesPayload(const FlightConfig& c) {
+  if (!c.payload || c.payload->mass_kg <= 0.0) return false;
+  if (std::isfinite(c.payload->release_time_s)) return true;
+  const auto* plan = std::get_if<WaypointPlan>(&c.reference);
+  if (plan == nullptr) return false;
+  return std::any_of(plan->waypoints.begin(), plan->waypoints.end(), [](const auto& w) {
+    return w.action == guidance::WaypointAction::kReleasePayload;
+  });
+}
+
+// Ran for the whole duration (no crash, no infeasible design, not aborted): its figures of
+// merit cover the same time as the others', so it is ranked and aggregated.
+bool RanToEnd(const FlightResult& f) { return f.metrics.status == FlightStatus::kOk; }
+
+std::string FormatSeconds(double t_s) {
+  std::ostringstream s;
+  s << t_s;
+  return s.str();
+}
+
+// 4 significant digits; "–" for a value that does not exist.
+std::string Cell(const json& v) {
+  if (!v.is_number()) return "–";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v.get<double>());
+  return buf;
+}
+
+// A Markdown table cell: '|' (as in |h_e|) would end the cell.
+std::string MarkdownEscape(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (ch == '|') out += '\\';
+    out += ch;
+  }
+  return out;
+}
+
+std::string Heading(const json& metric) {
+  const std::string unit = metric.at("unit").get<std::string>();
+  return MarkdownEscape(metric.at("label").get<std::string>() + " [" + unit + "]");
+}
+
+// The status cell: "completed", "crashed", plus the waypoints reached, and "unfinished" for a
+// flight that ran to the end without finishing its waypoints (e.g. the last hold).
+std::string StatusCell(const json& row) {
+  std::string s = row.at("status").get<std::string>();
+  if (row.at("ran_to_end").get<bool>() && !row.at("completed").get<bool>()) s = "unfinished";
+  const auto total = row.value("waypoints_total", 0);
+  if (total > 0) {
+    s += " (" + std::to_string(row.value("waypoints_reached", 0)) + "/" + std::to_string(total) +
+         " wp)";
+  }
+  return s;
+}
+
+}  // namespace
+
+void ComparisonPlan::Validate() const {
+  if (controllers.empty())
+    throw std::invalid_argument("controllers: empty; name at least one of arc-lmi, "
+                                "direct-adaptive, drc");
+  for (std::size_t i = 0; i < controllers.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (controllers[i] == controllers[j]) {
+        throw std::invalid_argument(std::string("controllers: '") +
+                                    autopilot::ToString(controllers[i]) +
+                                    "' is listed twice; each controller flies once per seed");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (seeds[i] == seeds[j]) {
+        throw std::invalid_argument("seeds: " + std::to_string(seeds[i]) +
+                                    " is listed twice; each seed is flown once per controller");
+      }
+    }
+  }
+}
+
+std::vector<FlightConfig> ComparisonFlights(const FlightConfig& base, const ComparisonPlan& plan) {
+  plan.Validate();
+  if (!plan.seeds.empty() && !base.wind.turbulence) {
+    throw std::invalid_argument(
+        "seeds: the mission '" + base.name +
+        "' has no Dryden turbulence in its wind, so a seed would change nothing; add "
+        "wind: {turbulence: ...} or leave the seeds out");
+  }
+  std::vector<FlightConfig> flights;
+  const std::size_t seed_count = std::max<std::size_t>(plan.seeds.size(), 1);
+  for (std::size_t s = 0; s < seed_count; ++s) {
+    for (autopilot::ControllerType type : plan.controllers) {
+      FlightConfig c = base;
+      c.autopilot.type = type;
+      if (!plan.seeds.empty()) c.wind.turbulence->seed = plan.seeds[s];
+      flights.push_back(std::move(c));
+    }
+  }
+  return flights;
+}
+
+std::vector<ComparisonMetric> ComparisonMetrics(const FlightConfig& base) {
+  std::vector<ComparisonMetric> m;
+  m.push_back({"max_position_error_m", "max ‖ξ_e‖", "m", true});
+  m.push_back({"rms_position_error_m", "rms ‖ξ_e‖", "m", true});
+  m.push_back({"max_altitude_error_m", "max |h_e|", "m", true});
+  if (base.gust_window_s) {
+    m.push_back({"max_altitude_error_gust_m",
+                 "max |h_e| " + FormatSeconds(base.gust_window_s->first) + "–" +
+                     FormatSeconds(base.gust_window_s->second) + " s",
+                 "m", true});
+  }
+  if (base.late_window_start_s) {
+    m.push_back({"mean_altitude_error_after_m",
+                 "mean |h_e| after " + FormatSeconds(*base.late_window_start_s) + " s", "m",
+                 true});
+  }
+  if (ReleasesPayload(base)) {
+    m.push_back({"mass_estimate_error_5s_after_release", "mass error 5 s after release", "%",
+                 true, true, 100.0});
+  }
+  m.push_back({"max_rotor_speed_ratio", "max Ω/Ω_max", "-", true});
+  m.push_back({"rotor_saturation_fraction", "rotor clamped", "%", true, true, 100.0});
+  m.push_back({"max_tilt_deg", "max tilt", "deg", true});
+  if (!base.buildings.empty())
+    m.push_back({"min_building_clearance_m", "min clearance", "m", false});
+  m.push_back({"cpu_time_s", "CPU time", "s", true, false});
+  return m;
+}
+
+double MetricValue(const FlightResult& f, const ComparisonMetric& metric) {
+  const FlightMetrics& m = f.metrics;
+  static const std::map<std::string, std::function<double(const FlightMetrics&)>> kGetters = {
+      {"max_position_error_m", [](const FlightMetrics& x) { return x.max_position_error_m; }},
+      {"rms_position_error_m", [](const FlightMetrics& x) { return x.rms_position_error_m; }},
+      {"max_altitude_error_m", [](const FlightMetrics& x) { return x.max_altitude_error_m; }},
+      {"max_altitude_error_gust_m",
+       [](const FlightMetrics& x) { return x.max_altitude_error_gust_m; }},
+      {"mean_altitude_error_after_m",
+       [](const FlightMetrics& x) { return x.mean_altitude_error_after_m; }},
+      {"mass_estimate_error_5s_after_release",
+       [](const FlightMetrics& x) { return x.mass_error_5s_after_release; }},
+      {"max_rotor_speed_ratio", [](const FlightMetrics& x) { return x.max_rotor_speed_ratio; }},
+      {"rotor_saturation_fraction",
+       [](const FlightMetrics& x) { return x.rotor_saturation_fraction; }},
+      {"max_tilt_deg", [](const FlightMetrics& x) { return x.max_tilt_deg; }},
+      {"min_building_clearance_m",
+       [](const FlightMetrics& x) { return x.min_building_clearance_m; }},
+      {"cpu_time_s", [](const FlightMetrics& x) { return x.cpu_time_s; }},
+  };
+  const auto it = kGetters.find(metric.key);
+  if (it == kGetters.end())
+    throw std::invalid_argument("MetricValue: unknown metric '" + metric.key + "'");
+  if (metric.key == "mass_estimate_error_5s_after_release" && !m.release_time_s) return kNan;
+  return it->second(m);
+}
+
+json ComparisonTableJson(const std::string& mission, const std::vector<FlightResult>& flights,
+                         const ComparisonPlan& plan) {
+  plan.Validate();
+  const std::size_t per_seed = plan.controllers.size();
+  const std::size_t seed_count = std::max<std::size_t>(plan.seeds.size(), 1);
+  if (flights.size() > per_seed * seed_count) {
+    throw std::invalid_argument("ComparisonTableJson: " + std::to_string(flights.size()) +
+                                " flights for " + std::to_string(per_seed * seed_count) +
+                                " planned");
+  }
+  const std::vector<ComparisonMetric> metrics =
+      flights.empty() ? std::vector<ComparisonMetric>{} : ComparisonMetrics(flights.front().config);
+
+  json table;
+  table["mission"] = mission;
+  table["controllers"] = json::array();
+  for (autopilot::ControllerType t : plan.controllers)
+    table["controllers"].push_back(autopilot::ToString(t));
+  if (!plan.seeds.empty()) table["seeds"] = plan.seeds;
+  table["metrics"] = json::array();
+  for (const ComparisonMetric& m : metrics) {
+    table["metrics"].push_back({{"key", m.key},
+                                {"label", m.label},
+                                {"unit", m.unit},
+                                {"lower_is_better", m.lower_is_better},
+                                {"ranked", m.ranked}});
+  }
+
+  // Shown values, [flight][metric]; NaN where undefined.
+  std::vector<std::vector<double>> shown(flights.size(), std::vector<double>(metrics.size()));
+  for (std::size_t i = 0; i < flights.size(); ++i) {
+    for (std::size_t k = 0; k < metrics.size(); ++k)
+      shown[i][k] = MetricValue(flights[i], metrics[k]) * metrics[k].scale;
+  }
+  auto better = [](const ComparisonMetric& m, double a, double b) {
+    return m.lower_is_better ? a < b : a > b;
+  };
+
+  table["rows"] = json::array();
+  for (std::size_t i = 0; i < flights.size(); ++i) {
+    const FlightResult& f = flights[i];
+    const std::size_t group = i / per_seed;
+    json row;
+    row["controller"] = autopilot::ToString(f.config.autopilot.type);
+    if (!plan.seeds.empty()) row["seed"] = plan.seeds[group];
+    row["status"] = RunStatus(f.metrics.status);
+    row["reason"] = f.metrics.reason;
+    row["completed"] = f.metrics.completed;
+    row["ran_to_end"] = RanToEnd(f);
+    row["waypoints_reached"] = f.metrics.waypoints_reached;
+    row["waypoints_total"] = f.metrics.waypoints_total;
+    json values = json::object();
+    json best = json::array();
+    for (std::size_t k = 0; k < metrics.size(); ++k) {
+      const double v = shown[i][k];
+      values[metrics[k].key] = std::isfinite(v) ? json(v) : json(nullptr);
+      if (!metrics[k].ranked || !RanToEnd(f) || !std::isfinite(v)) continue;
+      bool is_best = true;
+      for (std::size_t j = group * per_seed; j < std::min(flights.size(), (group + 1) * per_seed);
+           ++j) {
+        if (j != i && RanToEnd(flights[j]) && std::isfinite(shown[j][k]) &&
+            better(metrics[k], shown[j][k], v)) {
+          is_best = false;
+        }
+      }
+      if (is_best) best.push_back(metrics[k].key);
+    }
+    row["values"] = values;
+    row["best"] = best;
+    table["rows"].push_back(row);
+  }
+
+  if (plan.seeds.size() > 1) {
+    table["aggregate"] = json::array();
+    for (std::size_t c = 0; c < per_seed; ++c) {
+      json agg;
+      agg["controller"] = autopilot::ToString(plan.controllers[c]);
+      std::size_t count = 0, ran = 0, completed = 0;
+      json mean = json::object(), worst = json::object();
+      for (std::size_t k = 0; k < metrics.size(); ++k) {
+        double sum = 0.0, w = kNan;
+        std::size_t n = 0;
+        for (std::size_t i = c; i < flights.size(); i += per_seed) {
+          const double v = shown[i][k];
+          if (!RanToEnd(flights[i]) || !std::isfinite(v)) continue;
+          sum += v;
+          ++n;
+          if (!std::isfinite(w) || better(metrics[k], w, v)) w = v;
+        }
+        mean[metrics[k].key] = n > 0 ? json(sum / static_cast<double>(n)) : json(nullptr);
+        worst[metrics[k].key] = n > 0 ? json(w) : json(nullptr);
+      }
+      for (std::size_t i = c; i < flights.size(); i += per_seed) {
+        ++count;
+        if (RanToEnd(flights[i])) ++ran;
+        if (flights[i].metrics.completed) ++completed;
+      }
+      agg["flights"] = count;
+      agg["ran_to_end"] = ran;
+      agg["completed"] = completed;
+      agg["mean"] = mean;
+      agg["worst"] = worst;
+      table["aggregate"].push_back(agg);
+    }
+  }
+  return table;
+}
+
+std::string ComparisonTableMarkdown(const json& table) {
+  std::ostringstream md;
+  const bool seeded = table.contains("seeds");
+  md << "# Controller comparison: " << table.at("mission").get<std::string>() << "\n\n";
+  md << "Controllers: ";
+  for (std::size_t i = 0; i < table.at("controllers").size(); ++i)
+    md << (i ? ", " : "") << table["controllers"][i].get<std::string>();
+  if (seeded) {
+    md << "; Dryden seeds: ";
+    for (std::size_t i = 0; i < table["seeds"].size(); ++i)
+      md << (i ? ", " : "") << table["seeds"][i].get<std::uint64_t>();
+    md << " (every controller flies every seed)";
+  }
+  md << ". Bold: the best" << (seeded ? " of its seed" : "")
+     << " among the flights that ran to the end (a crashed flight is never best); ‖ξ_e‖ is the "
+        "3-D position error, |h_e| the altitude error; \"unfinished\": ran to the end without "
+        "finishing its waypoints.\n\n";
+
+  const json& metrics = table.at("metrics");
+  md << "| controller |" << (seeded ? " seed |" : "") << " status |";
+  for (const json& m : metrics) md << " " << Heading(m) << " |";
+  md << "\n|---|" << (seeded ? "---:|" : "") << "---|";
+  for (std::size_t k = 0; k < metrics.size(); ++k) md << "---:|";
+  md << "\n";
+  for (const json& row : table.at("rows")) {
+    md << "| " << row.at("controller").get<std::string>() << " |";
+    if (seeded) md << " " << row.at("seed").get<std::uint64_t>() << " |";
+    md << " " << StatusCell(row) << " |";
+    for (const json& m : metrics) {
+      const std::string key = m.at("key").get<std::string>();
+      const json& best = row.at("best");
+      const bool bold = std::find(best.begin(), best.end(), json(key)) != best.end();
+      const std::string cell = Cell(row.at("values").at(key));
+      md << " " << (bold ? "**" + cell + "**" : cell) << " |";
+    }
+    md << "\n";
+  }
+  bool any_failed = false;
+  for (const json& row : table.at("rows")) any_failed = any_failed || !row.at("completed");
+  if (any_failed) {
+    md << "\nFlights that did not complete their mission:\n\n";
+    for (const json& row : table.at("rows")) {
+      if (row.at("completed")) continue;
+      md << "- " << row.at("controller").get<std::string>();
+      if (seeded) md << ", seed " << row.at("seed").get<std::uint64_t>();
+      md << ": " << StatusCell(row) << ", " << MarkdownEscape(row.at("reason").get<std::string>())
+         << "\n";
+    }
+  }
+  if (seeded && table.contains("aggregate")) {
+    md << "\nOver the seeds, mean (worst) of the flights that ran to the end:\n\n"
+       << "| controller | ran to the end | completed |";
+    for (const json& m : metrics) md << " " << Heading(m) << " |";
+    md << "\n|---|---:|---:|";
+    for (std::size_t k = 0; k < metrics.size(); ++k) md << "---:|";
+    md << "\n";
+    for (const json& agg : table["aggregate"]) {
+      const std::string of = "/" + std::to_string(agg.at("flights").get<std::size_t>());
+      md << "| " << agg.at("controller").get<std::string>() << " | "
+         << agg.at("ran_to_end").get<std::size_t>() << of << " | "
+         << agg.at("completed").get<std::size_t>() << of << " |";
+      for (const json& m : metrics) {
+        const std::string key = m.at("key").get<std::string>();
+        md << " " << Cell(agg.at("mean").at(key)) << " (" << Cell(agg.at("worst").at(key))
+           << ") |";
+      }
+      md << "\n";
+    }
+  }
+  return md.str();
+}
+
+}  // namespace arclmi::scenario
