@@ -202,6 +202,11 @@ inline std::optional<std::string> CheckMissionText(const std::string& text) {
       const double steps = std::round(f.duration_s / f.plant_dt_s);
       if (!(steps >= 1.0 && steps < 9.2e18))
         return "accepted a duration of " + std::to_string(steps) + " plant steps";
+      // FlyMission reserves duration_s / log_period_s log rows before it flies.
+      const double rows = f.duration_s / f.log_period_s;
+      if (!(rows <= steps + 1.0 && rows <= config::kMaxLogRows))
+        return "accepted a log of " + std::to_string(rows) + " rows for " +
+               std::to_string(steps) + " plant steps";
       if (const auto* plan = std::get_if<scenario::WaypointPlan>(&f.reference)) {
         const guidance::WaypointGuidance g(plan->config, plan->waypoints, 0.0, f.initial_p_N_m,
                                            f.initial_v_N_mps, f.initial_psi_rad);

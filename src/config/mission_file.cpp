@@ -282,6 +282,15 @@ MissionFile ReadMissionFile(const YamlView& root) {
                      FormatNumber(1.0 / c.plant_dt_s) + " Hz); allowed: 1/(N plant_dt_s) [Hz]");
     }
     c.log_period_s = s->Double("log_period_s", c.log_period_s, Range::Positive("s"));
+    // The runner reserves duration_s / log_period_s rows up front and logs at most once a plant
+    // step: a shorter period only over-allocates (1e-300 s: a size_t overflow).
+    if (c.log_period_s < c.plant_dt_s || c.duration_s / c.log_period_s > kMaxLogRows) {
+      const YamlView at = s->Has("log_period_s") ? s->Child("log_period_s") : s->Child("duration_s");
+      throw at.Error("log_period_s = " + FormatNumber(c.log_period_s) + " s with duration_s = " +
+                     FormatNumber(c.duration_s) + " s; allowed: plant_dt_s (" +
+                     FormatNumber(c.plant_dt_s) + ") <= log_period_s and duration_s / log_period_s <= " +
+                     FormatNumber(kMaxLogRows) + " rows [s]");
+    }
     c.max_tilt_deg = s->Double("max_tilt_deg", c.max_tilt_deg, {0.0, 180.0, true, false, "deg"});
     c.ground_altitude_m = s->Double("ground_altitude_m", c.ground_altitude_m, Range::Any("m"));
   }

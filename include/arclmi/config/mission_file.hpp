@@ -36,6 +36,10 @@
 
 namespace arclmi::config {
 
+/// [-] most log rows a mission file may ask for (duration_s / log_period_s): the runner reserves
+/// them up front, 35 columns of 8 bytes each (280 MB at this limit).
+inline constexpr double kMaxLogRows = 1e6;
+
 /// A mission read from a file: one flight per controller type listed (one for a single type).
 struct MissionFile {
   std::string name;
