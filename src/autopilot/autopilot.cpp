@@ -312,7 +312,18 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     a.phi_adapt(0) = a.phi_model(0);
     a.delta = (ch == kNorth ? config_.north : config_.east).delta_mps2;
     a.g_u = -thrust_for_position;
-    control::EvaluateArcChannelFixed<1>(cfg[ch].config, est[ch], a, &out[ch]);
+  }
+  // N and E are independent: their robust terms (tanh) side by side overlap in the CPU.
+  {
+    const double gain_n =
+        control::ArcChannelFixedBegin<1>(cfg[kNorth].config, est[kNorth], in[kNorth], &out[kNorth]);
+    const double gain_e =
+        control::ArcChannelFixedBegin<1>(cfg[kEast].config, est[kEast], in[kEast], &out[kEast]);
+    control::ArcChannelRobustTerm(cfg[kNorth].config, &out[kNorth]);
+    control::ArcChannelRobustTerm(cfg[kEast].config, &out[kEast]);
+    control::ArcChannelFixedEnd<1>(cfg[kNorth].config, est[kNorth], in[kNorth], gain_n,
+                                   &out[kNorth]);
+    control::ArcChannelFixedEnd<1>(cfg[kEast].config, est[kEast], in[kEast], gain_e, &out[kEast]);
   }
   cmd.u2_u4 << out[kNorth].u, out[kEast].u;
 
@@ -365,7 +376,6 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     a.phi_adapt << 0.0, q * r, omega_r * q;
     a.delta = config_.roll.delta_radps2;
     a.g_u = 1.0;
-    control::EvaluateArcChannelFixed<3>(cfg[kRoll].config, est[kRoll], a, &out[kRoll]);
   }
   // --- Pitch (3.54): no polytope, all three coefficients adapted (errata 16).
   {
@@ -378,7 +388,19 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     a.phi_adapt = a.phi_model;
     a.delta = config_.pitch.delta_radps2;
     a.g_u = 1.0;
-    control::EvaluateArcChannelFixed<3>(cfg[kPitch].config, est[kPitch], a, &out[kPitch]);
+  }
+  // Roll and pitch are independent: their robust terms side by side, as N and E above.
+  {
+    const double gain_roll =
+        control::ArcChannelFixedBegin<3>(cfg[kRoll].config, est[kRoll], in[kRoll], &out[kRoll]);
+    const double gain_pitch = control::ArcChannelFixedBegin<3>(cfg[kPitch].config, est[kPitch],
+                                                               in[kPitch], &out[kPitch]);
+    control::ArcChannelRobustTerm(cfg[kRoll].config, &out[kRoll]);
+    control::ArcChannelRobustTerm(cfg[kPitch].config, &out[kPitch]);
+    control::ArcChannelFixedEnd<3>(cfg[kRoll].config, est[kRoll], in[kRoll], gain_roll,
+                                   &out[kRoll]);
+    control::ArcChannelFixedEnd<3>(cfg[kPitch].config, est[kPitch], in[kPitch], gain_pitch,
+                                   &out[kPitch]);
   }
   // --- Yaw (3.55), errata 11, 16: c2r polytopic; Ixz tau_phi / gamma compensated (this step's).
   {

@@ -155,9 +155,14 @@ void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOut
 /// right, which for p <= 3 is the order of Eigen's dot() on ParamVector). Precondition (not
 /// checked): every vector of config, state and input has size kP, as a controller that built
 /// them guarantees; EvaluateArcChannelInto() checks and dispatches here.
+///
+/// It runs in three phases, which a controller may call itself to put the robust terms (a tanh
+/// each, the longest latency of the law) of two independent channels side by side:
+/// ArcChannelFixedBegin (everything up to rho; returns the input gain g_u theta_u_hat),
+/// ArcChannelRobustTerm (u_r), ArcChannelFixedEnd (u and the adaptation rates).
 template <int kP>
-inline void EvaluateArcChannelFixed(const ArcChannelConfig& config, const ArcChannelState& state,
-                                    const ArcChannelInput& input, ArcChannelOutput* out_ptr) {
+inline double ArcChannelFixedBegin(const ArcChannelConfig& config, const ArcChannelState& state,
+                                   const ArcChannelInput& input, ArcChannelOutput* out_ptr) {
   static_assert(kP >= 1 && kP <= 3, "the summation order is Eigen's only for p <= 3");
   ArcChannelOutput& out = *out_ptr;
   out.theta_hat_dot.resize(kP);
@@ -199,9 +204,22 @@ inline void EvaluateArcChannelFixed(const ArcChannelConfig& config, const ArcCha
     out.input_gain_ratio_capped = false;
     out.rho = rho0;
   }
+  return gain;
+}
 
-  out.u_r = config.robust_term ? SmoothedRobustTerm(out.rho, out.eta, config.epsilon, config.kappa)
-                               : 0.0;
+/// The second phase: u_r (2.32), or 0 without the robust term.
+inline void ArcChannelRobustTerm(const ArcChannelConfig& config, ArcChannelOutput* out) {
+  out->u_r = config.robust_term
+                 ? SmoothedRobustTerm(out->rho, out->eta, config.epsilon, config.kappa)
+                 : 0.0;
+}
+
+/// The third phase; `gain` is what ArcChannelFixedBegin returned.
+template <int kP>
+inline void ArcChannelFixedEnd(const ArcChannelConfig& config, const ArcChannelState& state,
+                               const ArcChannelInput& input, double gain,
+                               ArcChannelOutput* out_ptr) {
+  ArcChannelOutput& out = *out_ptr;
   out.u_bar = out.u_m + out.u_s + out.u_r;
   out.u = out.u_bar / gain;  // (2.34) / Remark 2.2.1
 
@@ -230,6 +248,14 @@ inline void EvaluateArcChannelFixed(const ArcChannelConfig& config, const ArcCha
     for (int i = 0; i < kP; ++i) out.theta_hat_dot(i) = 0.0;
     out.theta_u_hat_dot = 0.0;
   }
+}
+
+template <int kP>
+inline void EvaluateArcChannelFixed(const ArcChannelConfig& config, const ArcChannelState& state,
+                                    const ArcChannelInput& input, ArcChannelOutput* out) {
+  const double gain = ArcChannelFixedBegin<kP>(config, state, input, out);
+  ArcChannelRobustTerm(config, out);
+  ArcChannelFixedEnd<kP>(config, state, input, gain, out);
 }
 
 /// AdvanceEstimatesInPlace() for a channel of compile-time size kP (1..3), inline. The same
