@@ -275,6 +275,9 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   const double phi_dot = p + (q * sf + r * cf) * tt;
   const double theta_dot = q * cf - r * sf;
   const double psi_dot = (q * sf + r * cf) / ct;
+  // The heading's sine and cosine for the angle inversion, taken here from the measurement so
+  // they are ready when the position channels' outputs arrive.
+  const double cos_psi = std::cos(psi), sin_psi = std::sin(psi);
 
   auto& out = outputs_;
   auto& in = inputs_;
@@ -292,14 +295,11 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     a.phi_adapt(0) = a.phi_model(0);
     a.delta = config_.altitude.delta_mps2;
     a.g_u = std::max(cf * ct, config_.min_thrust_direction);
-    control::EvaluateArcChannelFixed<1>(cfg[kAltitude].config, est[kAltitude], a, &out[kAltitude]);
   }
-  const double thrust = out[kAltitude].u;
-  cmd.thrust_newton = thrust;
 
   // --- Position (3.62)-(3.74), errata 18: z2_dot = c1 (-T u2) + c2 (-Ndot|Ndot|) + Delta_N.
-  const double thrust_for_position =
-      std::max(thrust, config_.min_thrust_direction * model_.mass_kg * g);
+  // Only the end of the law needs g_u = -T, so N and E begin (and take their robust terms)
+  // alongside the altitude channel: three independent tanh at once instead of two in a row.
   for (int ch : {kNorth, kEast}) {
     const int k = ch == kNorth ? 0 : 1;
     const double v = meas.v_N_mps(k);
@@ -311,25 +311,27 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     a.phi_model(0) = -v * std::abs(v);
     a.phi_adapt(0) = a.phi_model(0);
     a.delta = (ch == kNorth ? config_.north : config_.east).delta_mps2;
-    a.g_u = -thrust_for_position;
   }
-  // N and E are independent: their robust terms (tanh) side by side overlap in the CPU.
-  {
-    const double gain_n =
-        control::ArcChannelFixedBegin<1>(cfg[kNorth].config, est[kNorth], in[kNorth], &out[kNorth]);
-    const double gain_e =
-        control::ArcChannelFixedBegin<1>(cfg[kEast].config, est[kEast], in[kEast], &out[kEast]);
-    control::ArcChannelRobustTerm(cfg[kNorth].config, &out[kNorth]);
-    control::ArcChannelRobustTerm(cfg[kEast].config, &out[kEast]);
-    control::ArcChannelFixedEnd<1>(cfg[kNorth].config, est[kNorth], in[kNorth], gain_n,
-                                   &out[kNorth]);
-    control::ArcChannelFixedEnd<1>(cfg[kEast].config, est[kEast], in[kEast], gain_e, &out[kEast]);
+  for (int ch : {kAltitude, kNorth, kEast}) {
+    control::ArcChannelFixedBegin<1>(cfg[ch].config, est[ch], in[ch], &out[ch]);
+  }
+  for (int ch : {kAltitude, kNorth, kEast}) control::ArcChannelRobustTerm(cfg[ch].config, &out[ch]);
+  control::ArcChannelFixedEnd<1>(cfg[kAltitude].config, est[kAltitude], in[kAltitude],
+                                 &out[kAltitude]);
+  const double thrust = out[kAltitude].u;
+  cmd.thrust_newton = thrust;
+  const double thrust_for_position =
+      std::max(thrust, config_.min_thrust_direction * model_.mass_kg * g);
+  for (int ch : {kNorth, kEast}) {
+    in[ch].g_u = -thrust_for_position;
+    control::ArcChannelFixedEnd<1>(cfg[ch].config, est[ch], in[ch], &out[ch]);
   }
   cmd.u2_u4 << out[kNorth].u, out[kEast].u;
 
   // --- Angle commands (3.76), (3.77), corrected (3.78) (errata 19), with the measured heading.
   const AngleCommand angles =
-      InvertAngleCommands(out[kNorth].u, out[kEast].u, psi, config_.max_tilt_rad);
+      InvertAngleCommandsWithHeading(out[kNorth].u, out[kEast].u, cos_psi, sin_psi,
+                                     config_.max_tilt_rad);
   cmd.tilt_saturated = angles.saturated;
   cmd.euler_raw_cmd_rad << angles.phi_d_rad, angles.theta_d_rad, ref.psi_d_rad;
 
@@ -391,16 +393,12 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   }
   // Roll and pitch are independent: their robust terms side by side, as N and E above.
   {
-    const double gain_roll =
-        control::ArcChannelFixedBegin<3>(cfg[kRoll].config, est[kRoll], in[kRoll], &out[kRoll]);
-    const double gain_pitch = control::ArcChannelFixedBegin<3>(cfg[kPitch].config, est[kPitch],
-                                                               in[kPitch], &out[kPitch]);
+    control::ArcChannelFixedBegin<3>(cfg[kRoll].config, est[kRoll], in[kRoll], &out[kRoll]);
+    control::ArcChannelFixedBegin<3>(cfg[kPitch].config, est[kPitch], in[kPitch], &out[kPitch]);
     control::ArcChannelRobustTerm(cfg[kRoll].config, &out[kRoll]);
     control::ArcChannelRobustTerm(cfg[kPitch].config, &out[kPitch]);
-    control::ArcChannelFixedEnd<3>(cfg[kRoll].config, est[kRoll], in[kRoll], gain_roll,
-                                   &out[kRoll]);
-    control::ArcChannelFixedEnd<3>(cfg[kPitch].config, est[kPitch], in[kPitch], gain_pitch,
-                                   &out[kPitch]);
+    control::ArcChannelFixedEnd<3>(cfg[kRoll].config, est[kRoll], in[kRoll], &out[kRoll]);
+    control::ArcChannelFixedEnd<3>(cfg[kPitch].config, est[kPitch], in[kPitch], &out[kPitch]);
   }
   // --- Yaw (3.55), errata 11, 16: c2r polytopic; Ixz tau_phi / gamma compensated (this step's).
   {

@@ -201,12 +201,19 @@ Eigen::Vector2d ThrustDirectionFromAngles(double phi, double theta, double psi) 
 }
 
 AngleCommand InvertAngleCommands(double u2, double u4, double psi, double max_tilt_rad) {
+  return InvertAngleCommandsWithHeading(u2, u4, std::cos(psi), std::sin(psi), max_tilt_rad);
+}
+
+AngleCommand InvertAngleCommandsWithHeading(double u2, double u4, double cos_psi, double sin_psi,
+                                            double max_tilt_rad) {
   AngleCommand out;
-  if (!std::isfinite(u2) || !std::isfinite(u4) || !std::isfinite(psi)) {
+  // cos and sin of a non-finite heading are NaN: the same test as on psi itself.
+  if (!std::isfinite(u2) || !std::isfinite(u4) || !std::isfinite(cos_psi) ||
+      !std::isfinite(sin_psi)) {
     out.saturated = true;  // level command; the caller flags the step
     return out;
   }
-  const double cp = std::cos(psi), sp = std::sin(psi);
+  const double cp = cos_psi, sp = sin_psi;
   // (3.77): sin(phi) = s psi u2 - c psi u4.
   const double s_phi = sp * u2 - cp * u4;
   const double s_phi_c = std::clamp(s_phi, -1.0, 1.0);

@@ -159,6 +159,10 @@ struct AngleCommand {
 /// asin arguments clamped to [-1, 1], sat at max_tilt_rad (3.79). Never throws.
 [[nodiscard]] AngleCommand InvertAngleCommands(double u2, double u4, double psi_rad,
                                                double max_tilt_rad);
+/// The same with cos(psi), sin(psi) supplied (what Update() passes, computed early from the
+/// measurement); InvertAngleCommands(u2, u4, psi, .) is this with std::cos(psi), std::sin(psi).
+[[nodiscard]] AngleCommand InvertAngleCommandsWithHeading(double u2, double u4, double cos_psi,
+                                                          double sin_psi, double max_tilt_rad);
 
 /// Identifiers of the six channels, in evaluation order of the report arrays.
 enum Channel : int { kRoll = 0, kPitch, kYaw, kAltitude, kNorth, kEast, kChannelCount };

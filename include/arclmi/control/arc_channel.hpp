@@ -158,10 +158,11 @@ void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOut
 ///
 /// It runs in three phases, which a controller may call itself to put the robust terms (a tanh
 /// each, the longest latency of the law) of two independent channels side by side:
-/// ArcChannelFixedBegin (everything up to rho; returns the input gain g_u theta_u_hat),
-/// ArcChannelRobustTerm (u_r), ArcChannelFixedEnd (u and the adaptation rates).
+/// ArcChannelFixedBegin (everything up to rho), ArcChannelRobustTerm (u_r), ArcChannelFixedEnd
+/// (u and the adaptation rates). Only the last reads input.g_u, so a channel whose input
+/// function comes from another channel (the position laws' -T) can begin before it is known.
 template <int kP>
-inline double ArcChannelFixedBegin(const ArcChannelConfig& config, const ArcChannelState& state,
+inline void ArcChannelFixedBegin(const ArcChannelConfig& config, const ArcChannelState& state,
                                    const ArcChannelInput& input, ArcChannelOutput* out_ptr) {
   static_assert(kP >= 1 && kP <= 3, "the summation order is Eigen's only for p <= 3");
   ArcChannelOutput& out = *out_ptr;
@@ -185,8 +186,6 @@ inline double ArcChannelFixedBegin(const ArcChannelConfig& config, const ArcChan
     rho0 += std::abs(input.phi_adapt(i)) * (config.theta_max(i) - config.theta_min(i));
   }
 
-  // Input gain of the plant: g = g_u theta_u.
-  double gain = input.g_u;
   if (config.input_gain_uncertain) {
     // Remark 2.2.1 and errata item 9. With u = u_bar / (g_u theta_u_hat),
     //   g_u theta_u u = u_bar + (g_u u) theta_u_tilde,   theta_u_tilde = theta_u - theta_u_hat,
@@ -198,13 +197,11 @@ inline double ArcChannelFixedBegin(const ArcChannelConfig& config, const ArcChan
     out.input_gain_ratio_capped = r_raw > config.max_input_gain_ratio;
     out.rho = (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) /
               (1.0 - out.input_gain_ratio);
-    gain *= state.theta_u_hat;
   } else {
     out.input_gain_ratio = 0.0;
     out.input_gain_ratio_capped = false;
     out.rho = rho0;
   }
-  return gain;
 }
 
 /// The second phase: u_r (2.32), or 0 without the robust term.
@@ -214,12 +211,14 @@ inline void ArcChannelRobustTerm(const ArcChannelConfig& config, ArcChannelOutpu
                  : 0.0;
 }
 
-/// The third phase; `gain` is what ArcChannelFixedBegin returned.
+/// The third phase.
 template <int kP>
 inline void ArcChannelFixedEnd(const ArcChannelConfig& config, const ArcChannelState& state,
-                               const ArcChannelInput& input, double gain,
-                               ArcChannelOutput* out_ptr) {
+                               const ArcChannelInput& input, ArcChannelOutput* out_ptr) {
   ArcChannelOutput& out = *out_ptr;
+  // Input gain of the plant: g = g_u theta_u (Remark 2.2.1).
+  double gain = input.g_u;
+  if (config.input_gain_uncertain) gain *= state.theta_u_hat;
   out.u_bar = out.u_m + out.u_s + out.u_r;
   out.u = out.u_bar / gain;  // (2.34) / Remark 2.2.1
 
@@ -253,9 +252,9 @@ inline void ArcChannelFixedEnd(const ArcChannelConfig& config, const ArcChannelS
 template <int kP>
 inline void EvaluateArcChannelFixed(const ArcChannelConfig& config, const ArcChannelState& state,
                                     const ArcChannelInput& input, ArcChannelOutput* out) {
-  const double gain = ArcChannelFixedBegin<kP>(config, state, input, out);
+  ArcChannelFixedBegin<kP>(config, state, input, out);
   ArcChannelRobustTerm(config, out);
-  ArcChannelFixedEnd<kP>(config, state, input, gain, out);
+  ArcChannelFixedEnd<kP>(config, state, input, out);
 }
 
 /// AdvanceEstimatesInPlace() for a channel of compile-time size kP (1..3), inline. The same
