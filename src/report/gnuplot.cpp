@@ -35,6 +35,15 @@ void RunGnuplot(const std::string& script, const fs::path& workdir) {
   }
 }
 
+void RunGnuplot(const std::vector<std::string>& scripts, const fs::path& workdir) {
+  std::string all;
+  for (const std::string& script : scripts) {
+    if (!all.empty()) all += "\nunset output\nreset\n";
+    all += script;
+  }
+  if (!all.empty()) RunGnuplot(all + "\nunset output\n", workdir);
+}
+
 std::string GnuplotPngPreamble(const std::string& png_file, int width_px, int height_px) {
   std::ostringstream s;
   s << "set terminal pngcairo size " << width_px << "," << height_px

@@ -416,9 +416,7 @@ std::vector<std::string> WriteManipulatorRun(const ManipulatorResult& result,
   report::WriteJsonFile(staged.path() / "summary.json", SummaryJson(result));
   if (write_options.plots && result.log.rows() > 1) {
     if (report::GnuplotAvailable()) {
-      report::RunGnuplot(Figure22(result), staged.path());
-      report::RunGnuplot(Figure23(result), staged.path());
-      report::RunGnuplot(Figure24(result), staged.path());
+      report::RunGnuplot({Figure22(result), Figure23(result), Figure24(result)}, staged.path());
     } else {
       warnings.push_back("gnuplot not found on PATH: figures skipped");
     }

@@ -76,6 +76,7 @@ std::string Title(const FlightResult& f, const std::string& what) {
 }
 
 void PlotFlight(const fs::path& dir, const FlightResult& f) {
+  std::vector<std::string> scripts;  // drawn by one gnuplot process at the end
   const std::string log = "'log.csv'";
   const bool has_waypoints = std::holds_alternative<WaypointPlan>(f.config.reference);
   std::ostringstream gp;
@@ -137,7 +138,7 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
   gp << ", " << log
      << " every ::0::0 using 'e_m':'n_m':'h_m' with points pt 3 ps 3 lc rgb "
         "'black' title 'start'\n";
-  report::RunGnuplot(gp.str(), dir);
+  scripts.push_back(gp.str());
 
   // Figure 3.10: altitude and reference.
   gp.str("");
@@ -145,7 +146,7 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
      << "set xlabel 't [s]'\nset ylabel 'h [m]'\n"
      << "plot " << log << " using 't_s':'h_m' with lines lw 2 lc rgb '#1f4e9c' title 'h', " << log
      << " using 't_s':'h_d_m' with lines dt 2 lc rgb 'black' title 'h_d'\n";
-  report::RunGnuplot(gp.str(), dir);
+  scripts.push_back(gp.str());
 
   // Figure 3.11 / 3.19: error norm and altitude error, with the thesis's claim.
   gp.str("");
@@ -162,7 +163,7 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
        << " with lines dt 3 lc rgb 'black' title 'thesis bound'";
   }
   gp << "\n";
-  report::RunGnuplot(gp.str(), dir);
+  scripts.push_back(gp.str());
 
   // Figure 3.12 / 3.20: roll, pitch, yaw and their commands.
   gp.str("");
@@ -184,7 +185,7 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
        << "')*d) with lines dt 2 lc rgb 'black' title 'command'\n";
   }
   gp << "unset multiplot\n";
-  report::RunGnuplot(gp.str(), dir);
+  scripts.push_back(gp.str());
 
   // Figure 3.13 / 3.21: the air velocity in N.
   gp.str("");
@@ -193,7 +194,7 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
      << "plot " << log << " using 't_s':'wind_n_mps' with lines title 'north', " << log
      << " using 't_s':'wind_e_mps' with lines title 'east', " << log
      << " using 't_s':'wind_d_mps' with lines title 'down'\n";
-  report::RunGnuplot(gp.str(), dir);
+  scripts.push_back(gp.str());
 
   // Figure 3.14 / 3.22: rotor speeds normalised by the limit.
   gp.str("");
@@ -205,7 +206,7 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
        << "'";
   }
   gp << "\n";
-  report::RunGnuplot(gp.str(), dir);
+  scripts.push_back(gp.str());
 
   // Figure 3.15 / 3.23: mass estimate and true total mass.
   gp.str("");
@@ -215,7 +216,8 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
      << " using 't_s':'mass_estimate_kg' with lines lw 2 lc rgb '#1f4e9c' "
         "title 'estimate', "
      << log << " using 't_s':'mass_true_kg' with lines dt 2 lw 2 lc rgb '#d62728' title 'true'\n";
-  report::RunGnuplot(gp.str(), dir);
+  scripts.push_back(gp.str());
+  report::RunGnuplot(scripts, dir);
 }
 
 }  // namespace
@@ -387,6 +389,7 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
   const std::string title = base.name.empty() ? "comparison" : base.name;
   const std::string csv = "'log.csv'";
   std::ostringstream gp;
+  std::vector<std::string> scripts;  // drawn by one gnuplot process at the end
 
   // Altitude tracking (the thesis's Figure 3.16 for the controller comparison).
   gp << report::GnuplotPngPreamble("comparison_altitude.png") << "set title '" << title
@@ -398,7 +401,7 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
        << "' noenhanced";
   }
   gp << "\n";
-  report::RunGnuplot(gp.str(), dir);
+  scripts.push_back(gp.str());
 
   // An error overlaid, linear above and logarithmic below (Figure 3.17 for |h_e|).
   auto error_figure = [&](const std::string& png, const std::string& column,
@@ -425,7 +428,7 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
       gp << "\n";
     }
     gp << "unset multiplot\n";
-    report::RunGnuplot(gp.str(), dir);
+    scripts.push_back(gp.str());
   };
   error_figure("comparison_altitude_error.png", "altitude_error_", "|h_e| = |h - h_d|", 0.0);
   error_figure("comparison_position_error.png", "position_error_", "||xi_d - xi||",
@@ -442,7 +445,7 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
        << names[i] << "' noenhanced";
   }
   gp << "\n";
-  report::RunGnuplot(gp.str(), dir);
+  scripts.push_back(gp.str());
 
   // The horizontal paths of a waypoint mission, from each controller's own log.csv (written by
   // the runner into <controller>/ beside this directory's log) and the buildings.
@@ -480,8 +483,9 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
     }
     gp << "\n";
     WriteWaypointsCsv(dir, flights.front());
-    report::RunGnuplot(gp.str(), dir);
+    scripts.push_back(gp.str());
   }
+  report::RunGnuplot(scripts, dir);
   return log;
 }
 

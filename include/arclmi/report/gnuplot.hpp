@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace arclmi::report {
 
@@ -13,6 +14,11 @@ namespace arclmi::report {
 /// Runs `script` with gnuplot in `workdir` (relative file names in the script resolve there).
 /// Throws std::runtime_error with gnuplot's own error output if it fails.
 void RunGnuplot(const std::string& script, const std::filesystem::path& workdir);
+
+/// Runs several figure scripts in ONE gnuplot process, each from gnuplot's defaults (`reset`
+/// between them, the previous PNG closed): gnuplot's start-up (~0.3 s, fonts and cairo) costs
+/// more than drawing a figure, so a directory's figures are drawn together. Throws as RunGnuplot.
+void RunGnuplot(const std::vector<std::string>& scripts, const std::filesystem::path& workdir);
 
 /// The first lines of a script for one PNG figure: pngcairo terminal, size in pixels,
 /// a readable font, grid, key outside the data, and the CSV separator.

@@ -1,0 +1,86 @@
+// Figures through gnuplot: one process for several figures draws exactly what each script draws
+// alone (every script starts from gnuplot's defaults), and a failing script is an error.
+#include "arclmi/report/gnuplot.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() /
+                     ("arclmi_gnuplot_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string Bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A figure that changes lasting state (log scale, range, an object, multiplot) and one that does
+// not set them: drawn after the first in the same process, the second must not inherit them.
+std::string StatefulFigure(const std::string& png) {
+  return arclmi::report::GnuplotPngPreamble(png, 400, 300) +
+         "set logscale y\nset yrange [0.1:100]\nset object 1 rect from 1,1 to 2,2\n"
+         "set multiplot layout 2,1\nplot 'data.csv' using 1:2 with lines\n"
+         "plot 'data.csv' using 1:3 with lines\nunset multiplot\n";
+}
+std::string PlainFigure(const std::string& png) {
+  return arclmi::report::GnuplotPngPreamble(png, 400, 300) +
+         "plot 'data.csv' using 1:2 with lines title 'x^2'\n";
+}
+
+void WriteData(const fs::path& dir) {
+  std::ofstream f(dir / "data.csv");
+  f << "t,a,b\n";
+  for (int i = 1; i <= 20; ++i) f << i << "," << i * i << "," << 100.0 / i << "\n";
+}
+
+TEST(Gnuplot, OneProcessDrawsWhatEachScriptDrawsAlone) {
+  if (!arclmi::report::GnuplotAvailable()) GTEST_SKIP() << "gnuplot not on PATH";
+  const fs::path alone = FreshDir("alone"), batch = FreshDir("batch");
+  WriteData(alone);
+  WriteData(batch);
+  arclmi::report::RunGnuplot(StatefulFigure("a.png"), alone);
+  arclmi::report::RunGnuplot(PlainFigure("b.png"), alone);
+  arclmi::report::RunGnuplot({StatefulFigure("a.png"), PlainFigure("b.png")}, batch);
+  for (const char* png : {"a.png", "b.png"}) {
+    ASSERT_TRUE(fs::exists(batch / png)) << png;
+    EXPECT_GT(fs::file_size(batch / png), 1000u) << png;
+    EXPECT_EQ(Bytes(alone / png), Bytes(batch / png)) << png << " differs when drawn in a batch";
+  }
+  // The plain figure really differs from one drawn with the first one's state left over.
+  const fs::path leftover = FreshDir("leftover");
+  WriteData(leftover);
+  arclmi::report::RunGnuplot(StatefulFigure("a.png") + PlainFigure("b.png"), leftover);
+  EXPECT_NE(Bytes(alone / "b.png"), Bytes(leftover / "b.png"));
+  EXPECT_FALSE(fs::exists(batch / ".figure.gp"));  // the script file is removed
+}
+
+TEST(Gnuplot, AFailingScriptInABatchIsAnError) {
+  if (!arclmi::report::GnuplotAvailable()) GTEST_SKIP() << "gnuplot not on PATH";
+  const fs::path dir = FreshDir("fail");
+  WriteData(dir);
+  try {
+    arclmi::report::RunGnuplot({PlainFigure("ok.png"), "plot 'no-such-file.csv' using 1:2\n"}, dir);
+    FAIL() << "a failing script was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-file.csv"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(arclmi::report::RunGnuplot(std::vector<std::string>{}, dir));  // nothing to do
+}
+
+}  // namespace
