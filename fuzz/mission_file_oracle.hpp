@@ -53,17 +53,17 @@ class FiniteCheck {
 };
 
 inline void CheckParams(FiniteCheck& f, const vehicle::QuadrotorParams& p) {
-  for (double v : {p.mass_kg, p.g_mps2, p.ixx_kgm2, p.iyy_kgm2, p.izz_kgm2, p.ixz_kgm2, p.i_r_kgm2,
-                   p.k_t_ns2, p.b_nms2, p.l_phi_f_m, p.l_phi_b_m, p.l_theta_f_m, p.l_theta_b_m,
-                   p.k_s_kg_per_m, p.k_u_kg_per_m, p.k_m_per_s, p.omega_min_radps,
-                   p.omega_max_radps})
+  for (double v :
+       {p.mass_kg, p.g_mps2, p.ixx_kgm2, p.iyy_kgm2, p.izz_kgm2, p.ixz_kgm2, p.i_r_kgm2, p.k_t_ns2,
+        p.b_nms2, p.l_phi_f_m, p.l_phi_b_m, p.l_theta_f_m, p.l_theta_b_m, p.k_s_kg_per_m,
+        p.k_u_kg_per_m, p.k_m_per_s, p.omega_min_radps, p.omega_max_radps})
     f("vehicle parameter", v);
 }
 
 inline void CheckAttitude(FiniteCheck& f, const autopilot::AttitudeChannelConfig& c) {
-  for (double v : {c.alpha_per_s, c.epsilon, c.delta_radps2, c.coefficient_spread,
-                   c.input_gain_min_ratio, c.input_gain_max_ratio, c.gamma_coefficients,
-                   c.gamma_input_gain})
+  for (double v :
+       {c.alpha_per_s, c.epsilon, c.delta_radps2, c.coefficient_spread, c.input_gain_min_ratio,
+        c.input_gain_max_ratio, c.gamma_coefficients, c.gamma_input_gain})
     f("attitude channel value", v);
 }
 
@@ -96,9 +96,8 @@ inline std::optional<std::string> NonFinite(const scenario::FlightConfig& c) {
   CheckPosition(f, a.east);
   if (const auto* plan = std::get_if<scenario::WaypointPlan>(&c.reference)) {
     const guidance::GuidanceConfig& g = plan->config;
-    for (double v : {g.trajectory.fixed_a_per_s, g.trajectory.a_min_per_s,
-                     g.trajectory.a_max_per_s, g.heading_a_per_s, g.reached_radius_m,
-                     g.heading_min_horizontal_m})
+    for (double v : {g.trajectory.fixed_a_per_s, g.trajectory.a_min_per_s, g.trajectory.a_max_per_s,
+                     g.heading_a_per_s, g.reached_radius_m, g.heading_min_horizontal_m})
       f("guidance value", v);
     for (const guidance::Waypoint& w : plan->waypoints) {
       for (double v : {w.north_m, w.east_m, w.altitude_m, w.hold_s, w.action_delay_s})
@@ -106,8 +105,8 @@ inline std::optional<std::string> NonFinite(const scenario::FlightConfig& c) {
     }
   } else {
     const auto& s = std::get<guidance::SinusoidalAltitudeReference>(c.reference);
-    for (double v : {s.north_m, s.east_m, s.mean_altitude_m, s.amplitude_m, s.omega_radps,
-                     s.psi_rad})
+    for (double v :
+         {s.north_m, s.east_m, s.mean_altitude_m, s.amplitude_m, s.omega_radps, s.psi_rad})
       f("reference value", v);
   }
   const env::WindFieldOptions& w = c.wind;
@@ -136,8 +135,8 @@ inline std::optional<std::string> NonFinite(const scenario::FlightConfig& c) {
   f.Vec("start position", c.initial_p_N_m);
   f.Vec("start velocity", c.initial_v_N_mps);
   f("start.psi", c.initial_psi_rad);
-  for (double v : {c.duration_s, c.plant_dt_s, c.controller_rate_hz, c.log_period_s,
-                   c.max_tilt_deg, c.ground_altitude_m, c.claimed_max_position_error_m})
+  for (double v : {c.duration_s, c.plant_dt_s, c.controller_rate_hz, c.log_period_s, c.max_tilt_deg,
+                   c.ground_altitude_m, c.claimed_max_position_error_m})
     f("simulation value", v);
   if (c.gust_window_s) {
     f("metrics.gust_window_s", c.gust_window_s->first);
@@ -205,8 +204,8 @@ inline std::optional<std::string> CheckMissionText(const std::string& text) {
       // FlyMission reserves duration_s / log_period_s log rows before it flies.
       const double rows = f.duration_s / f.log_period_s;
       if (!(rows <= steps + 1.0 && rows <= config::kMaxLogRows))
-        return "accepted a log of " + std::to_string(rows) + " rows for " +
-               std::to_string(steps) + " plant steps";
+        return "accepted a log of " + std::to_string(rows) + " rows for " + std::to_string(steps) +
+               " plant steps";
       if (const auto* plan = std::get_if<scenario::WaypointPlan>(&f.reference)) {
         const guidance::WaypointGuidance g(plan->config, plan->waypoints, 0.0, f.initial_p_N_m,
                                            f.initial_v_N_mps, f.initial_psi_rad);

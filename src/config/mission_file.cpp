@@ -259,13 +259,13 @@ MissionFile ReadMissionFile(const YamlView& root) {
     s->CheckKeys({"duration_s", "plant_dt_s", "controller_rate_hz", "log_period_s", "max_tilt_deg",
                   "ground_altitude_m"});
     c.duration_s = s->Double("duration_s", c.duration_s, {0.0, 1e6, true, false, "s"});
-    c.plant_dt_s =
-        s->Double("plant_dt_s", c.plant_dt_s, {kMinPlantDtS, 0.01, false, false, "s"});
+    c.plant_dt_s = s->Double("plant_dt_s", c.plant_dt_s, {kMinPlantDtS, 0.01, false, false, "s"});
     // At least one plant step (a shorter duration rounds to a flight of no step at all).
     if (s->Has("duration_s") && c.duration_s < c.plant_dt_s) {
       throw s->Child("duration_s")
-          .Error("duration_s = " + FormatNumber(c.duration_s) + " is shorter than one plant step (" +
-                 FormatNumber(c.plant_dt_s) + "); allowed: value >= plant_dt_s [s]");
+          .Error("duration_s = " + FormatNumber(c.duration_s) +
+                 " is shorter than one plant step (" + FormatNumber(c.plant_dt_s) +
+                 "); allowed: value >= plant_dt_s [s]");
     }
     c.controller_rate_hz =
         s->Double("controller_rate_hz", c.controller_rate_hz, {1.0, kInf, false, false, "Hz"});
@@ -285,10 +285,12 @@ MissionFile ReadMissionFile(const YamlView& root) {
     // The runner reserves duration_s / log_period_s rows up front and logs at most once a plant
     // step: a shorter period only over-allocates (1e-300 s: a size_t overflow).
     if (c.log_period_s < c.plant_dt_s || c.duration_s / c.log_period_s > kMaxLogRows) {
-      const YamlView at = s->Has("log_period_s") ? s->Child("log_period_s") : s->Child("duration_s");
-      throw at.Error("log_period_s = " + FormatNumber(c.log_period_s) + " s with duration_s = " +
-                     FormatNumber(c.duration_s) + " s; allowed: plant_dt_s (" +
-                     FormatNumber(c.plant_dt_s) + ") <= log_period_s and duration_s / log_period_s <= " +
+      const YamlView at =
+          s->Has("log_period_s") ? s->Child("log_period_s") : s->Child("duration_s");
+      throw at.Error("log_period_s = " + FormatNumber(c.log_period_s) +
+                     " s with duration_s = " + FormatNumber(c.duration_s) +
+                     " s; allowed: plant_dt_s (" + FormatNumber(c.plant_dt_s) +
+                     ") <= log_period_s and duration_s / log_period_s <= " +
                      FormatNumber(kMaxLogRows) + " rows [s]");
     }
     c.max_tilt_deg = s->Double("max_tilt_deg", c.max_tilt_deg, {0.0, 180.0, true, false, "deg"});

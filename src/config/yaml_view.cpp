@@ -56,8 +56,8 @@ std::string Location(const std::string& file, int line, int column) {
   return out;
 }
 
-std::string ComposeMessage(const std::string& file, int line, int column, const std::string& key_path,
-                           const std::string& message) {
+std::string ComposeMessage(const std::string& file, int line, int column,
+                           const std::string& key_path, const std::string& message) {
   std::string out = Location(file, line, column) + ": ";
   if (!key_path.empty()) out += key_path + ": ";
   return out + message;
@@ -222,12 +222,14 @@ double YamlView::AsDouble(const Range& range) const {
   if (used == 0 || used != s.size()) {
     throw Error("expected a number (" + range.Describe() + "), " + Found());
   }
-  if (!range.Contains(v)) throw Error("value " + s + " is out of range; allowed: " + range.Describe());
+  if (!range.Contains(v))
+    throw Error("value " + s + " is out of range; allowed: " + range.Describe());
   return v;
 }
 
 long YamlView::AsInt(long min, long max) const {
-  const std::string allowed = "an integer " + std::to_string(min) + " <= value <= " + std::to_string(max);
+  const std::string allowed =
+      "an integer " + std::to_string(min) + " <= value <= " + std::to_string(max);
   if (!node_.IsScalar()) throw Error("expected " + allowed + ", " + Found());
   const std::string& s = node_.Scalar();
   long v = 0;
@@ -272,14 +274,16 @@ std::string YamlView::AsEnum(std::initializer_list<std::string_view> choices) co
 Eigen::VectorXd YamlView::AsVector(std::optional<std::size_t> length, const Range& range) const {
   if (!node_.IsSequence()) {
     throw Error("expected a list of numbers" +
-                (length ? " of length " + std::to_string(*length) : std::string()) + ", " + Found());
+                (length ? " of length " + std::to_string(*length) : std::string()) + ", " +
+                Found());
   }
   if (length && node_.size() != *length) {
     throw Error("expected a list of " + std::to_string(*length) + " numbers, " + Found());
   }
   const auto elems = Elements();
   Eigen::VectorXd v(static_cast<Eigen::Index>(elems.size()));
-  for (std::size_t i = 0; i < elems.size(); ++i) v(static_cast<Eigen::Index>(i)) = elems[i].AsDouble(range);
+  for (std::size_t i = 0; i < elems.size(); ++i)
+    v(static_cast<Eigen::Index>(i)) = elems[i].AsDouble(range);
   return v;
 }
 
@@ -297,12 +301,13 @@ Eigen::MatrixXd YamlView::AsMatrix() const {
     values.push_back(r.AsVector());
     if (values.size() == 1) cols = static_cast<std::size_t>(values.back().size());
     if (static_cast<std::size_t>(values.back().size()) != cols || cols == 0) {
-      throw r.Error("row has " + std::to_string(values.back().size()) + " entries, the first row has " +
-                    std::to_string(cols));
+      throw r.Error("row has " + std::to_string(values.back().size()) +
+                    " entries, the first row has " + std::to_string(cols));
     }
   }
   Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols));
-  for (std::size_t i = 0; i < rows.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = values[i].transpose();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    m.row(static_cast<Eigen::Index>(i)) = values[i].transpose();
   return m;
 }
 

@@ -136,8 +136,8 @@ TEST(MissionFile, BrokenFilesAreLocatedAndPrecise) {
       {std::string(kMinimal) + "simulation: {plant_dt_s: 0.001, controller_rate_hz: 300}\n",
        "simulation.controller_rate_hz", "1/plant_dt_s = 1000 Hz"},
       // a log the runner cannot reserve: 1e-300 s overflowed size_t, 1e6 s at 0.01 s is 28 GB
-      {std::string(kMinimal) + "simulation: {log_period_s: 1e-300}\n",
-       "simulation.log_period_s", "plant_dt_s (0.001) <= log_period_s"},
+      {std::string(kMinimal) + "simulation: {log_period_s: 1e-300}\n", "simulation.log_period_s",
+       "plant_dt_s (0.001) <= log_period_s"},
       {std::string(kMinimal) + "simulation: {duration_s: 1e6}\n", "simulation.duration_s",
        "duration_s / log_period_s <= 1e+06 rows"},
   };
