@@ -216,6 +216,17 @@ TEST(MissionFile, FuzzRegressionsAndSeedsPassTheFuzzOracle) {
     }
   }
   EXPECT_GT(regressions, 0u);  // the findings are there to be replayed
+  // The seeds not named broken-* are valid missions, so the fuzzer starts deep in the parser.
+  std::size_t valid = 0;
+  for (const fs::directory_entry& e :
+       fs::directory_iterator(fs::path(ARCLMI_SOURCE_DIR) / "fuzz/corpus/mission_file")) {
+    if (e.path().filename().string().rfind("broken-", 0) == 0) continue;
+    EXPECT_NO_THROW((void)config::ReadMissionFile(
+        config::YamlView::LoadString(ReadBytes(e.path()), e.path().string())))
+        << e.path();
+    ++valid;
+  }
+  EXPECT_GE(valid, 3u);
 }
 
 // The oracle itself: it accepts located errors and valid files, flags an unlocated message.
