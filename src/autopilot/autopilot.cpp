@@ -415,8 +415,10 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   }
   cmd.torque_B_Nm << out[kRoll].u, out[kPitch].u, out[kYaw].u;
 
-  // --- Motor mixing (3.19), clamped to the rotor limits (errata 14).
-  const vehicle::RotorCommand rc = vehicle::MixToRotorSpeeds(thrust, cmd.torque_B_Nm, model_, inverse_mixing_);
+  // --- Motor mixing (3.19), yaw de-prioritised at the rotor limits, then clamped (errata 14).
+  const vehicle::RotorCommand rc =
+      vehicle::MixToRotorSpeedsYawLast(thrust, cmd.torque_B_Nm, model_, inverse_mixing_);
+  cmd.yaw_torque_fraction = rc.yaw_fraction;
   cmd.omega_cmd_radps = rc.omega_radps;
   cmd.rotor_saturated = rc.saturated;
   cmd.any_rotor_saturated = rc.AnySaturated();
@@ -461,7 +463,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
                     &state_.filter(i, 0), &state_.filter(i, 1));
     }
   }
-  state_.tau_psi_prev_nm = out[kYaw].u;
+  state_.tau_psi_prev_nm = rc.yaw_fraction * out[kYaw].u;  // the yaw torque the rotors realise
   cmd.valid = true;
   state_.last_command = cmd;
   state_.has_command = true;

@@ -124,6 +124,39 @@ RotorCommand MixToRotorSpeeds(double thrust_newton, const Vector3d& tau_B,
   return cmd;
 }
 
+RotorCommand MixToRotorSpeedsYawLast(double thrust_newton, const Vector3d& tau_B,
+                                     const QuadrotorParams& params,
+                                     const Matrix4d& inverse_mixing) {
+  RotorCommand full = MixToRotorSpeeds(thrust_newton, tau_B, params, inverse_mixing);
+  if (!full.AnySaturated() || !std::isfinite(thrust_newton) || !tau_B.allFinite()) return full;
+  // Omega^2 = a0 + s dy: a0 without yaw, dy the yaw column (3.19) times tau_psi.
+  Vector4d wrench;
+  wrench << thrust_newton, tau_B(0), tau_B(1), 0.0;
+  const Vector4d a0 = inverse_mixing * wrench;
+  const Vector4d dy = inverse_mixing.col(3) * tau_B(2);
+  const double lo = std::max(params.omega_min_radps, 0.0);
+  const double lo_sq = lo * lo, hi_sq = params.omega_max_radps * params.omega_max_radps;
+  double s = 1.0;
+  int binding = -1;
+  for (int i = 0; i < 4; ++i) {
+    if (!(a0(i) >= lo_sq && a0(i) <= hi_sq)) {  // thrust, roll, pitch alone are infeasible
+      s = 0.0;
+      binding = -1;
+      break;
+    }
+    const double room = dy(i) > 0.0 ? hi_sq - a0(i) : lo_sq - a0(i);  // same sign as dy(i)
+    if (dy(i) != 0.0 && a0(i) + s * dy(i) != std::clamp(a0(i) + s * dy(i), lo_sq, hi_sq)) {
+      s = std::clamp(room / dy(i), 0.0, 1.0);
+      binding = i;
+    }
+  }
+  RotorCommand cmd = MixToRotorSpeeds(thrust_newton, Vector3d(tau_B(0), tau_B(1), s * tau_B(2)),
+                                      params, inverse_mixing);
+  cmd.yaw_fraction = s;
+  if (binding >= 0) cmd.saturated[static_cast<std::size_t>(binding)] = true;  // at its limit
+  return cmd;
+}
+
 RotorCommand ClampRotorCommand(const Vector4d& omega_cmd_radps, const QuadrotorParams& params) {
   RotorCommand cmd;
   for (int i = 0; i < 4; ++i) {

@@ -13,3 +13,4 @@ arclmi_add_test(compare_cli_test SOURCES compare_cli_test.cpp LIBS arclmi_report
   nlohmann_json::nlohmann_json)
 add_dependencies(compare_cli_test arclmi)
 arclmi_add_test(example_mission_test SOURCES example_mission_test.cpp LIBS arclmi_scenario)
+arclmi_add_test(banked_turn_test SOURCES banked_turn_test.cpp LIBS arclmi_scenario)

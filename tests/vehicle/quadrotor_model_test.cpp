@@ -224,6 +224,65 @@ TEST(Mixing, RealisesFeasibleWrenchesAndFlagsInfeasibleOnes) {
   EXPECT_TRUE(nan.omega_radps.allFinite());
 }
 
+// The survey-drop crash (docs in the report of this fix): in a banked turn the yaw channel asked
+// for more yaw torque than the rotors have (0.1 N m at hover thrust), and the per-rotor clamp
+// turned that into lost roll and pitch torque. With yaw mixed last, thrust, roll and pitch are
+// realised exactly and yaw gets the largest share that fits.
+TEST(Mixing, YawLastKeepsThrustRollPitchAndRealisesTheLargestFeasibleYaw) {
+  const QuadrotorParams p = IrisTable31();
+  const Matrix4d Minv = InverseMixingMatrix(p);
+  const double hi_sq = p.omega_max_radps * p.omega_max_radps;
+  // The wrench of seed 3 at 42.42 s: hover thrust of the bare vehicle, a roll and pitch torque,
+  // 0.12 N m of yaw.
+  const double T = 12.8;
+  const Vector3d tau(0.15, -0.05, 0.12);
+  const RotorCommand plain = MixToRotorSpeeds(T, tau, p, Minv);
+  ASSERT_TRUE(plain.AnySaturated());  // the case of interest: the full yaw does not fit
+  const RotorWrench lost = RotorWrenchFromSpeeds(plain.omega_radps, p);
+  // The per-rotor clamp misses the roll torque by more than a tenth: the failure mode.
+  EXPECT_GT(std::abs(lost.tau_B(0) - tau(0)), 0.1 * std::abs(tau(0)));
+
+  const RotorCommand c = MixToRotorSpeedsYawLast(T, tau, p, Minv);
+  ASSERT_GT(c.yaw_fraction, 0.0);
+  ASSERT_LT(c.yaw_fraction, 1.0);
+  EXPECT_TRUE(c.AnySaturated());  // a rotor sits at its limit: reported
+  const RotorWrench got = RotorWrenchFromSpeeds(c.omega_radps, p);
+  constexpr double kWrenchTol = 1e-9;  // [N, N m] sqrt and back on ~1e5 rad^2/s^2
+  EXPECT_NEAR(got.thrust_newton, T, kWrenchTol * T);
+  EXPECT_NEAR(got.tau_B(0), tau(0), kWrenchTol);
+  EXPECT_NEAR(got.tau_B(1), tau(1), kWrenchTol);
+  EXPECT_NEAR(got.tau_B(2), c.yaw_fraction * tau(2), kWrenchTol);
+  // The largest fraction: one rotor is at a limit, and 1 % more yaw would push it past.
+  const Vector4d sq = c.omega_radps.cwiseAbs2();
+  const double at_limit = std::min(sq.minCoeff(), hi_sq - sq.maxCoeff());
+  EXPECT_LT(at_limit, 1e-6 * hi_sq);
+  Vector4d wrench;
+  wrench << T, tau(0), tau(1), 1.01 * c.yaw_fraction * tau(2);
+  const Vector4d more = Minv * wrench;
+  EXPECT_TRUE(more.minCoeff() < 0.0 || more.maxCoeff() > hi_sq);
+
+  // Nothing saturates: bit for bit the plain mixer.
+  const Vector3d small(0.02, -0.01, 0.002);
+  const RotorCommand a = MixToRotorSpeeds(T, small, p, Minv), b = MixToRotorSpeedsYawLast(T, small, p, Minv);
+  EXPECT_FALSE(a.AnySaturated());
+  EXPECT_EQ(a.omega_radps, b.omega_radps);
+  EXPECT_EQ(b.yaw_fraction, 1.0);
+
+  // Thrust and roll alone infeasible: yaw is dropped, the rest clamped as by the plain mixer.
+  const Vector3d big_roll(0.5, 0.0, 0.05);
+  const RotorCommand d = MixToRotorSpeedsYawLast(2.0, big_roll, p, Minv);
+  const RotorCommand e = MixToRotorSpeeds(2.0, Vector3d(0.5, 0.0, 0.0), p, Minv);
+  EXPECT_EQ(d.yaw_fraction, 0.0);
+  EXPECT_EQ(d.omega_radps, e.omega_radps);
+  EXPECT_EQ(d.saturated, e.saturated);
+
+  // NaN never propagates.
+  const RotorCommand nan = MixToRotorSpeedsYawLast(std::numeric_limits<double>::quiet_NaN(),
+                                                   Vector3d::Zero(), p, Minv);
+  EXPECT_TRUE(nan.AnySaturated());
+  EXPECT_TRUE(nan.omega_radps.allFinite());
+}
+
 TEST(Mixing, ClampRotorCommandFlagsEachLimit) {
   QuadrotorParams p = IrisTable31();
   p.omega_min_radps = 100.0;

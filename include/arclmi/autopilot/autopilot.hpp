@@ -232,6 +232,9 @@ struct Command {
   Eigen::Vector3d euler_raw_cmd_rad = Eigen::Vector3d::Zero();
   Eigen::Vector2d u2_u4 = Eigen::Vector2d::Zero();  ///< [-] intermediate inputs of (3.69)
   double mass_estimate_kg = 0.0;                    ///< [kg] 1 / c_m_hat of the altitude channel
+  /// [-] fraction of torque_B_Nm(2) the mixer realised (< 1 only when the full yaw torque would
+  /// push a rotor past a limit: vehicle::MixToRotorSpeedsYawLast).
+  double yaw_torque_fraction = 1.0;
   bool any_rotor_saturated = false;
   std::array<bool, 4> rotor_saturated{};
   bool tilt_saturated = false;  ///< (3.79) or an asin clamp was active
@@ -251,7 +254,7 @@ struct AutopilotState {
   double filter_dt_s = 0.0;              ///< [s] the step the cached decays below belong to
   double filter_decay_roll_pitch = 1.0;  ///< exp(-w dt) for phi, theta
   double filter_decay_yaw = 1.0;         ///< exp(-w dt) for psi
-  double tau_psi_prev_nm = 0.0;          ///< [N m] last yaw torque (roll's cross-term compensation)
+  double tau_psi_prev_nm = 0.0;  ///< [N m] last yaw torque realised (roll's cross-term compensation)
   Command last_command;
   bool has_command = false;
 };

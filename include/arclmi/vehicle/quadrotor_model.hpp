@@ -89,6 +89,9 @@ struct QuadrotorDerivedParams {
 struct RotorCommand {
   Eigen::Vector4d omega_radps = Eigen::Vector4d::Zero();  ///< [rad/s] clamped commands
   std::array<bool, 4> saturated{};  ///< rotor i was clamped (at either limit, or Omega_i^2 < 0)
+  /// [-] fraction of the commanded yaw torque realised: 1 except in MixToRotorSpeedsYawLast()
+  /// when the full yaw torque would push a rotor past a limit.
+  double yaw_fraction = 1.0;
   [[nodiscard]] bool AnySaturated() const {
     return saturated[0] || saturated[1] || saturated[2] || saturated[3];
   }
@@ -103,6 +106,20 @@ struct RotorCommand {
 [[nodiscard]] RotorCommand MixToRotorSpeeds(double thrust_newton, const Eigen::Vector3d& tau_B,
                                             const QuadrotorParams& params,
                                             const Eigen::Matrix4d& inverse_mixing);
+
+/// Motor mixing (3.19) with yaw de-prioritised at the rotor limits (as PX4's mixer does): thrust T
+/// [N] and the roll and pitch torques are mixed first; the yaw torque tau_B(2) [N m] is then
+/// scaled by the largest yaw_fraction in [0, 1] that keeps every Omega_i^2 inside
+/// [omega_min^2, omega_max^2]. Yaw acts through the drag coefficient b alone (b / k_t = 6.6 mm
+/// against 0.21 m roll arms for Table 3.1), so a yaw demand past the limit would otherwise pin a
+/// diagonal rotor pair at its limits and take the roll and pitch authority the vehicle needs to
+/// stay up. When thrust, roll and pitch alone already violate a limit the yaw torque is dropped
+/// (yaw_fraction 0) and the rest is clamped per rotor as in MixToRotorSpeeds(). Identical to
+/// MixToRotorSpeeds() whenever that saturates no rotor. Never throws.
+[[nodiscard]] RotorCommand MixToRotorSpeedsYawLast(double thrust_newton,
+                                                   const Eigen::Vector3d& tau_B,
+                                                   const QuadrotorParams& params,
+                                                   const Eigen::Matrix4d& inverse_mixing);
 
 /// Clamps commanded speeds [rad/s] to [omega_min, omega_max] and flags the clamped rotors; a NaN
 /// command becomes omega_min (flagged). This is what the plant applies before the motor lag.

@@ -1,0 +1,64 @@
+// Regression: the ARC-LMI quadrotor turning its heading while banked against a strong wind.
+// A survey at 8 m in a 2 m/s westerly with Dryden turbulence crashed (tilt > 90 deg) right after
+// the turn at (N 0, E 6) for Dryden seeds 3, 8, 17 and 18: the yaw channel asked for more yaw
+// torque than the rotors have, the per-rotor clamp (3.19) then pinned a diagonal pair at its
+// limits and took the roll and pitch torque. The fix mixes yaw last
+// (vehicle::MixToRotorSpeedsYawLast); each of these flights must now stay up and reach the
+// waypoints it reached before the crash and beyond.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "arclmi/config/mission_file.hpp"
+#include "arclmi/scenario/flight.hpp"
+
+namespace arclmi::scenario {
+namespace {
+
+// /work/briefs/survey-drop.yaml of the report, with the Dryden seed as a parameter.
+std::string SurveyDrop(int seed) {
+  return R"(name: survey-drop
+vehicle: iris
+payload: {mass_kg: 0.3}
+wind:
+  constant: {speed_mps: 2.0, from_deg: 270}
+  turbulence: {model: dryden, spec: mil-f-8785c, seed: )" +
+         std::to_string(seed) + R"(}
+  gusts:
+    - {start_s: 30, end_s: 34, peak_ned_mps: [0, 0, 4], rise_s: 1, fall_s: 1}
+controller:
+  type: arc-lmi
+  altitude: {gamma_c_m: 5}
+waypoints:
+  - {n_m: 0,  e_m: 0,  h_m: 8}
+  - {n_m: 6,  e_m: 0,  h_m: 8}
+  - {n_m: 6,  e_m: 6,  h_m: 8, hold_s: 4, action: release-payload, action_delay_s: 2}
+  - {n_m: 0,  e_m: 6,  h_m: 8}
+  - {n_m: 0,  e_m: 0,  h_m: 8, hold_s: 2}
+start: {n_m: 0, e_m: 0, h_m: 10}
+simulation: {duration_s: 60, plant_dt_s: 0.001, controller_rate_hz: 1000}
+)";
+}
+
+TEST(BankedTurn, SurveyDropSeedsThatCrashedInTheTurnStayUp) {
+  for (int seed : {3, 8, 17, 18}) {
+    SCOPED_TRACE("Dryden seed " + std::to_string(seed));
+    const config::MissionFile m = config::ReadMissionFile(
+        config::YamlView::LoadString(SurveyDrop(seed), "survey-drop.yaml"));
+    ASSERT_EQ(m.flights.size(), 1u);
+    const FlightResult r = FlyMission(m.flights[0]);
+    EXPECT_EQ(r.metrics.status, FlightStatus::kOk) << r.metrics.reason;
+    // Every waypoint reached, including the one after the turn (the crash came 1-3 s after
+    // waypoint 3; the 60 s budget may end during the final hold in strong turbulence).
+    EXPECT_EQ(r.metrics.waypoints_reached, 5u) << r.metrics.reason;
+    // Bounded attitude and tracking: well below the 45 deg tilt command limit plus margin, and
+    // the 0.25 m reach radius plus the turbulence excursions the other seeds show (<= 0.26 m).
+    constexpr double kMaxTiltDeg = 60.0;     // [deg] the crashes went past 90
+    constexpr double kMaxPositionErrorM = 0.5;  // [m] the crashes reached 2.2-3 m first
+    EXPECT_LT(r.metrics.max_tilt_deg, kMaxTiltDeg);
+    EXPECT_LT(r.metrics.max_position_error_m, kMaxPositionErrorM);
+  }
+}
+
+}  // namespace
+}  // namespace arclmi::scenario
