@@ -408,7 +408,20 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
     std::ostringstream why;
     if (waypoints && !waypoints->completed()) {
       why << "ran " << loop.t_s << " s; reached " << m.waypoints_reached << " of "
-          << m.waypoints_total << " waypoints (not completed)";
+          << m.waypoints_total << " waypoints";
+      // Every waypoint reached but the mission not complete: the last hold did not end in time.
+      const auto& events = result.events;
+      const auto last = std::find_if(events.rbegin(), events.rend(), [&](const auto& e) {
+        return e.kind == guidance::GuidanceEvent::Kind::kReached &&
+               e.waypoint + 1 == m.waypoints_total;
+      });
+      if (last != events.rend()) {
+        const auto& plan = std::get<WaypointPlan>(config.reference);
+        why << ", the last at " << last->t_s << " s, but its " << plan.waypoints.back().hold_s
+            << " s hold had not ended by " << config.duration_s << " s";
+      } else {
+        why << " (not completed)";
+      }
     } else {
       why << "ran " << loop.t_s << " s" << (waypoints ? "; every waypoint reached" : "");
     }

@@ -158,6 +158,27 @@ TEST(MissionStatus, ImpossiblePayloadCrashesAndKeepsTheLogUpToIt) {
   EXPECT_EQ(j["payload_mass_kg"], kImpossiblePayloadKg);
 }
 
+TEST(MissionStatus, ALastHoldCutShortIsNotCompletedAndSaysWhy) {
+  FlightConfig c = PackageDeliveryConfig();
+  const FlightResult full = FlyMission(c);
+  ASSERT_TRUE(full.metrics.completed);
+  double last_reached_s = -1.0;
+  for (const auto& e : full.events) {
+    if (e.kind == guidance::GuidanceEvent::Kind::kReached && e.waypoint == 3) last_reached_s = e.t_s;
+  }
+  ASSERT_GT(last_reached_s, 0.0);
+  // Stop 1 s into the last waypoint's 3 s hold: every waypoint reached, the mission unfinished.
+  c.duration_s = last_reached_s + 1.0;
+  const FlightResult cut = FlyMission(c);
+  EXPECT_EQ(cut.metrics.status, FlightStatus::kOk);
+  EXPECT_FALSE(cut.metrics.completed);
+  EXPECT_EQ(cut.metrics.waypoints_reached, 4u);
+  EXPECT_NE(cut.metrics.reason.find("reached 4 of 4 waypoints, the last at"), std::string::npos)
+      << cut.metrics.reason;
+  EXPECT_NE(cut.metrics.reason.find("its 3 s hold had not ended"), std::string::npos)
+      << cut.metrics.reason;
+}
+
 TEST(MissionStatus, StatusNames) {
   EXPECT_STREQ(RunStatus(FlightStatus::kOk), "completed");
   EXPECT_STREQ(RunStatus(FlightStatus::kNonFiniteState), "crashed");
