@@ -20,11 +20,9 @@ namespace {
 
 struct CompareFlags {
   std::string mission;
-  std::string out;
   std::vector<std::string> controllers;
   std::vector<std::uint64_t> seeds;
-  bool no_plots = false, no_report = false, mat = false;
-  double payload_kg = 0.0;
+  RunOutputFlags output;
 };
 
 // The base flight and the file's own controller list (empty for a built-in mission), or nullopt
@@ -66,7 +64,8 @@ void RegisterCompareCommand(CLI::App& app) {
                   "mission (" +
                       builtin + ") [path or name]")
       ->required();
-  cmd->add_option("--out", f->out, "Output directory (replaced atomically) [path]")->required();
+  cmd->add_option("--out", f->output.out, "Output directory (replaced atomically) [path]")
+      ->required();
   cmd->add_option("--controllers", f->controllers,
                   "Controllers to fly, comma-separated, distinct, in table order: arc-lmi, "
                   "direct-adaptive, drc [-]; default: the file's controller list when it names "
@@ -78,18 +77,19 @@ void RegisterCompareCommand(CLI::App& app) {
                   "every seed (needs turbulence in the mission's wind); default: the mission's "
                   "own wind, one flight per controller")
       ->delimiter(',');
-  auto* payload =
-      cmd->add_option("--payload-kg", f->payload_kg,
+  f->output.payload =
+      cmd->add_option("--payload-kg", f->output.payload_kg,
                       "Payload mass [kg], >= 0, for every flight (default: the mission's)")
           ->check(CLI::Range(0.0, 1000.0));
-  cmd->add_flag("--no-plots", f->no_plots, "Skip the PNG figures (default: write them)");
-  cmd->add_flag("--no-report", f->no_report, "Skip the report.html files (default: write them)");
-  cmd->add_flag("--mat", f->mat,
+  cmd->add_flag("--no-plots", f->output.no_plots, "Skip the PNG figures (default: write them)");
+  cmd->add_flag("--no-report", f->output.no_report,
+                "Skip the report.html files (default: write them)");
+  cmd->add_flag("--mat", f->output.mat,
                 "Also write log.mat (MATLAB/Octave) beside every log.csv; default: off");
   cmd->footer(
       "Exit status: 0 every flight completed, 1 a flight crashed or was infeasible (the results "
       "are still written), 2 bad flags, 3 bad mission file, 4 I/O error, 130/143 interrupted.");
-  cmd->callback([f, payload] {
+  cmd->callback([f] {
     const std::string who = "arclmi compare";
     std::optional<Base> base = LoadBase(who, f->mission);
     if (!base) return;
@@ -109,12 +109,7 @@ void RegisterCompareCommand(CLI::App& app) {
       PendingExitCode() = kExitUsage;
       return;
     }
-    scenario::MissionRunOptions options;
-    options.out_dir = f->out;
-    options.plots = !f->no_plots;
-    options.html_report = !f->no_report;
-    options.mat = f->mat;
-    if (payload->count() > 0) options.payload_mass_kg = f->payload_kg;
+    const scenario::MissionRunOptions options = f->output.Options();
     const std::string name = base->name;
     auto flight = std::make_shared<scenario::FlightConfig>(base->flight);
     RunAndReport(who + " " + name, name, options,
@@ -122,7 +117,8 @@ void RegisterCompareCommand(CLI::App& app) {
                    return scenario::RunComparison(name, *flight, plan, o);
                  });
     if (PendingExitCode() == kExitOk || PendingExitCode() == kExitRunFailed)
-      std::cout << "table: " << (std::filesystem::path(f->out) / "comparison.md").string() << "\n";
+      std::cout << "table: " << (std::filesystem::path(f->output.out) / "comparison.md").string()
+                << "\n";
   });
 }
 

@@ -170,27 +170,28 @@ void AddQuadrotorMission(CLI::App& run) {
 
 void AddMissionFileMode(CLI::App& run) {
   struct FileFlags {
-    std::string file, out;
-    bool no_plots = false, no_report = false, mat = false;
-    double payload_kg = 0.0;
+    std::string file;
+    RunOutputFlags output;
     std::uint64_t seed = 0;
   };
   auto f = std::make_shared<FileFlags>();
   run.add_option("MISSION_FILE", f->file,
                  "Mission file (YAML; scenarios/*.yaml are the shipped missions) [path]");
-  run.add_option("--out", f->out,
+  run.add_option("--out", f->output.out,
                  "With MISSION_FILE: output directory (replaced atomically) [path]");
-  run.add_flag("--no-plots", f->no_plots, "With MISSION_FILE: skip the PNG figures");
-  run.add_flag("--no-report", f->no_report, "With MISSION_FILE: skip report.html");
-  run.add_flag("--mat", f->mat, "With MISSION_FILE: also write log.mat beside every log.csv");
-  auto* payload = run.add_option("--payload-kg", f->payload_kg,
-                                 "With MISSION_FILE: payload mass [kg], >= 0, replacing the file's")
-                      ->check(CLI::Range(0.0, 1000.0));
+  run.add_flag("--no-plots", f->output.no_plots, "With MISSION_FILE: skip the PNG figures");
+  run.add_flag("--no-report", f->output.no_report, "With MISSION_FILE: skip report.html");
+  run.add_flag("--mat", f->output.mat,
+               "With MISSION_FILE: also write log.mat beside every log.csv");
+  f->output.payload =
+      run.add_option("--payload-kg", f->output.payload_kg,
+                     "With MISSION_FILE: payload mass [kg], >= 0, replacing the file's")
+          ->check(CLI::Range(0.0, 1000.0));
   auto* seed = run.add_option("--seed", f->seed,
                               "With MISSION_FILE: Dryden seed [-], replacing the file's (needs "
                               "turbulence in its wind:)");
   CLI::App* self = &run;
-  run.callback([f, payload, seed, self] {
+  run.callback([f, seed, self] {
     if (!self->get_subcommands().empty()) return;  // a built-in mission ran
     if (f->file.empty()) {
       std::cerr << "arclmi run: give a MISSION (arclmi list) or a MISSION_FILE\n";
@@ -198,7 +199,7 @@ void AddMissionFileMode(CLI::App& run) {
       return;
     }
     const std::string who = "arclmi run " + f->file;
-    if (f->out.empty()) {
+    if (f->output.out.empty()) {
       std::cerr << who << ": --out is required\n";
       PendingExitCode() = kExitUsage;
       return;
@@ -216,12 +217,7 @@ void AddMissionFileMode(CLI::App& run) {
         c.wind.turbulence->seed = f->seed;
       }
     }
-    scenario::MissionRunOptions options;
-    options.out_dir = f->out;
-    options.plots = !f->no_plots;
-    options.html_report = !f->no_report;
-    options.mat = f->mat;
-    if (payload->count() > 0) options.payload_mass_kg = f->payload_kg;
+    const scenario::MissionRunOptions options = f->output.Options();
     auto flights = std::make_shared<std::vector<scenario::FlightConfig>>(mission.flights);
     const std::string name = mission.name;
     RunAndReport(who, name, options, [flights, name](const scenario::MissionRunOptions& o) {

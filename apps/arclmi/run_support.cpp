@@ -80,7 +80,6 @@ class ProgressLine {
   std::chrono::steady_clock::time_point last_{};
 };
 
-
 // Runs a quadrotor mission with the progress line and the stop signals, prints its message and
 // sets the exit code (0 completed, 1 failed, 4 I/O, 5 internal, 128 + signal interrupted).
 }  // namespace
@@ -123,6 +122,15 @@ void RunAndReport(
   PendingExitCode() = report.ok ? kExitOk : kExitRunFailed;
 }
 
+scenario::MissionRunOptions RunOutputFlags::Options() const {
+  scenario::MissionRunOptions options;
+  options.out_dir = out;
+  options.plots = !no_plots;
+  options.html_report = !no_report;
+  options.mat = mat;
+  if (payload != nullptr && payload->count() > 0) options.payload_mass_kg = payload_kg;
+  return options;
+}
 
 std::optional<config::MissionFile> LoadMissionFileOrReport(const std::string& who,
                                                            const std::string& path) {

@@ -8,10 +8,23 @@
 #include <optional>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "arclmi/config/mission_file.hpp"
 #include "arclmi/scenario/missions.hpp"
 
 namespace arclmi::app {
+
+/// The output flags of a quadrotor run from a file or of a comparison: --out, --no-plots,
+/// --no-report, --mat, --payload-kg (registered by each command with its own help text).
+struct RunOutputFlags {
+  std::string out;
+  bool no_plots = false, no_report = false, mat = false;
+  double payload_kg = 0.0;
+  CLI::Option* payload = nullptr;  ///< --payload-kg, to tell "given" from its default
+  /// The runner's options: out_dir, plots, report, mat, and the payload mass if given.
+  [[nodiscard]] scenario::MissionRunOptions Options() const;
+};
 
 /// Runs `runner(options)` with a progress line on a terminal and SIGINT / SIGTERM turned into an
 /// abort (the run keeps its staging directory), prints its message to stdout (completed) or

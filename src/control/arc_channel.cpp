@@ -132,23 +132,9 @@ void EvaluateImpl(const ArcChannelConfig& config, const ArcChannelState& state,
     rho0 += std::abs(input.phi_adapt(i)) * (config.theta_max(i) - config.theta_min(i));
   }
 
+  SetRobustBound(config, state.theta_u_hat, rho0, out);
   // Input gain of the plant: g = g_u theta_u.
-  double gain = input.g_u;
-  if (config.input_gain_uncertain) {
-    // Remark 2.2.1 and errata item 9. With u = u_bar / (g_u theta_u_hat),
-    //   g_u theta_u u = u_bar + (g_u u) theta_u_tilde,   theta_u_tilde = theta_u - theta_u_hat,
-    // so the extra uncertainty is |g_u u| |theta_u_tilde| <= r |u_m + u_s + u_r| with
-    // r = (theta_u_max - theta_u_min) / theta_u_hat. Using |u_r| <= rho,
-    //   rho >= rho0 + r (|u_m + u_s| + rho)  <=>  rho >= (rho0 + r |u_m + u_s|) / (1 - r).
-    const double r_raw = (config.theta_u_max - config.theta_u_min) / state.theta_u_hat;
-    out.input_gain_ratio = std::min(r_raw, config.max_input_gain_ratio);
-    out.input_gain_ratio_capped = r_raw > config.max_input_gain_ratio;
-    out.rho = (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) /
-              (1.0 - out.input_gain_ratio);
-    gain *= state.theta_u_hat;
-  } else {
-    out.rho = rho0;
-  }
+  const double gain = config.input_gain_uncertain ? input.g_u * state.theta_u_hat : input.g_u;
 
   out.u_r = config.robust_term ? SmoothedRobustTerm(out.rho, out.eta, config.epsilon, config.kappa)
                                : 0.0;

@@ -79,8 +79,9 @@ std::string StatusCell(const json& row) {
 
 void ComparisonPlan::Validate() const {
   if (controllers.empty())
-    throw std::invalid_argument("controllers: empty; name at least one of arc-lmi, "
-                                "direct-adaptive, drc");
+    throw std::invalid_argument(
+        "controllers: empty; name at least one of arc-lmi, "
+        "direct-adaptive, drc");
   for (std::size_t i = 0; i < controllers.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (controllers[i] == controllers[j]) {
@@ -134,12 +135,11 @@ std::vector<ComparisonMetric> ComparisonMetrics(const FlightConfig& base) {
   }
   if (base.late_window_start_s) {
     m.push_back({"mean_altitude_error_after_m",
-                 "mean |h_e| after " + FormatSeconds(*base.late_window_start_s) + " s", "m",
-                 true});
+                 "mean |h_e| after " + FormatSeconds(*base.late_window_start_s) + " s", "m", true});
   }
   if (ReleasesPayload(base)) {
-    m.push_back({"mass_estimate_error_5s_after_release", "mass error 5 s after release", "%",
-                 true, true, 100.0});
+    m.push_back({"mass_estimate_error_5s_after_release", "mass error 5 s after release", "%", true,
+                 true, 100.0});
   }
   m.push_back({"max_rotor_speed_ratio", "max Ω/Ω_max", "-", true});
   m.push_back({"rotor_saturation_fraction", "rotor clamped", "%", true, true, 100.0});
@@ -348,8 +348,7 @@ std::string ComparisonTableMarkdown(const json& table) {
          << agg.at("completed").get<std::size_t>() << of << " |";
       for (const json& m : metrics) {
         const std::string key = m.at("key").get<std::string>();
-        md << " " << Cell(agg.at("mean").at(key)) << " (" << Cell(agg.at("worst").at(key))
-           << ") |";
+        md << " " << Cell(agg.at("mean").at(key)) << " (" << Cell(agg.at("worst").at(key)) << ") |";
       }
       md << "\n";
     }

@@ -16,8 +16,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("arclmi_gnuplot_test_" + std::to_string(::getpid())) / name;
+  const fs::path d =
+      fs::temp_directory_path() / ("arclmi_gnuplot_test_" + std::to_string(::getpid())) / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -83,8 +83,8 @@ TEST(CompareCli, SeedForSeedEveryFlightIsTheRunOfThatSeed) {
                        100.0 * s.at("rotor_saturation_fraction").get<double>());
     }
     EXPECT_TRUE(fs::exists(out / ("seed-" + std::to_string(seed)) / "comparison.json"));
-    const auto combined = arclmi::report::TimeSeriesLog::ReadCsv(
-        out / ("seed-" + std::to_string(seed)) / "log.csv");
+    const auto combined =
+        arclmi::report::TimeSeriesLog::ReadCsv(out / ("seed-" + std::to_string(seed)) / "log.csv");
     EXPECT_NO_THROW((void)combined.ColumnIndex("position_error_arc_lmi_m"));
     EXPECT_NO_THROW((void)combined.ColumnIndex("altitude_error_drc_m"));
   }
@@ -144,21 +144,21 @@ TEST(CompareCli, BuiltInNameWithTheFilesControllersAndTheThesisOrdering) {
   EXPECT_EQ(t2.at("controllers"), json({"drc", "arc-lmi"}));
   EXPECT_EQ(t2.at("rows")[0].at("controller"), "drc");
   EXPECT_FALSE(t2.contains("seeds"));
-  EXPECT_NE(RowOf(t2, "arc-lmi")->at("values").at("mass_estimate_error_5s_after_release"),
-            nullptr);
+  EXPECT_NE(RowOf(t2, "arc-lmi")->at("values").at("mass_estimate_error_5s_after_release"), nullptr);
 }
 
 TEST(CompareCli, OverlayFiguresAndTheIndexReport) {
   if (!arclmi::report::GnuplotAvailable()) GTEST_SKIP() << "gnuplot not on PATH";
   const fs::path out = FreshDir("figures");
-  const auto r = RunCli("compare building-inspection --controllers arc-lmi,direct-adaptive "
-                        "--seeds 1,42 --out " +
-                        Q(out));
+  const auto r = RunCli(
+      "compare building-inspection --controllers arc-lmi,direct-adaptive "
+      "--seeds 1,42 --out " +
+      Q(out));
   ASSERT_EQ(r.exit_code, 0) << r.out;
   for (const char* seed : {"seed-1", "seed-42"}) {
-    for (const char* png : {"comparison_position_error.png", "comparison_altitude_error.png",
-                            "comparison_altitude.png", "comparison_mass.png",
-                            "comparison_path.png"}) {
+    for (const char* png :
+         {"comparison_position_error.png", "comparison_altitude_error.png",
+          "comparison_altitude.png", "comparison_mass.png", "comparison_path.png"}) {
       ASSERT_TRUE(fs::exists(out / seed / png)) << seed << "/" << png;
       EXPECT_GT(fs::file_size(out / seed / png), 5000u) << seed << "/" << png;
     }
@@ -176,9 +176,10 @@ TEST(CompareCli, OverlayFiguresAndTheIndexReport) {
 TEST(CompareCli, ACrashIsARowAndExitOne) {
   // 6 kg: the hover trim is above the rotor limit.
   const fs::path out = FreshDir("crash");
-  const auto r = RunCli("compare package-delivery --controllers arc-lmi,drc --payload-kg 6 "
-                        "--out " +
-                        Q(out) + " --no-plots --no-report");
+  const auto r = RunCli(
+      "compare package-delivery --controllers arc-lmi,drc --payload-kg 6 "
+      "--out " +
+      Q(out) + " --no-plots --no-report");
   EXPECT_EQ(r.exit_code, 1) << r.out;
   const json table = ReadJson(out / "comparison.json");  // committed anyway
   for (const json& row : table.at("rows")) {

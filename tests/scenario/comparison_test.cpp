@@ -165,9 +165,9 @@ TEST(ComparisonMetrics, EveryMetricHasAValueAndTheMassErrorNeedsARelease) {
 TEST(ComparisonTable, BestIsTheLowestErrorAndTheLargestClearanceWithinASeed) {
   const ComparisonPlan plan{{kArc, kDa, kDrc}, {1, 7}};
   // Seed 1: arc-lmi best error, drc best clearance. Seed 7: da best error, arc-lmi best clearance.
-  const std::vector<FlightResult> flights = {
-      Flight(kArc, 0.10, 0.8), Flight(kDa, 0.40, 0.7), Flight(kDrc, 0.25, 0.9),
-      Flight(kArc, 0.08, 0.95), Flight(kDa, 0.05, 0.9), Flight(kDrc, 0.31, 0.9)};
+  const std::vector<FlightResult> flights = {Flight(kArc, 0.10, 0.8), Flight(kDa, 0.40, 0.7),
+                                             Flight(kDrc, 0.25, 0.9), Flight(kArc, 0.08, 0.95),
+                                             Flight(kDa, 0.05, 0.9),  Flight(kDrc, 0.31, 0.9)};
   const json t = ComparisonTableJson("building-inspection", flights, plan);
   ASSERT_EQ(t.at("rows").size(), 6u);
   EXPECT_EQ(Row(t, 0).at("seed"), 1);
@@ -177,7 +177,7 @@ TEST(ComparisonTable, BestIsTheLowestErrorAndTheLargestClearanceWithinASeed) {
   EXPECT_TRUE(IsBest(Row(t, 0), err));
   EXPECT_FALSE(IsBest(Row(t, 1), err));
   EXPECT_FALSE(IsBest(Row(t, 2), err));
-  EXPECT_TRUE(IsBest(Row(t, 2), clr));   // 0.9 > 0.8, 0.7: larger is better
+  EXPECT_TRUE(IsBest(Row(t, 2), clr));  // 0.9 > 0.8, 0.7: larger is better
   EXPECT_FALSE(IsBest(Row(t, 0), clr));
   // Seed 7 is ranked on its own: 0.05 beats 0.08 there although 0.08 < 0.10 of seed 1.
   EXPECT_TRUE(IsBest(Row(t, 4), err));
@@ -194,9 +194,9 @@ TEST(ComparisonTable, BestIsTheLowestErrorAndTheLargestClearanceWithinASeed) {
 TEST(ComparisonTable, ACrashedFlightIsNeverBestNorAveraged) {
   const ComparisonPlan plan{{kArc, kDa}, {1, 7}};
   // The direct adaptive flight of seed 1 crashed early with a small error so far.
-  const std::vector<FlightResult> flights = {
-      Flight(kArc, 0.10), Flight(kDa, 0.01, 1.0, FlightStatus::kGroundContact),
-      Flight(kArc, 0.20), Flight(kDa, 0.30)};
+  const std::vector<FlightResult> flights = {Flight(kArc, 0.10),
+                                             Flight(kDa, 0.01, 1.0, FlightStatus::kGroundContact),
+                                             Flight(kArc, 0.20), Flight(kDa, 0.30)};
   const json t = ComparisonTableJson("m", flights, plan);
   EXPECT_TRUE(IsBest(Row(t, 0), "max_position_error_m"));
   EXPECT_TRUE(Row(t, 1).at("best").empty());
@@ -281,8 +281,7 @@ TEST(ComparisonMarkdown, EveryRowHasTheHeadersCellsAndTheBestIsBold) {
   EXPECT_NE(md.find("| arc-lmi | 1 | completed (5/5 wp) | **0.1** |"), std::string::npos) << md;
   EXPECT_NE(md.find("| direct-adaptive | 7 | completed (5/5 wp) | **0.05** |"), std::string::npos)
       << md;
-  EXPECT_NE(md.find("| direct-adaptive | 1 | completed (5/5 wp) | 0.4 |"), std::string::npos)
-      << md;
+  EXPECT_NE(md.find("| direct-adaptive | 1 | completed (5/5 wp) | 0.4 |"), std::string::npos) << md;
 }
 
 }  // namespace

@@ -149,6 +149,28 @@ void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOut
   return -rho * std::tanh(kappa * rho * eta / epsilon);
 }
 
+/// rho of (2.31) from rho0 and, for an uncertain input gain, Remark 2.2.1 (errata item 9): sets
+/// out.rho and out.input_gain_ratio(_capped); needs out.u_m and out.u_s. Shared by both laws.
+inline void SetRobustBound(const ArcChannelConfig& config, double theta_u_hat, double rho0,
+                           ArcChannelOutput& out) {
+  if (config.input_gain_uncertain) {
+    // With u = u_bar / (g_u theta_u_hat),
+    //   g_u theta_u u = u_bar + (g_u u) theta_u_tilde,   theta_u_tilde = theta_u - theta_u_hat,
+    // so the extra uncertainty is |g_u u| |theta_u_tilde| <= r |u_m + u_s + u_r| with
+    // r = (theta_u_max - theta_u_min) / theta_u_hat. Using |u_r| <= rho,
+    //   rho >= rho0 + r (|u_m + u_s| + rho)  <=>  rho >= (rho0 + r |u_m + u_s|) / (1 - r).
+    const double r_raw = (config.theta_u_max - config.theta_u_min) / theta_u_hat;
+    out.input_gain_ratio = std::min(r_raw, config.max_input_gain_ratio);
+    out.input_gain_ratio_capped = r_raw > config.max_input_gain_ratio;
+    out.rho = (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) /
+              (1.0 - out.input_gain_ratio);
+  } else {
+    out.input_gain_ratio = 0.0;
+    out.input_gain_ratio_capped = false;
+    out.rho = rho0;
+  }
+}
+
 /// EvaluateArcChannelInto() for a channel whose size p = kP (1..3) is known at compile time:
 /// the loops unroll and, being inline, a controller's channels are scheduled together.
 /// Bit-identical to EvaluateArcChannel() (the same body; the dot product is summed left to
@@ -186,22 +208,7 @@ inline void ArcChannelFixedBegin(const ArcChannelConfig& config, const ArcChanne
     rho0 += std::abs(input.phi_adapt(i)) * (config.theta_max(i) - config.theta_min(i));
   }
 
-  if (config.input_gain_uncertain) {
-    // Remark 2.2.1 and errata item 9. With u = u_bar / (g_u theta_u_hat),
-    //   g_u theta_u u = u_bar + (g_u u) theta_u_tilde,   theta_u_tilde = theta_u - theta_u_hat,
-    // so the extra uncertainty is |g_u u| |theta_u_tilde| <= r |u_m + u_s + u_r| with
-    // r = (theta_u_max - theta_u_min) / theta_u_hat. Using |u_r| <= rho,
-    //   rho >= rho0 + r (|u_m + u_s| + rho)  <=>  rho >= (rho0 + r |u_m + u_s|) / (1 - r).
-    const double r_raw = (config.theta_u_max - config.theta_u_min) / state.theta_u_hat;
-    out.input_gain_ratio = std::min(r_raw, config.max_input_gain_ratio);
-    out.input_gain_ratio_capped = r_raw > config.max_input_gain_ratio;
-    out.rho = (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) /
-              (1.0 - out.input_gain_ratio);
-  } else {
-    out.input_gain_ratio = 0.0;
-    out.input_gain_ratio_capped = false;
-    out.rho = rho0;
-  }
+  SetRobustBound(config, state.theta_u_hat, rho0, out);
 }
 
 /// The second phase: u_r (2.32), or 0 without the robust term.

@@ -38,12 +38,12 @@ struct ComparisonPlan {
 
 /// One column of the comparison table: a figure of merit of FlightMetrics.
 struct ComparisonMetric {
-  std::string key;         ///< summary.json key, e.g. "max_position_error_m"
-  std::string label;       ///< column heading without unit, e.g. "max ‖ξ_e‖"
-  std::string unit;        ///< e.g. "m", "%", "-", "deg", "s"
-  bool lower_is_better;    ///< direction of "best"; false for a clearance
-  bool ranked = true;      ///< false: shown but never marked best (e.g. CPU time)
-  double scale = 1.0;      ///< shown value = FlightMetrics value * scale (fractions as %)
+  std::string key;       ///< summary.json key, e.g. "max_position_error_m"
+  std::string label;     ///< column heading without unit, e.g. "max ‖ξ_e‖"
+  std::string unit;      ///< e.g. "m", "%", "-", "deg", "s"
+  bool lower_is_better;  ///< direction of "best"; false for a clearance
+  bool ranked = true;    ///< false: shown but never marked best (e.g. CPU time)
+  double scale = 1.0;    ///< shown value = FlightMetrics value * scale (fractions as %)
 };
 
 /// The metrics that mean something for this mission: always the position, altitude and rotor
