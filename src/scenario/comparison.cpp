@@ -177,7 +177,7 @@ double MetricValue(const FlightResult& f, const ComparisonMetric& metric) {
   return it->second(m);
 }
 
-json ComparisonTableJson(const std::string& mission, const std::vector<FlightResult>& flights,
+json ComparisonTableJson(const std::string& mission, std::span<const FlightResult> flights,
                          const ComparisonPlan& plan) {
   plan.Validate();
   const std::size_t per_seed = plan.controllers.size();

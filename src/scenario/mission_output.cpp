@@ -316,7 +316,7 @@ void WriteFlightOutputs(const fs::path& dir, const FlightResult& f, bool plots,
 }
 
 report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
-                                             const std::vector<FlightResult>& flights, bool plots) {
+                                             std::span<const FlightResult> flights, bool plots) {
   if (flights.empty()) return report::TimeSeriesLog({"t_s"});
   std::vector<std::string> cols{"t_s", "h_d_m"};
   std::vector<std::string> keys, names;

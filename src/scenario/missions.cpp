@@ -244,7 +244,7 @@ std::vector<FlightResult> FlyAll(const std::vector<FlightJob>& jobs,
 }
 
 // Worst status over the flights: aborted > infeasible > crashed > completed.
-std::string WorstStatus(const std::vector<FlightResult>& flights) {
+std::string WorstStatus(std::span<const FlightResult> flights) {
   int worst = 0;
   const char* names[] = {"completed", "crashed", "infeasible", "aborted"};
   for (const FlightResult& f : flights) {
@@ -409,9 +409,9 @@ MissionRunReport RunComparison(const std::string& name, const FlightConfig& base
   std::ostringstream details, reasons;
   std::vector<std::filesystem::path> report_dirs;  // every directory that gets a report.html
   for (std::size_t first = 0; first < flights.size(); first += per_seed) {
-    const std::vector<FlightResult> group(
-        flights.begin() + static_cast<std::ptrdiff_t>(first),
-        flights.begin() + static_cast<std::ptrdiff_t>(std::min(flights.size(), first + per_seed)));
+    // This seed's flights, in place (each holds its whole log).
+    const std::span<const FlightResult> group =
+        std::span(flights).subspan(first, std::min(per_seed, flights.size() - first));
     const std::filesystem::path dir =
         seeded ? staged.path() / ("seed-" + std::to_string(seed_of(first))) : staged.path();
     std::filesystem::create_directories(dir);

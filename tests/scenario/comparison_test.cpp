@@ -225,7 +225,7 @@ TEST(ComparisonTable, UndefinedValuesAreNullAndOneSeedHasNoAggregate) {
   b.config.autopilot.type = kDrc;
   a.metrics.release_time_s = 20.0;
   a.metrics.mass_error_5s_after_release = 0.001;  // b never released its package
-  const json t = ComparisonTableJson("package-delivery", {a, b}, plan);
+  const json t = ComparisonTableJson("package-delivery", std::vector<FlightResult>{a, b}, plan);
   EXPECT_FALSE(t.contains("seeds"));
   EXPECT_FALSE(t.contains("aggregate"));
   EXPECT_FALSE(Row(t, 0).contains("seed"));
@@ -234,7 +234,7 @@ TEST(ComparisonTable, UndefinedValuesAreNullAndOneSeedHasNoAggregate) {
   EXPECT_TRUE(Row(t, 1).at("values").at("mass_estimate_error_5s_after_release").is_null());
   EXPECT_TRUE(IsBest(Row(t, 0), "mass_estimate_error_5s_after_release"));
   // More flights than planned is a caller's bug.
-  EXPECT_THROW((void)ComparisonTableJson("m", {a, b, a}, plan), std::invalid_argument);
+  EXPECT_THROW((void)ComparisonTableJson("m", std::vector<FlightResult>{a, b, a}, plan), std::invalid_argument);
 }
 
 // Cells of a Markdown table row: split at '|' not preceded by a backslash.

@@ -10,6 +10,7 @@
 /// turbulence each one meets is the same sample path.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -70,7 +71,7 @@ struct ComparisonMetric {
 /// a crashed flight is never best. "aggregate" is over the seeds (only with two or more), of the
 /// flights that ran to the end (null where none did).
 [[nodiscard]] nlohmann::json ComparisonTableJson(const std::string& mission,
-                                                 const std::vector<FlightResult>& flights,
+                                                 std::span<const FlightResult> flights,
                                                  const ComparisonPlan& plan);
 
 /// The same table as Markdown: a heading, one row per flight with the best value of each column

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -91,7 +92,7 @@ void WriteFlightOutputs(const std::filesystem::path& dir, const FlightResult& re
 /// mass estimate) and, if `plots`, Figures 3.16 and 3.17 and the mass estimates. Returns the
 /// combined log (empty without flights).
 report::TimeSeriesLog WriteComparisonOutputs(const std::filesystem::path& dir,
-                                             const std::vector<FlightResult>& flights, bool plots);
+                                             std::span<const FlightResult> flights, bool plots);
 
 /// Runners: fly, write everything (log.csv, summary.json, figures, log.mat, report.html) into a
 /// StagedDirectory and commit it, also for a crashed or infeasible run. An aborted run (the
