@@ -4,23 +4,23 @@
 
 #include <cmath>
 
-#include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
 
 namespace {
 
-using arclmi::autopilot::Autopilot;
-using arclmi::autopilot::ControllerType;
+using arclmi::controllers::arc_lmi::Autopilot;
+using arclmi::controllers::arc_lmi::ControllerType;
 
 // A flight-like sequence: the measurement moves every step so that no branch is constant.
 void BM_AutopilotUpdate(benchmark::State& state) {
   const auto type = static_cast<ControllerType>(state.range(0));
   const arclmi::vehicle::QuadrotorParams model = arclmi::vehicle::IrisTable31();
-  Autopilot ap = Autopilot::Build(arclmi::autopilot::DefaultAutopilotConfig(type), model);
-  arclmi::autopilot::Measurement m;
+  Autopilot ap = Autopilot::Build(arclmi::controllers::arc_lmi::DefaultAutopilotConfig(type), model);
+  arclmi::controllers::arc_lmi::Measurement m;
   m.p_N_m = {0.0, 0.0, -10.0};
   m.omega_radps = arclmi::vehicle::HoverRotorSpeeds(model);
-  arclmi::autopilot::Reference r;
+  arclmi::controllers::arc_lmi::Reference r;
   r.p_d_N_m = {0.5, -0.3, -10.2};
   double t = 0.0;
   constexpr double kDt = 1e-3;
@@ -34,14 +34,14 @@ void BM_AutopilotUpdate(benchmark::State& state) {
     const auto cmd = ap.Update(m, r, kDt);
     benchmark::DoNotOptimize(cmd.omega_cmd_radps.data());
   }
-  state.SetLabel(arclmi::autopilot::ToString(type));
+  state.SetLabel(arclmi::controllers::arc_lmi::ToString(type));
 }
 BENCHMARK(BM_AutopilotUpdate)->DenseRange(0, 2);
 
 void BM_AutopilotBuild(benchmark::State& state) {
   const arclmi::vehicle::QuadrotorParams model = arclmi::vehicle::IrisTable31();
   for (auto _ : state) {
-    Autopilot ap = Autopilot::Build(arclmi::autopilot::DefaultAutopilotConfig(), model);
+    Autopilot ap = Autopilot::Build(arclmi::controllers::arc_lmi::DefaultAutopilotConfig(), model);
     benchmark::DoNotOptimize(&ap);
   }
 }

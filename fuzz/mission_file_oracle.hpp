@@ -60,14 +60,14 @@ inline void CheckParams(FiniteCheck& f, const vehicle::QuadrotorParams& p) {
     f("vehicle parameter", v);
 }
 
-inline void CheckAttitude(FiniteCheck& f, const autopilot::AttitudeChannelConfig& c) {
+inline void CheckAttitude(FiniteCheck& f, const controllers::arc_lmi::AttitudeChannelConfig& c) {
   for (double v :
        {c.alpha_per_s, c.epsilon, c.delta_radps2, c.coefficient_spread, c.input_gain_min_ratio,
         c.input_gain_max_ratio, c.gamma_coefficients, c.gamma_input_gain})
     f("attitude channel value", v);
 }
 
-inline void CheckPosition(FiniteCheck& f, const autopilot::PositionChannelConfig& c) {
+inline void CheckPosition(FiniteCheck& f, const controllers::arc_lmi::PositionChannelConfig& c) {
   for (double v : {c.k_position_per_s, c.k_velocity_per_s, c.epsilon, c.delta_mps2, c.mass_min_kg,
                    c.mass_max_kg, c.gamma_c1, c.c2_min_per_m, c.c2_max_per_m, c.gamma_c2})
     f("position channel value", v);
@@ -84,7 +84,7 @@ inline std::optional<std::string> NonFinite(const scenario::FlightConfig& c) {
     const auto& r = c.payload->factors;
     for (double v : {r.ixx, r.iyy, r.izz, r.ixz, r.k_s, r.k_u}) f("payload.release_factors", v);
   }
-  const autopilot::AutopilotConfig& a = c.autopilot;
+  const controllers::arc_lmi::AutopilotConfig& a = c.autopilot;
   CheckAttitude(f, a.roll);
   CheckAttitude(f, a.pitch);
   CheckAttitude(f, a.yaw);

@@ -30,7 +30,7 @@ struct CompareFlags {
 struct Base {
   std::string name;
   scenario::FlightConfig flight;
-  std::vector<autopilot::ControllerType> file_controllers;
+  std::vector<controllers::arc_lmi::ControllerType> file_controllers;
 };
 
 std::optional<Base> LoadBase(const std::string& who, const std::string& mission) {
@@ -99,7 +99,7 @@ void RegisterCompareCommand(CLI::App& app) {
                                                         : base->file_controllers;
     } else {
       for (const std::string& c : f->controllers)
-        plan.controllers.push_back(autopilot::ParseControllerType(c));
+        plan.controllers.push_back(controllers::arc_lmi::ParseControllerType(c));
     }
     plan.seeds = f->seeds;
     try {

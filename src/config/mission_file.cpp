@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 #include "arclmi/config/vehicle_file.hpp"
 #include "arclmi/config/wind_file.hpp"
 #include "arclmi/vehicle/quadrotor_params.hpp"
@@ -53,7 +53,7 @@ void ReadNumbers(const YamlView& node, const std::vector<NumberKey>& keys) {
 const Range kPositive = Range::Positive("");
 const Range kNonNegative = Range::NonNegative("");
 
-void ReadAttitude(const YamlView& n, autopilot::AttitudeChannelConfig& c) {
+void ReadAttitude(const YamlView& n, controllers::arc_lmi::AttitudeChannelConfig& c) {
   ReadNumbers(n, {{"alpha_per_s", &c.alpha_per_s, Range::Positive("1/s")},
                   {"epsilon", &c.epsilon, Range::Positive("rad^2/s^3")},
                   {"delta_radps2", &c.delta_radps2, Range::NonNegative("rad/s^2")},
@@ -64,7 +64,7 @@ void ReadAttitude(const YamlView& n, autopilot::AttitudeChannelConfig& c) {
                   {"gamma_input_gain", &c.gamma_input_gain, kNonNegative}});
 }
 
-void ReadAltitude(const YamlView& n, autopilot::AltitudeChannelConfig& c) {
+void ReadAltitude(const YamlView& n, controllers::arc_lmi::AltitudeChannelConfig& c) {
   ReadNumbers(n, {{"alpha_per_s", &c.alpha_per_s, Range::Positive("1/s")},
                   {"epsilon", &c.epsilon, Range::Positive("m^2/s^3")},
                   {"delta_mps2", &c.delta_mps2, Range::NonNegative("m/s^2")},
@@ -76,7 +76,7 @@ void ReadAltitude(const YamlView& n, autopilot::AltitudeChannelConfig& c) {
                   {"gamma_c_h", &c.gamma_c_h, kNonNegative}});
 }
 
-void ReadPosition(const YamlView& n, autopilot::PositionChannelConfig& c) {
+void ReadPosition(const YamlView& n, controllers::arc_lmi::PositionChannelConfig& c) {
   ReadNumbers(n, {{"k_position_per_s", &c.k_position_per_s, Range::Positive("1/s")},
                   {"k_velocity_per_s", &c.k_velocity_per_s, Range::Positive("1/s")},
                   {"epsilon", &c.epsilon, Range::Positive("m^2/s^3")},
@@ -89,19 +89,19 @@ void ReadPosition(const YamlView& n, autopilot::PositionChannelConfig& c) {
                   {"gamma_c2", &c.gamma_c2, kNonNegative}});
 }
 
-autopilot::ControllerType ReadControllerType(const YamlView& v) {
-  return autopilot::ParseControllerType(v.AsEnum({"arc-lmi", "direct-adaptive", "drc"}));
+controllers::arc_lmi::ControllerType ReadControllerType(const YamlView& v) {
+  return controllers::arc_lmi::ParseControllerType(v.AsEnum({"arc-lmi", "direct-adaptive", "drc"}));
 }
 
 // controller: {type: NAME | [NAMES], roll: {...}, ...} -> one AutopilotConfig per type.
-std::vector<autopilot::AutopilotConfig> ReadController(const YamlView& c) {
+std::vector<controllers::arc_lmi::AutopilotConfig> ReadController(const YamlView& c) {
   c.RequireMap();
   c.CheckKeys({"type", "roll", "pitch", "yaw", "altitude", "north", "east"});
-  std::vector<autopilot::ControllerType> types;
+  std::vector<controllers::arc_lmi::ControllerType> types;
   const YamlView type = c.Child("type");
   if (type.node().IsSequence()) {
     for (const YamlView& t : type.Elements()) {
-      const autopilot::ControllerType k = ReadControllerType(t);
+      const controllers::arc_lmi::ControllerType k = ReadControllerType(t);
       if (std::find(types.begin(), types.end(), k) != types.end())
         throw t.Error("listed twice: each controller flies once");
       types.push_back(k);
@@ -110,9 +110,9 @@ std::vector<autopilot::AutopilotConfig> ReadController(const YamlView& c) {
   } else {
     types.push_back(ReadControllerType(type));
   }
-  std::vector<autopilot::AutopilotConfig> out;
-  for (autopilot::ControllerType t : types) {
-    autopilot::AutopilotConfig a = autopilot::DefaultAutopilotConfig(t);
+  std::vector<controllers::arc_lmi::AutopilotConfig> out;
+  for (controllers::arc_lmi::ControllerType t : types) {
+    controllers::arc_lmi::AutopilotConfig a = controllers::arc_lmi::DefaultAutopilotConfig(t);
     if (auto n = c.OptionalChild("roll")) ReadAttitude(*n, a.roll);
     if (auto n = c.OptionalChild("pitch")) ReadAttitude(*n, a.pitch);
     if (auto n = c.OptionalChild("yaw")) ReadAttitude(*n, a.yaw);
@@ -313,9 +313,9 @@ MissionFile ReadMissionFile(const YamlView& root) {
     for (const YamlView& e : b->Elements()) c.buildings.push_back(ReadBuilding(e));
   }
 
-  std::vector<autopilot::AutopilotConfig> controllers = {autopilot::DefaultAutopilotConfig()};
+  std::vector<controllers::arc_lmi::AutopilotConfig> controllers = {controllers::arc_lmi::DefaultAutopilotConfig()};
   if (auto ctl = root.OptionalChild("controller")) controllers = ReadController(*ctl);
-  for (const autopilot::AutopilotConfig& a : controllers) {
+  for (const controllers::arc_lmi::AutopilotConfig& a : controllers) {
     scenario::FlightConfig f = c;
     f.autopilot = a;
     try {

@@ -86,7 +86,7 @@ void ComparisonPlan::Validate() const {
     for (std::size_t j = 0; j < i; ++j) {
       if (controllers[i] == controllers[j]) {
         throw std::invalid_argument(std::string("controllers: '") +
-                                    autopilot::ToString(controllers[i]) +
+                                    controllers::arc_lmi::ToString(controllers[i]) +
                                     "' is listed twice; each controller flies once per seed");
       }
     }
@@ -112,7 +112,7 @@ std::vector<FlightConfig> ComparisonFlights(const FlightConfig& base, const Comp
   std::vector<FlightConfig> flights;
   const std::size_t seed_count = std::max<std::size_t>(plan.seeds.size(), 1);
   for (std::size_t s = 0; s < seed_count; ++s) {
-    for (autopilot::ControllerType type : plan.controllers) {
+    for (controllers::arc_lmi::ControllerType type : plan.controllers) {
       FlightConfig c = base;
       c.autopilot.type = type;
       if (!plan.seeds.empty()) c.wind.turbulence->seed = plan.seeds[s];
@@ -193,8 +193,8 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
   json table;
   table["mission"] = mission;
   table["controllers"] = json::array();
-  for (autopilot::ControllerType t : plan.controllers)
-    table["controllers"].push_back(autopilot::ToString(t));
+  for (controllers::arc_lmi::ControllerType t : plan.controllers)
+    table["controllers"].push_back(controllers::arc_lmi::ToString(t));
   if (!plan.seeds.empty()) table["seeds"] = plan.seeds;
   table["metrics"] = json::array();
   for (const ComparisonMetric& m : metrics) {
@@ -220,7 +220,7 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
     const FlightResult& f = flights[i];
     const std::size_t group = i / per_seed;
     json row;
-    row["controller"] = autopilot::ToString(f.config.autopilot.type);
+    row["controller"] = controllers::arc_lmi::ToString(f.config.autopilot.type);
     if (!plan.seeds.empty()) row["seed"] = plan.seeds[group];
     row["status"] = RunStatus(f.metrics.status);
     row["reason"] = f.metrics.reason;
@@ -253,7 +253,7 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
     table["aggregate"] = json::array();
     for (std::size_t c = 0; c < per_seed; ++c) {
       json agg;
-      agg["controller"] = autopilot::ToString(plan.controllers[c]);
+      agg["controller"] = controllers::arc_lmi::ToString(plan.controllers[c]);
       std::size_t count = 0, ran = 0, completed = 0;
       json mean = json::object(), worst = json::object();
       for (std::size_t k = 0; k < metrics.size(); ++k) {

@@ -26,8 +26,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   throw std::invalid_argument(msg.str());
 }
 
-autopilot::Measurement Measure(double t_s, const vehicle::QuadrotorState& s) {
-  autopilot::Measurement m;
+controllers::arc_lmi::Measurement Measure(double t_s, const vehicle::QuadrotorState& s) {
+  controllers::arc_lmi::Measurement m;
   m.t_s = t_s;
   m.p_N_m = s.p_N;
   m.v_N_mps = s.v_N;
@@ -194,13 +194,13 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
   vehicle::QuadrotorParams model = config.controller_model;
   model.omega_min_radps = base.omega_min_radps;
   model.omega_max_radps = base.omega_max_radps;
-  autopilot::Autopilot ap = autopilot::Autopilot::Build(config.autopilot, model);
+  controllers::arc_lmi::Autopilot ap = controllers::arc_lmi::Autopilot::Build(config.autopilot, model);
   result.design = ap.design();
   m.true_mass_final_kg = params.mass_kg;
   if (!result.design.ok) {
     m.status = FlightStatus::kDesignFailed;
     m.reason = "autopilot design failed: " + result.design.reason;
-    for (const autopilot::ChannelDesignReport& c : result.design.channels) {
+    for (const controllers::arc_lmi::ChannelDesignReport& c : result.design.channels) {
       if (!c.ok()) {
         m.failed_channel = c.name;
         break;
@@ -251,7 +251,7 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
   std::vector<double> row(result.log.columns().size());
   auto controller = [&](double t_s, const vehicle::QuadrotorState& s) {
     if (payload_on_board && t_s >= config.payload->release_time_s) release(t_s);
-    const autopilot::Measurement meas = Measure(t_s, s);
+    const controllers::arc_lmi::Measurement meas = Measure(t_s, s);
     guidance::Reference ref;
     if (waypoints) {
       std::size_t n_new = 0;
@@ -271,7 +271,7 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
     } else {
       ref = sinusoid->Evaluate(t_s);
     }
-    const autopilot::Command cmd = ap.Update(meas, ref, control_dt);
+    const controllers::arc_lmi::Command cmd = ap.Update(meas, ref, control_dt);
     last_mass_estimate = cmd.mass_estimate_kg;
 
     const double position_error = (ref.p_d_N_m - s.p_N).norm();

@@ -71,7 +71,7 @@ void WriteReleaseCsv(const fs::path& dir, const FlightResult& f) {
 }
 
 std::string Title(const FlightResult& f, const std::string& what) {
-  return "set title '" + f.config.name + " (" + autopilot::ToString(f.config.autopilot.type) +
+  return "set title '" + f.config.name + " (" + controllers::arc_lmi::ToString(f.config.autopilot.type) +
          "): " + what + "' noenhanced\n";
 }
 
@@ -226,7 +226,7 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   const FlightMetrics& m = f.metrics;
   nlohmann::json j;
   j["mission"] = f.config.name;
-  j["controller"] = autopilot::ToString(f.config.autopilot.type);
+  j["controller"] = controllers::arc_lmi::ToString(f.config.autopilot.type);
   j["max_position_error_m"] = m.max_position_error_m;
   j["rms_position_error_m"] = m.rms_position_error_m;
   j["max_altitude_error_m"] = m.max_altitude_error_m;
@@ -288,7 +288,7 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   nlohmann::json design = nlohmann::json::object();
   design["ok"] = f.design.ok;
   if (!f.design.ok) design["reason"] = f.design.reason;
-  for (const autopilot::ChannelDesignReport& c : f.design.channels) {
+  for (const controllers::arc_lmi::ChannelDesignReport& c : f.design.channels) {
     if (c.name.empty()) continue;
     nlohmann::json ch;
     ch["uses_lmi"] = c.uses_lmi;
@@ -322,7 +322,7 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
   std::vector<std::string> cols{"t_s", "h_d_m"};
   std::vector<std::string> keys, names;
   for (const FlightResult& f : flights) {
-    names.push_back(autopilot::ToString(f.config.autopilot.type));
+    names.push_back(controllers::arc_lmi::ToString(f.config.autopilot.type));
     std::string key = names.back();
     for (char& ch : key)
       if (ch == '-') ch = '_';

@@ -48,8 +48,8 @@ env::TimeGust DownwardGust(double start_s, double end_s) {
 // controller's late error grows (4.4e-3 -> 8.6e-3 m: its limit cycle, design-notes trap 7).
 constexpr double kMissionGammaMass = 5.0;
 
-autopilot::AutopilotConfig MissionAutopilot(autopilot::ControllerType type) {
-  autopilot::AutopilotConfig a = autopilot::DefaultAutopilotConfig(type);
+controllers::arc_lmi::AutopilotConfig MissionAutopilot(controllers::arc_lmi::ControllerType type) {
+  controllers::arc_lmi::AutopilotConfig a = controllers::arc_lmi::DefaultAutopilotConfig(type);
   a.altitude.gamma_c_m = kMissionGammaMass;
   return a;
 }
@@ -64,7 +64,7 @@ FlightConfig CommonConfig(const std::string& name) {
   c.name = name;
   c.plant = vehicle::IrisTable31();
   c.controller_model = vehicle::IrisTable31();
-  c.autopilot = MissionAutopilot(autopilot::ControllerType::kArcLmi);
+  c.autopilot = MissionAutopilot(controllers::arc_lmi::ControllerType::kArcLmi);
   c.plant_dt_s = 1e-3;
   c.controller_rate_hz = 1000.0;
   c.log_period_s = 0.01;
@@ -131,7 +131,7 @@ FlightConfig PackageDeliveryConfig() {
   return c;
 }
 
-FlightConfig ControllerComparisonConfig(autopilot::ControllerType type) {
+FlightConfig ControllerComparisonConfig(controllers::arc_lmi::ControllerType type) {
   FlightConfig c = CommonConfig("controller-comparison");
   c.autopilot = MissionAutopilot(type);
   // 0.5 kg package dropped at t = 10 s (Figure 3.16), Table 3.2 changes.
@@ -199,9 +199,9 @@ FlightConfig BuildingInspectionConfig(std::uint64_t seed) {
   return c;
 }
 
-std::vector<autopilot::ControllerType> ComparisonControllers() {
-  return {autopilot::ControllerType::kArcLmi, autopilot::ControllerType::kDirectAdaptive,
-          autopilot::ControllerType::kDeterministicRobust};
+std::vector<controllers::arc_lmi::ControllerType> ComparisonControllers() {
+  return {controllers::arc_lmi::ControllerType::kArcLmi, controllers::arc_lmi::ControllerType::kDirectAdaptive,
+          controllers::arc_lmi::ControllerType::kDeterministicRobust};
 }
 
 namespace {
@@ -361,7 +361,7 @@ MissionRunReport RunBuildingInspection(const MissionRunOptions& options) {
 
 MissionRunReport RunControllerComparison(const MissionRunOptions& options) {
   std::vector<FlightConfig> configs;
-  for (autopilot::ControllerType type : ComparisonControllers())
+  for (controllers::arc_lmi::ControllerType type : ComparisonControllers())
     configs.push_back(ControllerComparisonConfig(type));
   return RunFlights("controller-comparison", std::move(configs), options);
 }
@@ -389,7 +389,7 @@ MissionRunReport RunComparison(const std::string& name, const FlightConfig& base
   std::vector<FlightJob> jobs;
   for (std::size_t i = 0; i < configs.size(); ++i) {
     ApplyOptions(options, configs[i]);
-    std::string label = autopilot::ToString(configs[i].autopilot.type);
+    std::string label = controllers::arc_lmi::ToString(configs[i].autopilot.type);
     if (seeded) label = "seed " + std::to_string(seed_of(i)) + " " + label;
     jobs.push_back({label, std::move(configs[i])});
   }
@@ -402,8 +402,8 @@ MissionRunReport RunComparison(const std::string& name, const FlightConfig& base
   summary["mission"] = name;
   if (seeded) {
     summary["controllers"] = nlohmann::json::array();
-    for (autopilot::ControllerType t : plan.controllers)
-      summary["controllers"].push_back(autopilot::ToString(t));
+    for (controllers::arc_lmi::ControllerType t : plan.controllers)
+      summary["controllers"].push_back(controllers::arc_lmi::ToString(t));
     summary["seeds"] = plan.seeds;
   }
   std::ostringstream details, reasons;
@@ -423,7 +423,7 @@ MissionRunReport RunComparison(const std::string& name, const FlightConfig& base
     nlohmann::json& per_controller = seeded ? group_summary : summary;
     std::ostringstream group_reasons;
     for (const FlightResult& f : group) {
-      const std::string controller = autopilot::ToString(f.config.autopilot.type);
+      const std::string controller = controllers::arc_lmi::ToString(f.config.autopilot.type);
       nlohmann::json s = SummaryJson(f);
       if (f.config.wind.turbulence) s["dryden_seed"] = f.config.wind.turbulence->seed;
       per_controller[controller] = s;
@@ -498,7 +498,7 @@ const std::vector<BuiltInMission>& BuiltInMissions() {
        "Figures 3.16-3.17: sinusoidal altitude, 7 m/s gust, drop at 10 s; arc-lmi, "
        "direct-adaptive, drc",
        RunControllerComparison,
-       [] { return ControllerComparisonConfig(autopilot::ControllerType::kArcLmi); }},
+       [] { return ControllerComparisonConfig(controllers::arc_lmi::ControllerType::kArcLmi); }},
       {"building-inspection",
        "Section 3.3.2: 0.25 kg around a building corner in Dryden turbulence and a 7 m/s gust",
        RunBuildingInspection, [] { return BuildingInspectionConfig(); }},

@@ -16,7 +16,7 @@
 namespace arclmi::scenario {
 namespace {
 
-using autopilot::ControllerType;
+using controllers::arc_lmi::ControllerType;
 using nlohmann::json;
 
 constexpr ControllerType kArc = ControllerType::kArcLmi;

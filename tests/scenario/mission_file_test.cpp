@@ -80,7 +80,7 @@ TEST(MissionFile, MinimalFileUsesTheDefaults) {
   const config::MissionFile m =
       config::ReadMissionFile(config::YamlView::LoadString(kMinimal, "m.yaml"));
   ASSERT_EQ(m.flights.size(), 1u);
-  EXPECT_EQ(m.flights[0].autopilot.type, autopilot::ControllerType::kArcLmi);
+  EXPECT_EQ(m.flights[0].autopilot.type, controllers::arc_lmi::ControllerType::kArcLmi);
   EXPECT_FALSE(m.flights[0].payload.has_value());
 }
 

@@ -11,7 +11,7 @@
 ///   wind: {...}                       # the wind: section of config/wind_file.hpp
 ///   controller: {type: arc-lmi, altitude: {gamma_c_m: 5}}   # type: one name or a list (a
 ///                                     # comparison); roll/pitch/yaw/altitude/north/east override
-///                                     # the design values of autopilot::DefaultAutopilotConfig
+///                                     # the design values of controllers::arc_lmi::DefaultAutopilotConfig
 ///   guidance: {a_per_s: 0.5, heading_a_per_s: 0.5, reached_radius_m: 0.25,
 ///              heading_min_horizontal_m: 0.5}
 ///   waypoints: [{n_m: 5, e_m: 0, h_m: 7.5, hold_s: 0, action: release-payload,

@@ -2,7 +2,7 @@
 /// @file
 /// The desired motion guidance hands to the autopilot at one controller step. One struct for
 /// both sides: guidance (waypoints, the sinusoidal reference) produces it and the autopilot
-/// consumes it as autopilot::Reference (an alias). It lives in guidance because guidance is the
+/// consumes it as controllers::arc_lmi::Reference (an alias). It lives in guidance because guidance is the
 /// lower layer (Eigen only, no controller in it): the autopilot depends on its reference
 /// generator, not the other way round. NED; h_d = -p_d_N_m.z().
 

@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 #include "arclmi/scenario/flight.hpp"
 
 namespace arclmi::scenario {
@@ -24,7 +24,7 @@ namespace arclmi::scenario {
 /// What to compare.
 struct ComparisonPlan {
   /// Distinct controllers, in table order (at least one).
-  std::vector<autopilot::ControllerType> controllers;
+  std::vector<controllers::arc_lmi::ControllerType> controllers;
   /// Dryden seeds, distinct; empty: the mission's wind as it is (one flight per controller).
   std::vector<std::uint64_t> seeds;
   /// Throws std::invalid_argument naming the field and the offending value.

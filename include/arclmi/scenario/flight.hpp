@@ -23,7 +23,7 @@
 
 #include <Eigen/Core>
 
-#include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 #include "arclmi/env/wind_field.hpp"
 #include "arclmi/guidance/waypoints.hpp"
 #include "arclmi/report/time_series_log.hpp"
@@ -56,7 +56,7 @@ struct FlightConfig {
   /// Controller model: the estimates start from it (Table 3.1, bare: m_hat = 1.282 kg). Its rotor
   /// limits are overwritten with the plant's so the autopilot clamps where the motors do.
   vehicle::QuadrotorParams controller_model;
-  autopilot::AutopilotConfig autopilot;
+  controllers::arc_lmi::AutopilotConfig autopilot;
   ReferenceSource reference;
   env::WindFieldOptions wind;
 
@@ -150,7 +150,7 @@ struct FlightResult {
   FlightMetrics metrics;
   report::TimeSeriesLog log{FlightLogColumns()};  ///< rows every log_period_s
   std::vector<guidance::GuidanceEvent> events;    ///< waypoint events (empty otherwise)
-  autopilot::DesignReport design;
+  controllers::arc_lmi::DesignReport design;
 };
 
 /// Called by FlyMission every kFlightMonitorPeriodS of simulated time with the time reached [s];

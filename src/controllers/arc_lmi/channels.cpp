@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 
-namespace arclmi::autopilot {
+namespace arclmi::controllers::arc_lmi {
 
 namespace {
 
@@ -275,4 +275,4 @@ lmi::PolytopicSystem ChannelPolytope(int channel, const AutopilotConfig& config,
   return sys;
 }
 
-}  // namespace arclmi::autopilot
+}  // namespace arclmi::controllers::arc_lmi

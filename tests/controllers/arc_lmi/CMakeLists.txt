@@ -1,8 +1,8 @@
-# Tests of the autopilot domain.
+# Tests of the ARC-LMI cascade (controllers/arc_lmi).
 arclmi_add_test(test_autopilot_design SOURCES test_autopilot_design.cpp
-  LIBS arclmi_autopilot arclmi_vehicle)
+  LIBS arclmi_arc_lmi arclmi_vehicle)
 arclmi_add_test(test_autopilot_update SOURCES test_autopilot_update.cpp
-  LIBS arclmi_autopilot arclmi_sim arclmi_vehicle)
+  LIBS arclmi_arc_lmi arclmi_sim arclmi_vehicle)
 # Replaces malloc with a counter: its own binary, so no other test runs under it.
 arclmi_add_test(test_no_allocation SOURCES test_no_allocation.cpp
-  LIBS arclmi_autopilot arclmi_sim arclmi_vehicle)
+  LIBS arclmi_arc_lmi arclmi_sim arclmi_vehicle)

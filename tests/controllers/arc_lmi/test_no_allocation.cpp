@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-#include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 #include "arclmi/sim/plant_step.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
 
@@ -62,8 +62,8 @@ TEST(AllocationCounter, SeesOperatorNewAndEigenDynamicStorage) {
   EXPECT_GE(Allocations() - mid, 1);
 }
 
-autopilot::Measurement FlightLikeMeasurement(double t, const vehicle::QuadrotorParams& model) {
-  autopilot::Measurement m;
+controllers::arc_lmi::Measurement FlightLikeMeasurement(double t, const vehicle::QuadrotorParams& model) {
+  controllers::arc_lmi::Measurement m;
   const double s = std::sin(3.0 * t), c = std::cos(2.0 * t);
   m.t_s = t;
   m.p_N_m = {0.3 * s, -0.2 * c, -10.0 + 0.1 * s};
@@ -76,12 +76,12 @@ autopilot::Measurement FlightLikeMeasurement(double t, const vehicle::QuadrotorP
 
 TEST(NoAllocation, AutopilotUpdateAfterWarmUp) {
   const vehicle::QuadrotorParams model = vehicle::IrisTable31();
-  for (auto type : {autopilot::ControllerType::kArcLmi, autopilot::ControllerType::kDirectAdaptive,
-                    autopilot::ControllerType::kDeterministicRobust}) {
-    autopilot::Autopilot ap =
-        autopilot::Autopilot::Build(autopilot::DefaultAutopilotConfig(type), model);
+  for (auto type : {controllers::arc_lmi::ControllerType::kArcLmi, controllers::arc_lmi::ControllerType::kDirectAdaptive,
+                    controllers::arc_lmi::ControllerType::kDeterministicRobust}) {
+    controllers::arc_lmi::Autopilot ap =
+        controllers::arc_lmi::Autopilot::Build(controllers::arc_lmi::DefaultAutopilotConfig(type), model);
     ASSERT_TRUE(ap.design().ok) << ap.design().reason;
-    autopilot::Reference r;
+    controllers::arc_lmi::Reference r;
     r.p_d_N_m = {0.5, -0.3, -10.2};
     r.psi_d_rad = 0.2;
     constexpr double kDt = 1e-3;
@@ -92,13 +92,13 @@ TEST(NoAllocation, AutopilotUpdateAfterWarmUp) {
     int valid = 0;
     const long before = Allocations();
     for (int k = 0; k < 1000; ++k, t += kDt) {
-      const autopilot::Command cmd = ap.Update(FlightLikeMeasurement(t, model), r, kDt);
+      const controllers::arc_lmi::Command cmd = ap.Update(FlightLikeMeasurement(t, model), r, kDt);
       sink += cmd.omega_cmd_radps.sum();
       valid += cmd.valid;
     }
     const long during = Allocations() - before;
-    EXPECT_EQ(during, 0) << autopilot::ToString(type);
-    EXPECT_EQ(valid, 1000) << autopilot::ToString(type);  // the steps did the real work
+    EXPECT_EQ(during, 0) << controllers::arc_lmi::ToString(type);
+    EXPECT_EQ(valid, 1000) << controllers::arc_lmi::ToString(type);  // the steps did the real work
     EXPECT_TRUE(std::isfinite(sink));
   }
 }

@@ -10,11 +10,11 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 #include "arclmi/vehicle/payload.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
 
-namespace arclmi::autopilot {
+namespace arclmi::controllers::arc_lmi {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -438,4 +438,4 @@ TEST(AutopilotConfig, BuildRejectsANominalModelOutsideTheBounds) {
 }
 
 }  // namespace
-}  // namespace arclmi::autopilot
+}  // namespace arclmi::controllers::arc_lmi

@@ -1,7 +1,7 @@
 // The cascaded autopilot: Build() designs the six channels, Update() runs one step.
 // Equations, errata and design choices: docs/autopilot.md.
 
-#include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "arclmi/control/channel_design.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
 
-namespace arclmi::autopilot {
+namespace arclmi::controllers::arc_lmi {
 
 namespace {
 
@@ -470,4 +470,4 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   return cmd;
 }
 
-}  // namespace arclmi::autopilot
+}  // namespace arclmi::controllers::arc_lmi

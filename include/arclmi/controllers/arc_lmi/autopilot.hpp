@@ -28,7 +28,7 @@
 #include "arclmi/lmi/synthesis.hpp"
 #include "arclmi/vehicle/quadrotor_params.hpp"
 
-namespace arclmi::autopilot {
+namespace arclmi::controllers::arc_lmi {
 
 /// The three controllers of the comparison (thesis Section 3.3.1, Figures 3.16-3.17).
 enum class ControllerType {
@@ -295,4 +295,4 @@ class Autopilot {
   Eigen::Matrix4d inverse_mixing_ = Eigen::Matrix4d::Identity();  ///< (3.19) of model_, once
 };
 
-}  // namespace arclmi::autopilot
+}  // namespace arclmi::controllers::arc_lmi

@@ -8,12 +8,12 @@
 #include <random>
 #include <tuple>
 
-#include "arclmi/autopilot/autopilot.hpp"
+#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 #include "arclmi/sim/plant_step.hpp"
 #include "arclmi/vehicle/payload.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
 
-namespace arclmi::autopilot {
+namespace arclmi::controllers::arc_lmi {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -364,4 +364,4 @@ TEST(AutopilotClosedLoop, AltitudeInADownwardGustArcLmiBeatsBothComparisonContro
 }
 
 }  // namespace
-}  // namespace arclmi::autopilot
+}  // namespace arclmi::controllers::arc_lmi
