@@ -60,19 +60,6 @@ inline void CheckParams(FiniteCheck& f, const vehicle::QuadrotorParams& p) {
     f("vehicle parameter", v);
 }
 
-inline void CheckAttitude(FiniteCheck& f, const controllers::arc_lmi::AttitudeChannelConfig& c) {
-  for (double v :
-       {c.alpha_per_s, c.epsilon, c.delta_radps2, c.coefficient_spread, c.input_gain_min_ratio,
-        c.input_gain_max_ratio, c.gamma_coefficients, c.gamma_input_gain})
-    f("attitude channel value", v);
-}
-
-inline void CheckPosition(FiniteCheck& f, const controllers::arc_lmi::PositionChannelConfig& c) {
-  for (double v : {c.k_position_per_s, c.k_velocity_per_s, c.epsilon, c.delta_mps2, c.mass_min_kg,
-                   c.mass_max_kg, c.gamma_c1, c.c2_min_per_m, c.c2_max_per_m, c.gamma_c2})
-    f("position channel value", v);
-}
-
 inline std::optional<std::string> NonFinite(const scenario::FlightConfig& c) {
   FiniteCheck f;
   CheckParams(f, c.plant);
@@ -84,16 +71,7 @@ inline std::optional<std::string> NonFinite(const scenario::FlightConfig& c) {
     const auto& r = c.payload->factors;
     for (double v : {r.ixx, r.iyy, r.izz, r.ixz, r.k_s, r.k_u}) f("payload.release_factors", v);
   }
-  const controllers::arc_lmi::AutopilotConfig& a = c.autopilot;
-  CheckAttitude(f, a.roll);
-  CheckAttitude(f, a.pitch);
-  CheckAttitude(f, a.yaw);
-  const auto& h = a.altitude;
-  for (double v : {h.alpha_per_s, h.epsilon, h.delta_mps2, h.mass_min_kg, h.mass_max_kg,
-                   h.gamma_c_m, h.c_h_min_per_m, h.c_h_max_per_m, h.gamma_c_h})
-    f("altitude channel value", v);
-  CheckPosition(f, a.north);
-  CheckPosition(f, a.east);
+  for (const auto& [path, v] : c.design_values) f(path.c_str(), v);
   if (const auto* plan = std::get_if<scenario::WaypointPlan>(&c.reference)) {
     const guidance::GuidanceConfig& g = plan->config;
     for (double v : {g.trajectory.fixed_a_per_s, g.trajectory.a_min_per_s, g.trajectory.a_max_per_s,

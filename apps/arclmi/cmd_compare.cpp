@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "arclmi/controllers/registry.hpp"
 #include "arclmi/scenario/comparison.hpp"
 #include "arclmi/scenario/missions.hpp"
 #include "commands.hpp"
@@ -30,7 +31,7 @@ struct CompareFlags {
 struct Base {
   std::string name;
   scenario::FlightConfig flight;
-  std::vector<controllers::arc_lmi::ControllerType> file_controllers;
+  std::vector<std::string> file_controllers;
 };
 
 std::optional<Base> LoadBase(const std::string& who, const std::string& mission) {
@@ -42,7 +43,7 @@ std::optional<Base> LoadBase(const std::string& who, const std::string& mission)
   Base b{file->name, file->flights.front(), {}};
   if (file->flights.size() > 1) {
     for (const scenario::FlightConfig& f : file->flights)
-      b.file_controllers.push_back(f.autopilot.type);
+      b.file_controllers.push_back(f.controller);
   }
   return b;
 }
@@ -67,11 +68,12 @@ void RegisterCompareCommand(CLI::App& app) {
   cmd->add_option("--out", f->output.out, "Output directory (replaced atomically) [path]")
       ->required();
   cmd->add_option("--controllers", f->controllers,
-                  "Controllers to fly, comma-separated, distinct, in table order: arc-lmi, "
-                  "direct-adaptive, drc [-]; default: the file's controller list when it names "
-                  "several, else all three")
+                  "Controllers to fly, comma-separated, distinct, in table order: " +
+                      controllers::ControllerNameList() +
+                      " [-] (`arclmi list` describes them); default: the file's controller list "
+                      "when it names several, else every controller")
       ->delimiter(',')
-      ->check(CLI::IsMember({"arc-lmi", "direct-adaptive", "drc"}));
+      ->check(CLI::IsMember(controllers::ControllerNames()));
   cmd->add_option("--seeds", f->seeds,
                   "Dryden turbulence seeds, comma-separated, distinct [-]: every controller flies "
                   "every seed (needs turbulence in the mission's wind); default: the mission's "
@@ -95,11 +97,10 @@ void RegisterCompareCommand(CLI::App& app) {
     if (!base) return;
     scenario::ComparisonPlan plan;
     if (f->controllers.empty()) {
-      plan.controllers = base->file_controllers.empty() ? scenario::ComparisonControllers()
-                                                        : base->file_controllers;
+      plan.controllers =
+          base->file_controllers.empty() ? controllers::ControllerNames() : base->file_controllers;
     } else {
-      for (const std::string& c : f->controllers)
-        plan.controllers.push_back(controllers::arc_lmi::ParseControllerType(c));
+      plan.controllers = f->controllers;
     }
     plan.seeds = f->seeds;
     try {

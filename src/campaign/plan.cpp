@@ -142,7 +142,7 @@ CampaignPlan CampaignPlan::Build(CampaignSpec spec, const BaseMission& mission) 
   if (!root.Has("name")) p.base_["name"] = p.mission_name_;
   if (p.spec_.controllers.empty()) {
     for (const scenario::FlightConfig& f : base.flights)
-      p.controllers_.emplace_back(controllers::arc_lmi::ToString(f.autopilot.type));
+      p.controllers_.emplace_back(f.controller);
   } else {
     p.controllers_ = p.spec_.controllers;
   }

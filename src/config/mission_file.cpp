@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 #include "arclmi/config/vehicle_file.hpp"
 #include "arclmi/config/wind_file.hpp"
+#include "arclmi/controllers/registry.hpp"
 #include "arclmi/vehicle/quadrotor_params.hpp"
 
 namespace arclmi::config {
@@ -35,98 +35,76 @@ std::string FormatNumber(double v) {
   return std::stod(shortest.str()) == v ? shortest.str() : s;
 }
 
-// A numeric key bound to a member, for the design-value overrides.
-struct NumberKey {
-  const char* key;
-  double* value;
-  Range range;
-};
-
-void ReadNumbers(const YamlView& node, const std::vector<NumberKey>& keys) {
-  node.RequireMap();
-  std::vector<std::string> names;
-  for (const NumberKey& k : keys) names.emplace_back(k.key);
-  node.CheckKeys(names);
-  for (const NumberKey& k : keys) *k.value = node.Double(k.key, *k.value, k.range);
+const controllers::ControllerEntry& ReadControllerName(const YamlView& v) {
+  return controllers::RequireController(v.AsEnum(controllers::ControllerNames()));
 }
 
-const Range kPositive = Range::Positive("");
-const Range kNonNegative = Range::NonNegative("");
-
-void ReadAttitude(const YamlView& n, controllers::arc_lmi::AttitudeChannelConfig& c) {
-  ReadNumbers(n, {{"alpha_per_s", &c.alpha_per_s, Range::Positive("1/s")},
-                  {"epsilon", &c.epsilon, Range::Positive("rad^2/s^3")},
-                  {"delta_radps2", &c.delta_radps2, Range::NonNegative("rad/s^2")},
-                  {"coefficient_spread", &c.coefficient_spread, {0.0, 1.0, false, true, ""}},
-                  {"input_gain_min_ratio", &c.input_gain_min_ratio, kPositive},
-                  {"input_gain_max_ratio", &c.input_gain_max_ratio, kPositive},
-                  {"gamma_coefficients", &c.gamma_coefficients, kNonNegative},
-                  {"gamma_input_gain", &c.gamma_input_gain, kNonNegative}});
+// The design values of `c` that the listed controllers' schemas name: every section is a map
+// of numbers, each checked against the first listed schema that has it.
+controllers::DesignValues ReadDesignValues(
+    const YamlView& c, const std::vector<const controllers::ControllerEntry*>& listed) {
+  std::vector<std::string> sections = {"type"};
+  for (const controllers::ControllerEntry* e : listed) {
+    for (const controllers::DesignValueSpec& v : e->design_values) {
+      if (std::find(sections.begin(), sections.end(), v.section) == sections.end())
+        sections.push_back(v.section);
+    }
+  }
+  c.CheckKeys(sections);
+  controllers::DesignValues values;
+  for (std::size_t i = 1; i < sections.size(); ++i) {
+    const std::optional<YamlView> section = c.OptionalChild(sections[i]);
+    if (!section) continue;
+    section->RequireMap();
+    std::vector<const controllers::DesignValueSpec*> specs;
+    std::vector<std::string> keys;
+    for (const controllers::ControllerEntry* e : listed) {
+      for (const controllers::DesignValueSpec& v : e->design_values) {
+        if (v.section != sections[i] || std::find(keys.begin(), keys.end(), v.key) != keys.end())
+          continue;
+        specs.push_back(&v);
+        keys.push_back(v.key);
+      }
+    }
+    section->CheckKeys(keys);
+    for (const controllers::DesignValueSpec* v : specs) {
+      if (!section->Has(v->key)) continue;
+      const Range range{v->range.min, v->range.max, v->range.min_exclusive, v->range.max_exclusive,
+                        v->unit};
+      values[v->Path()] = section->Double(v->key, range);
+    }
+  }
+  return values;
 }
 
-void ReadAltitude(const YamlView& n, controllers::arc_lmi::AltitudeChannelConfig& c) {
-  ReadNumbers(n, {{"alpha_per_s", &c.alpha_per_s, Range::Positive("1/s")},
-                  {"epsilon", &c.epsilon, Range::Positive("m^2/s^3")},
-                  {"delta_mps2", &c.delta_mps2, Range::NonNegative("m/s^2")},
-                  {"mass_min_kg", &c.mass_min_kg, Range::Positive("kg")},
-                  {"mass_max_kg", &c.mass_max_kg, Range::Positive("kg")},
-                  {"gamma_c_m", &c.gamma_c_m, kNonNegative},
-                  {"c_h_min_per_m", &c.c_h_min_per_m, Range::NonNegative("1/m")},
-                  {"c_h_max_per_m", &c.c_h_max_per_m, Range::NonNegative("1/m")},
-                  {"gamma_c_h", &c.gamma_c_h, kNonNegative}});
-}
-
-void ReadPosition(const YamlView& n, controllers::arc_lmi::PositionChannelConfig& c) {
-  ReadNumbers(n, {{"k_position_per_s", &c.k_position_per_s, Range::Positive("1/s")},
-                  {"k_velocity_per_s", &c.k_velocity_per_s, Range::Positive("1/s")},
-                  {"epsilon", &c.epsilon, Range::Positive("m^2/s^3")},
-                  {"delta_mps2", &c.delta_mps2, Range::NonNegative("m/s^2")},
-                  {"mass_min_kg", &c.mass_min_kg, Range::Positive("kg")},
-                  {"mass_max_kg", &c.mass_max_kg, Range::Positive("kg")},
-                  {"gamma_c1", &c.gamma_c1, kNonNegative},
-                  {"c2_min_per_m", &c.c2_min_per_m, Range::NonNegative("1/m")},
-                  {"c2_max_per_m", &c.c2_max_per_m, Range::NonNegative("1/m")},
-                  {"gamma_c2", &c.gamma_c2, kNonNegative}});
-}
-
-controllers::arc_lmi::ControllerType ReadControllerType(const YamlView& v) {
-  return controllers::arc_lmi::ParseControllerType(v.AsEnum({"arc-lmi", "direct-adaptive", "drc"}));
-}
-
-// controller: {type: NAME | [NAMES], roll: {...}, ...} -> one AutopilotConfig per type.
-std::vector<controllers::arc_lmi::AutopilotConfig> ReadController(const YamlView& c) {
+// controller: {type: NAME | [NAMES], <section>: {<key>: value}, ...} -> the controllers' names
+// (distinct, in order) and the design values, checked by each listed controller.
+std::pair<std::vector<std::string>, controllers::DesignValues> ReadController(const YamlView& c) {
   c.RequireMap();
-  c.CheckKeys({"type", "roll", "pitch", "yaw", "altitude", "north", "east"});
-  std::vector<controllers::arc_lmi::ControllerType> types;
+  std::vector<const controllers::ControllerEntry*> listed;
   const YamlView type = c.Child("type");
   if (type.node().IsSequence()) {
     for (const YamlView& t : type.Elements()) {
-      const controllers::arc_lmi::ControllerType k = ReadControllerType(t);
-      if (std::find(types.begin(), types.end(), k) != types.end())
+      const controllers::ControllerEntry* e = &ReadControllerName(t);
+      if (std::find(listed.begin(), listed.end(), e) != listed.end())
         throw t.Error("listed twice: each controller flies once");
-      types.push_back(k);
+      listed.push_back(e);
     }
-    if (types.empty()) throw type.Error("empty list: name at least one controller");
+    if (listed.empty()) throw type.Error("empty list: name at least one controller");
   } else {
-    types.push_back(ReadControllerType(type));
+    listed.push_back(&ReadControllerName(type));
   }
-  std::vector<controllers::arc_lmi::AutopilotConfig> out;
-  for (controllers::arc_lmi::ControllerType t : types) {
-    controllers::arc_lmi::AutopilotConfig a = controllers::arc_lmi::DefaultAutopilotConfig(t);
-    if (auto n = c.OptionalChild("roll")) ReadAttitude(*n, a.roll);
-    if (auto n = c.OptionalChild("pitch")) ReadAttitude(*n, a.pitch);
-    if (auto n = c.OptionalChild("yaw")) ReadAttitude(*n, a.yaw);
-    if (auto n = c.OptionalChild("altitude")) ReadAltitude(*n, a.altitude);
-    if (auto n = c.OptionalChild("north")) ReadPosition(*n, a.north);
-    if (auto n = c.OptionalChild("east")) ReadPosition(*n, a.east);
+  controllers::DesignValues values = ReadDesignValues(c, listed);
+  std::vector<std::string> names;
+  for (const controllers::ControllerEntry* e : listed) {
     try {
-      a.Validate();
-    } catch (const std::invalid_argument& e) {
-      throw c.Error(e.what());
+      e->check(values);
+    } catch (const std::invalid_argument& err) {
+      throw c.Error(err.what());
     }
-    out.push_back(a);
+    names.push_back(e->name);
   }
-  return out;
+  return {names, values};
 }
 
 vehicle::QuadrotorParams ReadVehicleEntry(const YamlView& v,
@@ -313,11 +291,14 @@ MissionFile ReadMissionFile(const YamlView& root) {
     for (const YamlView& e : b->Elements()) c.buildings.push_back(ReadBuilding(e));
   }
 
-  std::vector<controllers::arc_lmi::AutopilotConfig> controllers = {controllers::arc_lmi::DefaultAutopilotConfig()};
-  if (auto ctl = root.OptionalChild("controller")) controllers = ReadController(*ctl);
-  for (const controllers::arc_lmi::AutopilotConfig& a : controllers) {
+  // Without a controller section: the registry's first controller with its defaults.
+  std::pair<std::vector<std::string>, controllers::DesignValues> controller = {
+      {controllers::Registry().front().name}, {}};
+  if (auto ctl = root.OptionalChild("controller")) controller = ReadController(*ctl);
+  c.design_values = controller.second;
+  for (const std::string& name : controller.first) {
     scenario::FlightConfig f = c;
-    f.autopilot = a;
+    f.controller = name;
     try {
       f.Validate();
     } catch (const std::invalid_argument& e) {

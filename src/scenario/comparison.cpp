@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <variant>
 
+#include "arclmi/controllers/registry.hpp"
+
 namespace arclmi::scenario {
 namespace {
 
@@ -78,15 +80,18 @@ std::string StatusCell(const json& row) {
 }  // namespace
 
 void ComparisonPlan::Validate() const {
-  if (controllers.empty())
-    throw std::invalid_argument(
-        "controllers: empty; name at least one of arc-lmi, "
-        "direct-adaptive, drc");
+  if (controllers.empty()) {
+    throw std::invalid_argument("controllers: empty; name at least one of " +
+                                arclmi::controllers::ControllerNameList());
+  }
   for (std::size_t i = 0; i < controllers.size(); ++i) {
+    if (arclmi::controllers::FindController(controllers[i]) == nullptr) {
+      throw std::invalid_argument("controllers: '" + controllers[i] + "' is not a controller; " +
+                                  "allowed " + arclmi::controllers::ControllerNameList());
+    }
     for (std::size_t j = 0; j < i; ++j) {
       if (controllers[i] == controllers[j]) {
-        throw std::invalid_argument(std::string("controllers: '") +
-                                    controllers::arc_lmi::ToString(controllers[i]) +
+        throw std::invalid_argument(std::string("controllers: '") + controllers[i] +
                                     "' is listed twice; each controller flies once per seed");
       }
     }
@@ -112,9 +117,9 @@ std::vector<FlightConfig> ComparisonFlights(const FlightConfig& base, const Comp
   std::vector<FlightConfig> flights;
   const std::size_t seed_count = std::max<std::size_t>(plan.seeds.size(), 1);
   for (std::size_t s = 0; s < seed_count; ++s) {
-    for (controllers::arc_lmi::ControllerType type : plan.controllers) {
+    for (const std::string& controller : plan.controllers) {
       FlightConfig c = base;
-      c.autopilot.type = type;
+      c.controller = controller;
       if (!plan.seeds.empty()) c.wind.turbulence->seed = plan.seeds[s];
       flights.push_back(std::move(c));
     }
@@ -193,8 +198,7 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
   json table;
   table["mission"] = mission;
   table["controllers"] = json::array();
-  for (controllers::arc_lmi::ControllerType t : plan.controllers)
-    table["controllers"].push_back(controllers::arc_lmi::ToString(t));
+  for (const std::string& controller : plan.controllers) table["controllers"].push_back(controller);
   if (!plan.seeds.empty()) table["seeds"] = plan.seeds;
   table["metrics"] = json::array();
   for (const ComparisonMetric& m : metrics) {
@@ -220,7 +224,7 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
     const FlightResult& f = flights[i];
     const std::size_t group = i / per_seed;
     json row;
-    row["controller"] = controllers::arc_lmi::ToString(f.config.autopilot.type);
+    row["controller"] = f.config.controller;
     if (!plan.seeds.empty()) row["seed"] = plan.seeds[group];
     row["status"] = RunStatus(f.metrics.status);
     row["reason"] = f.metrics.reason;
@@ -253,7 +257,7 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
     table["aggregate"] = json::array();
     for (std::size_t c = 0; c < per_seed; ++c) {
       json agg;
-      agg["controller"] = controllers::arc_lmi::ToString(plan.controllers[c]);
+      agg["controller"] = plan.controllers[c];
       std::size_t count = 0, ran = 0, completed = 0;
       json mean = json::object(), worst = json::object();
       for (std::size_t k = 0; k < metrics.size(); ++k) {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "arclmi/controllers/registry.hpp"
 #include "arclmi/sim/multi_rate_loop.hpp"
 #include "arclmi/sim/plant_step.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
@@ -26,8 +27,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   throw std::invalid_argument(msg.str());
 }
 
-controllers::arc_lmi::Measurement Measure(double t_s, const vehicle::QuadrotorState& s) {
-  controllers::arc_lmi::Measurement m;
+controllers::Measurement Measure(double t_s, const vehicle::QuadrotorState& s) {
+  controllers::Measurement m;
   m.t_s = t_s;
   m.p_N_m = s.p_N;
   m.v_N_mps = s.v_N;
@@ -108,7 +109,11 @@ const char* RunStatus(FlightStatus status) {
 void FlightConfig::Validate() const {
   plant.Validate();
   controller_model.Validate();
-  autopilot.Validate();
+  try {
+    controllers::RequireController(controller).check(design_values);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("flight.controller: ") + e.what());
+  }
   if (payload) payload->Validate();
   if (!std::isfinite(duration_s) || duration_s <= 0.0)
     Fail("duration_s", duration_s, "(0, inf)", "s");
@@ -173,7 +178,31 @@ std::vector<std::string> FlightLogColumns() {
           "payload_on_board"};
 }
 
+std::unique_ptr<controllers::FlightController> MakeController(const FlightConfig& config) {
+  // The controller knows the plant's rotor limits: it allocates where the motors clamp.
+  vehicle::QuadrotorParams model = config.controller_model;
+  model.omega_min_radps = config.plant.omega_min_radps;
+  model.omega_max_radps = config.plant.omega_max_radps;
+  const double period_s =
+      sim::LoopTiming::FromRates(config.plant_dt_s, config.controller_rate_hz).ControlPeriodS();
+  return controllers::RequireController(config.controller)
+      .make(model, config.design_values, period_s);
+}
+
 FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor) {
+  config.Validate();
+  const std::unique_ptr<controllers::FlightController> controller = MakeController(config);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = ThreadCpuSeconds();
+  FlightResult result = FlyMission(config, *controller, monitor);
+  result.metrics.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.metrics.cpu_time_s = ThreadCpuSeconds() - cpu_start;
+  return result;
+}
+
+FlightResult FlyMission(const FlightConfig& config, controllers::FlightController& ap,
+                        const FlightMonitor& monitor) {
   config.Validate();
   FlightResult result;
   result.config = config;
@@ -190,24 +219,24 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
   // The plant's parameter constants, recomputed only when the parameters change (the release).
   vehicle::QuadrotorDerivedParams derived = vehicle::DeriveParams(params);
 
-  // The controller, designed for the bare Table 3.1 model with the plant's rotor limits.
-  vehicle::QuadrotorParams model = config.controller_model;
-  model.omega_min_radps = base.omega_min_radps;
-  model.omega_max_radps = base.omega_max_radps;
-  controllers::arc_lmi::Autopilot ap = controllers::arc_lmi::Autopilot::Build(config.autopilot, model);
   result.design = ap.design();
   m.true_mass_final_kg = params.mass_kg;
   if (!result.design.ok) {
     m.status = FlightStatus::kDesignFailed;
     m.reason = "autopilot design failed: " + result.design.reason;
-    for (const controllers::arc_lmi::ChannelDesignReport& c : result.design.channels) {
-      if (!c.ok()) {
-        m.failed_channel = c.name;
-        break;
-      }
-    }
+    m.failed_channel = result.design.failed_part;
     return result;
   }
+
+  // The controller's telemetry, and its mass estimate for the mass metrics (NaN without one).
+  std::vector<double> telemetry(ap.telemetry_columns().size());
+  const std::optional<std::size_t> mass_column =
+      controllers::FindTelemetryColumn(ap, controllers::kMassEstimateColumn);
+  auto mass_estimate = [&] {
+    if (!mass_column) return kNaN;
+    ap.Telemetry(telemetry);
+    return telemetry[*mass_column];
+  };
 
   env::WindField wind(config.wind);
   vehicle::QuadrotorState s0 =
@@ -223,16 +252,13 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
 
   const sim::LoopTiming timing =
       sim::LoopTiming::FromRates(config.plant_dt_s, config.controller_rate_hz);
-  const double control_dt = timing.ControlPeriodS();
   const double omega_max = base.omega_max_radps;
-  const Eigen::Matrix4d model_mixing = vehicle::MixingMatrix(model);
 
   // Running metrics.
   double sum_sq_error = 0.0;
   std::size_t n_control = 0, n_saturated = 0;
   double sum_late = 0.0;
   std::size_t n_late = 0;
-  double last_mass_estimate = model.mass_kg;
   double next_log_s = 0.0;
   bool after_release_recorded = false;
   Eigen::Vector3d last_wind_N = Eigen::Vector3d::Zero();
@@ -242,7 +268,8 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
   auto release = [&](double t_s) {
     if (!payload_on_board) return;
     payload_on_board = false;
-    m.mass_error_before_release = std::abs(last_mass_estimate - params.mass_kg) / params.mass_kg;
+    // The telemetry is the last Update's: the estimate just before the release.
+    m.mass_error_before_release = std::abs(mass_estimate() - params.mass_kg) / params.mass_kg;
     params = released_params;
     derived = vehicle::DeriveParams(params);
     m.release_time_s = t_s;
@@ -251,7 +278,7 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
   std::vector<double> row(result.log.columns().size());
   auto controller = [&](double t_s, const vehicle::QuadrotorState& s) {
     if (payload_on_board && t_s >= config.payload->release_time_s) release(t_s);
-    const controllers::arc_lmi::Measurement meas = Measure(t_s, s);
+    const controllers::Measurement meas = Measure(t_s, s);
     guidance::Reference ref;
     if (waypoints) {
       std::size_t n_new = 0;
@@ -271,8 +298,7 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
     } else {
       ref = sinusoid->Evaluate(t_s);
     }
-    const controllers::arc_lmi::Command cmd = ap.Update(meas, ref, control_dt);
-    last_mass_estimate = cmd.mass_estimate_kg;
+    const controllers::Command cmd = ap.Update(meas, ref);
 
     const double position_error = (ref.p_d_N_m - s.p_N).norm();
     const double altitude_error = std::abs(ref.p_d_N_m.z() - s.p_N.z());
@@ -286,13 +312,13 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
           std::min(m.min_building_clearance_m, DistanceToBuilding(s.p_N, b));
     }
     ++n_control;
-    if (cmd.any_rotor_saturated) {
+    if (cmd.allocation.AnySaturated()) {
       ++n_saturated;
       // What the allocation realised of the roll and pitch torques (exact when nothing clamps).
-      const Eigen::Vector4d w = model_mixing * cmd.omega_cmd_radps.cwiseAbs2();
+      const Eigen::Vector3d& w = cmd.allocation.torque_B_Nm;
       m.max_roll_pitch_torque_shortfall_nm =
-          std::max({m.max_roll_pitch_torque_shortfall_nm, std::abs(w(1) - cmd.torque_B_Nm(0)),
-                    std::abs(w(2) - cmd.torque_B_Nm(1))});
+          std::max({m.max_roll_pitch_torque_shortfall_nm, std::abs(w(0) - cmd.torque_B_Nm(0)),
+                    std::abs(w(1) - cmd.torque_B_Nm(1))});
     }
     if (config.gust_window_s && t_s >= config.gust_window_s->first &&
         t_s <= config.gust_window_s->second) {
@@ -304,7 +330,7 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
     }
     if (m.release_time_s && !after_release_recorded && t_s >= *m.release_time_s + 5.0) {
       m.mass_error_5s_after_release =
-          std::abs(cmd.mass_estimate_kg - params.mass_kg) / params.mass_kg;
+          std::abs(mass_estimate() - params.mass_kg) / params.mass_kg;
       after_release_recorded = true;
     }
 
@@ -328,15 +354,15 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
       row[c++] = cmd.thrust_newton;
       for (int i = 0; i < 3; ++i) row[c++] = last_wind_N[i];
       row[c++] = params.mass_kg;
-      row[c++] = cmd.mass_estimate_kg;
+      row[c++] = mass_estimate();
       row[c++] = position_error;
       row[c++] = altitude_error;
-      row[c++] = cmd.any_rotor_saturated ? 1.0 : 0.0;
+      row[c++] = cmd.allocation.AnySaturated() ? 1.0 : 0.0;
       row[c++] = waypoints ? static_cast<double>(waypoints->active_waypoint()) : 0.0;
       row[c++] = payload_on_board ? 1.0 : 0.0;
       result.log.Append(row);
     }
-    return ControlOutput{cmd.omega_cmd_radps};
+    return ControlOutput{cmd.allocation.omega_cmd_radps};
   };
 
   auto step = [&](const vehicle::QuadrotorState& s, double t_s, double dt_s,
@@ -393,13 +419,8 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
   };
 
   result.log.Reserve(static_cast<std::size_t>(config.duration_s / config.log_period_s) + 2);
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = ThreadCpuSeconds();
   const auto loop =
       sim::RunZeroOrderHoldLoop(s0, 0.0, config.duration_s, timing, controller, step, observer);
-  m.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  m.cpu_time_s = ThreadCpuSeconds() - cpu_start;
 
   m.max_tilt_deg = std::acos(std::clamp(lowest_cos_tilt, -1.0, 1.0)) * kRadToDeg;
   m.sim_time_s = loop.t_s;
@@ -407,7 +428,7 @@ FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor
   m.rms_position_error_m = n_control > 0 ? std::sqrt(sum_sq_error / n_control) : 0.0;
   m.rotor_saturation_fraction = n_control > 0 ? static_cast<double>(n_saturated) / n_control : 0.0;
   m.mean_altitude_error_after_m = n_late > 0 ? sum_late / n_late : 0.0;
-  m.mass_estimate_final_kg = last_mass_estimate;
+  m.mass_estimate_final_kg = mass_estimate();
   m.true_mass_final_kg = params.mass_kg;
   m.max_position_error_m = std::max(m.max_position_error_m, m.max_pre_restart_error_m);
   if (waypoints) result.events = waypoints->events();

@@ -71,7 +71,7 @@ void WriteReleaseCsv(const fs::path& dir, const FlightResult& f) {
 }
 
 std::string Title(const FlightResult& f, const std::string& what) {
-  return "set title '" + f.config.name + " (" + controllers::arc_lmi::ToString(f.config.autopilot.type) +
+  return "set title '" + f.config.name + " (" + f.config.controller +
          "): " + what + "' noenhanced\n";
 }
 
@@ -226,7 +226,7 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   const FlightMetrics& m = f.metrics;
   nlohmann::json j;
   j["mission"] = f.config.name;
-  j["controller"] = controllers::arc_lmi::ToString(f.config.autopilot.type);
+  j["controller"] = f.config.controller;
   j["max_position_error_m"] = m.max_position_error_m;
   j["rms_position_error_m"] = m.rms_position_error_m;
   j["max_altitude_error_m"] = m.max_altitude_error_m;
@@ -283,25 +283,10 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   if (f.config.late_window_start_s) {
     j[LateKey(*f.config.late_window_start_s)] = m.mean_altitude_error_after_m;
   }
-  // The design: each channel's gain and the radius (2.40) certifies (errata 4, design notes:
-  // the flight results are met empirically, not certified by that radius).
-  nlohmann::json design = nlohmann::json::object();
+  // The controller's design summary (e.g. the ARC-LMI's gains and certified radii).
+  nlohmann::json design = f.design.details;
   design["ok"] = f.design.ok;
   if (!f.design.ok) design["reason"] = f.design.reason;
-  for (const controllers::arc_lmi::ChannelDesignReport& c : f.design.channels) {
-    if (c.name.empty()) continue;
-    nlohmann::json ch;
-    ch["uses_lmi"] = c.uses_lmi;
-    if (c.uses_lmi) {
-      ch["K"] = {c.config.K(0), c.config.K(1)};
-      ch["alpha_per_s"] = c.config.alpha;
-      ch["epsilon"] = c.config.epsilon;
-      ch["lambda_min_P"] = c.config.lambda_min_P;
-      ch["certified_radius"] = c.certified_radius;
-    }
-    if (!c.ok()) ch["reason"] = c.reason;
-    design[c.name] = ch;
-  }
   j["design"] = design;
   return j;
 }
@@ -322,7 +307,7 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
   std::vector<std::string> cols{"t_s", "h_d_m"};
   std::vector<std::string> keys, names;
   for (const FlightResult& f : flights) {
-    names.push_back(controllers::arc_lmi::ToString(f.config.autopilot.type));
+    names.push_back(f.config.controller);
     std::string key = names.back();
     for (char& ch : key)
       if (ch == '-') ch = '_';

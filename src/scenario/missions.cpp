@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 #include "arclmi/report/html_report.hpp"
 #include "arclmi/report/mat_file.hpp"
 #include "arclmi/report/output_directory.hpp"
@@ -48,10 +49,12 @@ env::TimeGust DownwardGust(double start_s, double end_s) {
 // controller's late error grows (4.4e-3 -> 8.6e-3 m: its limit cycle, design-notes trap 7).
 constexpr double kMissionGammaMass = 5.0;
 
-controllers::arc_lmi::AutopilotConfig MissionAutopilot(controllers::arc_lmi::ControllerType type) {
-  controllers::arc_lmi::AutopilotConfig a = controllers::arc_lmi::DefaultAutopilotConfig(type);
-  a.altitude.gamma_c_m = kMissionGammaMass;
-  return a;
+controllers::DesignValues MissionDesignValues() {
+  return {{"altitude.gamma_c_m", kMissionGammaMass}};
+}
+
+std::string Name(controllers::arc_lmi::ControllerType type) {
+  return controllers::arc_lmi::ToString(type);
 }
 
 // What every mission shares: Table 3.1 plant with the plant engineer's rotor limits
@@ -64,7 +67,8 @@ FlightConfig CommonConfig(const std::string& name) {
   c.name = name;
   c.plant = vehicle::IrisTable31();
   c.controller_model = vehicle::IrisTable31();
-  c.autopilot = MissionAutopilot(controllers::arc_lmi::ControllerType::kArcLmi);
+  c.controller = Name(controllers::arc_lmi::ControllerType::kArcLmi);
+  c.design_values = MissionDesignValues();
   c.plant_dt_s = 1e-3;
   c.controller_rate_hz = 1000.0;
   c.log_period_s = 0.01;
@@ -131,9 +135,9 @@ FlightConfig PackageDeliveryConfig() {
   return c;
 }
 
-FlightConfig ControllerComparisonConfig(controllers::arc_lmi::ControllerType type) {
+FlightConfig ControllerComparisonConfig(const std::string& controller) {
   FlightConfig c = CommonConfig("controller-comparison");
-  c.autopilot = MissionAutopilot(type);
+  c.controller = controller;
   // 0.5 kg package dropped at t = 10 s (Figure 3.16), Table 3.2 changes.
   vehicle::Payload payload;
   payload.mass_kg = vehicle::kIrisPackageMassKg;
@@ -199,9 +203,10 @@ FlightConfig BuildingInspectionConfig(std::uint64_t seed) {
   return c;
 }
 
-std::vector<controllers::arc_lmi::ControllerType> ComparisonControllers() {
-  return {controllers::arc_lmi::ControllerType::kArcLmi, controllers::arc_lmi::ControllerType::kDirectAdaptive,
-          controllers::arc_lmi::ControllerType::kDeterministicRobust};
+std::vector<std::string> ComparisonControllers() {
+  using controllers::arc_lmi::ControllerType;
+  return {Name(ControllerType::kArcLmi), Name(ControllerType::kDirectAdaptive),
+          Name(ControllerType::kDeterministicRobust)};
 }
 
 namespace {
@@ -361,8 +366,8 @@ MissionRunReport RunBuildingInspection(const MissionRunOptions& options) {
 
 MissionRunReport RunControllerComparison(const MissionRunOptions& options) {
   std::vector<FlightConfig> configs;
-  for (controllers::arc_lmi::ControllerType type : ComparisonControllers())
-    configs.push_back(ControllerComparisonConfig(type));
+  for (const std::string& controller : ComparisonControllers())
+    configs.push_back(ControllerComparisonConfig(controller));
   return RunFlights("controller-comparison", std::move(configs), options);
 }
 
@@ -376,7 +381,7 @@ MissionRunReport RunFlights(const std::string& name, std::vector<FlightConfig> c
     return RunSingleFlight(name, std::move(configs.front()), options, extra);
   }
   ComparisonPlan plan;
-  for (const FlightConfig& c : configs) plan.controllers.push_back(c.autopilot.type);
+  for (const FlightConfig& c : configs) plan.controllers.push_back(c.controller);
   return RunComparison(name, configs.front(), plan, options);
 }
 
@@ -389,7 +394,7 @@ MissionRunReport RunComparison(const std::string& name, const FlightConfig& base
   std::vector<FlightJob> jobs;
   for (std::size_t i = 0; i < configs.size(); ++i) {
     ApplyOptions(options, configs[i]);
-    std::string label = controllers::arc_lmi::ToString(configs[i].autopilot.type);
+    std::string label = configs[i].controller;
     if (seeded) label = "seed " + std::to_string(seed_of(i)) + " " + label;
     jobs.push_back({label, std::move(configs[i])});
   }
@@ -402,8 +407,7 @@ MissionRunReport RunComparison(const std::string& name, const FlightConfig& base
   summary["mission"] = name;
   if (seeded) {
     summary["controllers"] = nlohmann::json::array();
-    for (controllers::arc_lmi::ControllerType t : plan.controllers)
-      summary["controllers"].push_back(controllers::arc_lmi::ToString(t));
+    for (const std::string& controller : plan.controllers) summary["controllers"].push_back(controller);
     summary["seeds"] = plan.seeds;
   }
   std::ostringstream details, reasons;
@@ -423,7 +427,7 @@ MissionRunReport RunComparison(const std::string& name, const FlightConfig& base
     nlohmann::json& per_controller = seeded ? group_summary : summary;
     std::ostringstream group_reasons;
     for (const FlightResult& f : group) {
-      const std::string controller = controllers::arc_lmi::ToString(f.config.autopilot.type);
+      const std::string& controller = f.config.controller;
       nlohmann::json s = SummaryJson(f);
       if (f.config.wind.turbulence) s["dryden_seed"] = f.config.wind.turbulence->seed;
       per_controller[controller] = s;
@@ -498,7 +502,7 @@ const std::vector<BuiltInMission>& BuiltInMissions() {
        "Figures 3.16-3.17: sinusoidal altitude, 7 m/s gust, drop at 10 s; arc-lmi, "
        "direct-adaptive, drc",
        RunControllerComparison,
-       [] { return ControllerComparisonConfig(controllers::arc_lmi::ControllerType::kArcLmi); }},
+       [] { return ControllerComparisonConfig(ComparisonControllers().front()); }},
       {"building-inspection",
        "Section 3.3.2: 0.25 kg around a building corner in Dryden turbulence and a 7 m/s gust",
        RunBuildingInspection, [] { return BuildingInspectionConfig(); }},

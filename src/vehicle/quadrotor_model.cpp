@@ -11,24 +11,6 @@ using Eigen::Matrix4d;
 using Eigen::Vector3d;
 using Eigen::Vector4d;
 
-/// Squares clamped to [lo^2, hi^2]; returns the speed and whether it was clamped.
-double ClampSquaredSpeed(double omega_sq, double lo, double hi, bool& saturated) {
-  if (!std::isfinite(omega_sq)) {
-    saturated = true;
-    return lo;
-  }
-  if (omega_sq < lo * lo || omega_sq < 0.0) {
-    saturated = true;
-    return lo;
-  }
-  if (omega_sq > hi * hi) {
-    saturated = true;
-    return hi;
-  }
-  saturated = false;
-  return std::sqrt(omega_sq);
-}
-
 /// (3.4): the drag with components in N (params.drag_frame = kInertial).
 Vector3d InertialDragNed(const Vector3d& v_rel_N, const QuadrotorParams& p) {
   const Vector3d k(p.k_s_kg_per_m, p.k_s_kg_per_m, p.k_u_kg_per_m);
@@ -65,31 +47,6 @@ QuadrotorState UnpackState(const QuadrotorStateVector& x) {
   return s;
 }
 
-Matrix4d MixingMatrix(const QuadrotorParams& p) {
-  const double kt = p.k_t_ns2;
-  const double b = p.b_nms2;
-  Matrix4d M;
-  // (3.18); row 4 with the signs of errata 12.
-  M << kt, kt, kt, kt,                                                                   //
-      -p.l_phi_f_m * kt, p.l_phi_f_m * kt, p.l_phi_b_m * kt, -p.l_phi_b_m * kt,          //
-      p.l_theta_f_m * kt, p.l_theta_f_m * kt, -p.l_theta_b_m * kt, -p.l_theta_b_m * kt,  //
-      b, -b, b, -b;
-  return M;
-}
-
-Matrix4d InverseMixingMatrix(const QuadrotorParams& p) {
-  // (3.19)-(3.22).
-  const double c1 = 2.0 * p.k_t_ns2 * (p.l_theta_f_m + p.l_theta_b_m);
-  const double c2 = 2.0 * p.k_t_ns2 * (p.l_phi_f_m + p.l_phi_b_m);
-  const double c3 = 2.0 * p.b_nms2 * (p.l_phi_f_m + p.l_phi_b_m);
-  Matrix4d Minv;
-  Minv << p.l_theta_b_m / c1, -1.0 / c2, 1.0 / c1, p.l_phi_b_m / c3,  //
-      p.l_theta_b_m / c1, 1.0 / c2, 1.0 / c1, -p.l_phi_b_m / c3,      //
-      p.l_theta_f_m / c1, 1.0 / c2, -1.0 / c1, p.l_phi_f_m / c3,      //
-      p.l_theta_f_m / c1, -1.0 / c2, -1.0 / c1, -p.l_phi_f_m / c3;
-  return Minv;
-}
-
 RotorWrench RotorWrenchFromSpeeds(const Vector4d& omega_radps, const QuadrotorParams& params) {
   const Vector4d w = MixingMatrix(params) * omega_radps.array().square().matrix();
   return {w(0), w.tail<3>()};
@@ -102,59 +59,6 @@ QuadrotorDerivedParams DeriveParams(const QuadrotorParams& params) {
   d.mixing = MixingMatrix(params);
   d.inverse_mixing = InverseMixingMatrix(params);
   return d;
-}
-
-RotorCommand MixToRotorSpeeds(double thrust_newton, const Vector3d& tau_B,
-                              const QuadrotorParams& params) {
-  return MixToRotorSpeeds(thrust_newton, tau_B, params, InverseMixingMatrix(params));
-}
-
-RotorCommand MixToRotorSpeeds(double thrust_newton, const Vector3d& tau_B,
-                              const QuadrotorParams& params, const Matrix4d& inverse_mixing) {
-  Vector4d wrench;
-  wrench << thrust_newton, tau_B;
-  const Vector4d omega_sq = inverse_mixing * wrench;
-  RotorCommand cmd;
-  for (int i = 0; i < 4; ++i) {
-    bool sat = false;
-    cmd.omega_radps(i) =
-        ClampSquaredSpeed(omega_sq(i), params.omega_min_radps, params.omega_max_radps, sat);
-    cmd.saturated[static_cast<std::size_t>(i)] = sat;
-  }
-  return cmd;
-}
-
-RotorCommand MixToRotorSpeedsYawLast(double thrust_newton, const Vector3d& tau_B,
-                                     const QuadrotorParams& params,
-                                     const Matrix4d& inverse_mixing) {
-  RotorCommand full = MixToRotorSpeeds(thrust_newton, tau_B, params, inverse_mixing);
-  if (!full.AnySaturated() || !std::isfinite(thrust_newton) || !tau_B.allFinite()) return full;
-  // Omega^2 = a0 + s dy: a0 without yaw, dy the yaw column (3.19) times tau_psi.
-  Vector4d wrench;
-  wrench << thrust_newton, tau_B(0), tau_B(1), 0.0;
-  const Vector4d a0 = inverse_mixing * wrench;
-  const Vector4d dy = inverse_mixing.col(3) * tau_B(2);
-  const double lo = std::max(params.omega_min_radps, 0.0);
-  const double lo_sq = lo * lo, hi_sq = params.omega_max_radps * params.omega_max_radps;
-  double s = 1.0;
-  int binding = -1;
-  for (int i = 0; i < 4; ++i) {
-    if (!(a0(i) >= lo_sq && a0(i) <= hi_sq)) {  // thrust, roll, pitch alone are infeasible
-      s = 0.0;
-      binding = -1;
-      break;
-    }
-    const double room = dy(i) > 0.0 ? hi_sq - a0(i) : lo_sq - a0(i);  // same sign as dy(i)
-    if (dy(i) != 0.0 && a0(i) + s * dy(i) != std::clamp(a0(i) + s * dy(i), lo_sq, hi_sq)) {
-      s = std::clamp(room / dy(i), 0.0, 1.0);
-      binding = i;
-    }
-  }
-  RotorCommand cmd = MixToRotorSpeeds(thrust_newton, Vector3d(tau_B(0), tau_B(1), s * tau_B(2)),
-                                      params, inverse_mixing);
-  cmd.yaw_fraction = s;
-  if (binding >= 0) cmd.saturated[static_cast<std::size_t>(binding)] = true;  // at its limit
-  return cmd;
 }
 
 RotorCommand ClampRotorCommand(const Vector4d& omega_cmd_radps, const QuadrotorParams& params) {
@@ -175,8 +79,6 @@ RotorCommand ClampRotorCommand(const Vector4d& omega_cmd_radps, const QuadrotorP
   }
   return cmd;
 }
-
-double RelativeRotorSpeed(const Vector4d& o) { return o(0) - o(1) + o(2) - o(3); }
 
 double MeanHoverRotorSpeed(const QuadrotorParams& p) {
   return std::sqrt(p.mass_kg * p.g_mps2 / (4.0 * p.k_t_ns2));

@@ -256,7 +256,7 @@ TEST(CampaignPlan, MissionTreeReadsBackAsTheSameFlight) {
   const scenario::FlightConfig a = file.flights[0], b = plan.Flight(v);
   EXPECT_EQ(a.plant.mass_kg, std::stod(v.drawn[1].Scalar()));
   EXPECT_EQ(a.payload->mass_kg, std::stod(v.drawn[0].Scalar()));
-  EXPECT_EQ(a.autopilot.type, controllers::arc_lmi::ControllerType::kDeterministicRobust);
+  EXPECT_EQ(a.controller, "drc");
   EXPECT_EQ(a.wind.constant.speed_mps, 2.0);  // cell 3 = (speed index 1, direction index 1)
   EXPECT_EQ(a.wind.constant.from_deg, 90.0);
   nlohmann::json ja = scenario::SummaryJson(scenario::FlyMission(a)),

@@ -16,12 +16,11 @@
 namespace arclmi::scenario {
 namespace {
 
-using controllers::arc_lmi::ControllerType;
 using nlohmann::json;
 
-constexpr ControllerType kArc = ControllerType::kArcLmi;
-constexpr ControllerType kDa = ControllerType::kDirectAdaptive;
-constexpr ControllerType kDrc = ControllerType::kDeterministicRobust;
+const std::string kArc = "arc-lmi";
+const std::string kDa = "direct-adaptive";
+const std::string kDrc = "drc";
 
 std::vector<std::string> Keys(const std::vector<ComparisonMetric>& metrics) {
   std::vector<std::string> keys;
@@ -34,11 +33,11 @@ bool Has(const std::vector<std::string>& v, const std::string& x) {
 }
 
 // A flight of the comparison mission with the given controller and figures of merit.
-FlightResult Flight(ControllerType type, double max_error_m, double clearance_m = 1.0,
+FlightResult Flight(const std::string& type, double max_error_m, double clearance_m = 1.0,
                     FlightStatus status = FlightStatus::kOk) {
   FlightResult f;
   f.config = BuildingInspectionConfig(1);
-  f.config.autopilot.type = type;
+  f.config.controller = type;
   f.metrics.status = status;
   f.metrics.completed = status == FlightStatus::kOk;
   f.metrics.reason = status == FlightStatus::kOk ? "ran 45 s" : "ground contact at 3 s";
@@ -88,14 +87,13 @@ TEST(ComparisonFlights, SeedMajorAndOtherwiseTheBaseFlight) {
   const std::vector<FlightConfig> flights = ComparisonFlights(base, plan);
   ASSERT_EQ(flights.size(), 6u);
   const std::uint64_t seeds[] = {1, 1, 7, 7, 2024, 2024};
-  const ControllerType types[] = {kDrc, kArc, kDrc, kArc, kDrc, kArc};
+  const std::string types[] = {kDrc, kArc, kDrc, kArc, kDrc, kArc};
   for (std::size_t i = 0; i < flights.size(); ++i) {
-    EXPECT_EQ(flights[i].autopilot.type, types[i]) << i;
+    EXPECT_EQ(flights[i].controller, types[i]) << i;
     ASSERT_TRUE(flights[i].wind.turbulence.has_value());
     EXPECT_EQ(flights[i].wind.turbulence->seed, seeds[i]) << i;
     // Nothing else differs: the design values, the duration, the gust, the start.
-    EXPECT_EQ(flights[i].autopilot.altitude.gamma_c_m, base.autopilot.altitude.gamma_c_m);
-    EXPECT_EQ(flights[i].autopilot.roll.alpha_per_s, base.autopilot.roll.alpha_per_s);
+    EXPECT_EQ(flights[i].design_values, base.design_values);
     EXPECT_EQ(flights[i].duration_s, base.duration_s);
     EXPECT_EQ(flights[i].wind.time_gusts.size(), base.wind.time_gusts.size());
     EXPECT_EQ(flights[i].initial_p_N_m, base.initial_p_N_m);
@@ -221,8 +219,8 @@ TEST(ComparisonTable, UndefinedValuesAreNullAndOneSeedHasNoAggregate) {
   const ComparisonPlan plan{{kArc, kDrc}, {}};
   FlightResult a = Flight(kArc, 0.1), b = Flight(kDrc, 0.2);
   a.config = b.config = PackageDeliveryConfig();
-  a.config.autopilot.type = kArc;
-  b.config.autopilot.type = kDrc;
+  a.config.controller = kArc;
+  b.config.controller = kDrc;
   a.metrics.release_time_s = 20.0;
   a.metrics.mass_error_5s_after_release = 0.001;  // b never released its package
   const json t = ComparisonTableJson("package-delivery", std::vector<FlightResult>{a, b}, plan);

@@ -59,7 +59,7 @@ TEST(MissionFile, ComparisonFileFliesEachControllerAsTheBuiltIn) {
   const auto types = ComparisonControllers();
   ASSERT_EQ(m.flights.size(), types.size());
   for (std::size_t i = 0; i < types.size(); ++i) {
-    EXPECT_EQ(m.flights[i].autopilot.type, types[i]);
+    EXPECT_EQ(m.flights[i].controller, types[i]);
     ExpectSameFlight(m.flights[i], ControllerComparisonConfig(types[i]));
   }
 }
@@ -80,7 +80,8 @@ TEST(MissionFile, MinimalFileUsesTheDefaults) {
   const config::MissionFile m =
       config::ReadMissionFile(config::YamlView::LoadString(kMinimal, "m.yaml"));
   ASSERT_EQ(m.flights.size(), 1u);
-  EXPECT_EQ(m.flights[0].autopilot.type, controllers::arc_lmi::ControllerType::kArcLmi);
+  EXPECT_EQ(m.flights[0].controller, "arc-lmi");
+  EXPECT_TRUE(m.flights[0].design_values.empty());
   EXPECT_FALSE(m.flights[0].payload.has_value());
 }
 

@@ -57,7 +57,7 @@ void Print(const FlightResult& f) {
       "[%s/%s] status=%s completed=%d max_err=%.4f m rms=%.4f m max_h_err=%.4f m pre_restart=%.4f "
       "rotor_ratio=%.3f sat=%.4f mass_final=%.4f/%.4f kg before=%.4f after5=%.4f gust=%.4f "
       "late=%.3g sim=%.1f s wall=%.2f s\n",
-      f.config.name.c_str(), controllers::arc_lmi::ToString(f.config.autopilot.type), ToString(m.status),
+      f.config.name.c_str(), f.config.controller.c_str(), ToString(m.status),
       m.completed, m.max_position_error_m, m.rms_position_error_m, m.max_altitude_error_m,
       m.max_pre_restart_error_m, m.max_rotor_speed_ratio, m.rotor_saturation_fraction,
       m.mass_estimate_final_kg, m.true_mass_final_kg, m.mass_error_before_release,
@@ -90,19 +90,19 @@ TEST(MissionPackageDelivery, MeetsTheThesisClaims) {
 
 TEST(MissionControllerComparison, ArcLmiHasTheSmallestGustAndLateErrors) {
   std::vector<FlightResult> flights;
-  for (controllers::arc_lmi::ControllerType type : ComparisonControllers()) {
-    flights.push_back(FlyMission(ControllerComparisonConfig(type)));
+  for (const std::string& controller : ComparisonControllers()) {
+    flights.push_back(FlyMission(ControllerComparisonConfig(controller)));
     Print(flights.back());
     ASSERT_EQ(flights.back().metrics.status, FlightStatus::kOk) << flights.back().metrics.reason;
   }
   const FlightMetrics& arc = flights[0].metrics;
-  ASSERT_EQ(flights[0].config.autopilot.type, controllers::arc_lmi::ControllerType::kArcLmi);
+  ASSERT_EQ(flights[0].config.controller, "arc-lmi");
   for (std::size_t i = 1; i < flights.size(); ++i) {
     const FlightMetrics& other = flights[i].metrics;
     EXPECT_LT(arc.max_altitude_error_gust_m, other.max_altitude_error_gust_m)
-        << controllers::arc_lmi::ToString(flights[i].config.autopilot.type);
+        << flights[i].config.controller;
     EXPECT_LT(arc.mean_altitude_error_after_m, other.mean_altitude_error_after_m)
-        << controllers::arc_lmi::ToString(flights[i].config.autopilot.type);
+        << flights[i].config.controller;
   }
   EXPECT_NEAR(*arc.release_time_s, 10.0, 1e-9);
   // What we report, in the order of ComparisonControllers(): ARC-LMI, direct adaptive, DRC.

@@ -4,7 +4,7 @@
 /// compares them. Pure pieces here (which flights, which metrics, the table as JSON and
 /// Markdown); the runner that flies and writes them is RunComparison (missions.hpp).
 ///
-/// Every controller flies the same FlightConfig except autopilot.type (the design values of the
+/// Every controller flies the same FlightConfig except its controller (the design values of the
 /// mission apply to all: a DRC is the ARC-LMI with its estimates frozen, a direct adaptive one
 /// the ARC-LMI without u_r, Section 3.3.1). With seeds, every controller flies every seed, so the
 /// turbulence each one meets is the same sample path.
@@ -16,7 +16,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 #include "arclmi/scenario/flight.hpp"
 
 namespace arclmi::scenario {
@@ -24,7 +23,7 @@ namespace arclmi::scenario {
 /// What to compare.
 struct ComparisonPlan {
   /// Distinct controllers, in table order (at least one).
-  std::vector<controllers::arc_lmi::ControllerType> controllers;
+  std::vector<std::string> controllers;
   /// Dryden seeds, distinct; empty: the mission's wind as it is (one flight per controller).
   std::vector<std::uint64_t> seeds;
   /// Throws std::invalid_argument naming the field and the offending value.
@@ -32,7 +31,7 @@ struct ComparisonPlan {
 };
 
 /// The flights of a comparison, seed-major (every controller of the first seed, then the next
-/// seed): the base with autopilot.type replaced and, with seeds, the turbulence seed replaced.
+/// seed): the base with its controller replaced and, with seeds, the turbulence seed replaced.
 /// Throws std::invalid_argument for an invalid plan, or seeds for a mission without turbulence.
 [[nodiscard]] std::vector<FlightConfig> ComparisonFlights(const FlightConfig& base,
                                                           const ComparisonPlan& plan);

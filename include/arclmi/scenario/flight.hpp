@@ -16,6 +16,7 @@
 
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -23,7 +24,8 @@
 
 #include <Eigen/Core>
 
-#include "arclmi/controllers/arc_lmi/autopilot.hpp"
+#include "arclmi/controllers/controller_entry.hpp"
+#include "arclmi/controllers/flight_controller.hpp"
 #include "arclmi/env/wind_field.hpp"
 #include "arclmi/guidance/waypoints.hpp"
 #include "arclmi/report/time_series_log.hpp"
@@ -56,7 +58,11 @@ struct FlightConfig {
   /// Controller model: the estimates start from it (Table 3.1, bare: m_hat = 1.282 kg). Its rotor
   /// limits are overwritten with the plant's so the autopilot clamps where the motors do.
   vehicle::QuadrotorParams controller_model;
-  controllers::arc_lmi::AutopilotConfig autopilot;
+  /// The controller: a registered name (controllers/registry.hpp).
+  std::string controller = "arc-lmi";
+  /// The mission's design values ("section.key" -> value); each controller reads those of its
+  /// schema and takes its defaults for the rest.
+  controllers::DesignValues design_values;
   ReferenceSource reference;
   env::WindFieldOptions wind;
 
@@ -95,7 +101,7 @@ enum class FlightStatus {
   kNonFiniteState,  ///< the plant state became NaN / Inf
   kGroundContact,   ///< h <= ground_altitude_m
   kAttitudeLimit,   ///< tilt > max_tilt_deg
-  kDesignFailed,    ///< the autopilot's LMI design failed (nothing flown)
+  kDesignFailed,    ///< the controller's design failed, e.g. an LMI (nothing flown)
   kAborted,         ///< the FlightMonitor asked to stop (e.g. SIGINT)
 };
 /// "ok", "non-finite-state", "ground-contact", "attitude-limit", "design-failed", "aborted".
@@ -110,7 +116,7 @@ struct FlightMetrics {
   FlightStatus status = FlightStatus::kOk;
   std::string reason;                    ///< human-readable, with the time
   double stop_time_s = 0.0;              ///< [s] when the run ended
-  std::string failed_channel;            ///< the autopilot channel whose design failed
+  std::string failed_channel;            ///< the controller part whose design failed
   bool completed = false;                ///< ran to the end and (waypoints) every waypoint reached
   double max_position_error_m = 0.0;     ///< max ||xi_d - xi|| incl. the errors before restarts
   double rms_position_error_m = 0.0;     ///< over controller steps
@@ -125,7 +131,9 @@ struct FlightMetrics {
   double max_tilt_deg = 0.0;  ///< [deg] largest tilt flown
   /// [m] smallest distance from the vehicle's centre to any building (inf without buildings)
   double min_building_clearance_m = std::numeric_limits<double>::infinity();
-  double mass_estimate_final_kg = 0.0;   ///< [kg] autopilot's 1 / c_m_hat at the end
+  /// [kg] the controller's mass estimate at the end (its telemetry column mass_estimate_kg; NaN
+  /// for a controller without one)
+  double mass_estimate_final_kg = 0.0;
   double true_mass_final_kg = 0.0;       ///< [kg] plant mass at the end
   std::optional<double> release_time_s;  ///< [s] when the payload was released
   /// [-] |m_hat - m| / m just before the release and 5 s after it (NaN without release).
@@ -134,8 +142,10 @@ struct FlightMetrics {
   double max_altitude_error_gust_m = 0.0;    ///< in gust_window_s (0 if none)
   double mean_altitude_error_after_m = 0.0;  ///< from late_window_start_s (0 if none)
   double sim_time_s = 0.0;                   ///< [s] simulated
-  double wall_time_s = 0.0;                  ///< [s] wall-clock time of the simulation loop
-  /// [s] CPU time of this thread in the loop (on a shared machine wall time overstates the cost)
+  /// [s] wall-clock time of the simulation loop (set by the caller that timed it; 0 otherwise)
+  double wall_time_s = 0.0;
+  /// [s] CPU time of this thread in the loop (on a shared machine wall time overstates the cost;
+  /// set by the caller that timed it)
   double cpu_time_s = 0.0;
   std::size_t waypoints_reached = 0;
   std::size_t waypoints_total = 0;
@@ -150,7 +160,7 @@ struct FlightResult {
   FlightMetrics metrics;
   report::TimeSeriesLog log{FlightLogColumns()};  ///< rows every log_period_s
   std::vector<guidance::GuidanceEvent> events;    ///< waypoint events (empty otherwise)
-  controllers::arc_lmi::DesignReport design;
+  controllers::DesignSummary design;
 };
 
 /// Called by FlyMission every kFlightMonitorPeriodS of simulated time with the time reached [s];
@@ -160,8 +170,21 @@ using FlightMonitor = std::function<bool(double t_s)>;
 /// [s] simulated time between two FlightMonitor calls.
 inline constexpr double kFlightMonitorPeriodS = 0.05;
 
-/// Flies one mission. Throws std::invalid_argument for an invalid config; a failed design, a
-/// crash or an abort by `monitor` is a result (metrics.status), not an exception.
+/// The controller of a flight: the registry's factory for config.controller with the controller
+/// model (its rotor limits the plant's), config.design_values and the controller period. Throws
+/// std::invalid_argument for an unknown name or bad design values.
+[[nodiscard]] std::unique_ptr<controllers::FlightController> MakeController(
+    const FlightConfig& config);
+
+/// Flies one mission with `controller` (built for it: its period the config's controller
+/// period; config.controller and design_values are not read). No clock, no file. Throws
+/// std::invalid_argument for an invalid config; a failed design, a crash or an abort by `monitor`
+/// is a result (metrics.status), not an exception.
+[[nodiscard]] FlightResult FlyMission(const FlightConfig& config,
+                                      controllers::FlightController& controller,
+                                      const FlightMonitor& monitor = {});
+
+/// MakeController(config), then FlyMission, timed (metrics.wall_time_s, cpu_time_s).
 [[nodiscard]] FlightResult FlyMission(const FlightConfig& config,
                                       const FlightMonitor& monitor = {});
 

@@ -18,7 +18,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "arclmi/controllers/arc_lmi/autopilot.hpp"
 #include "arclmi/scenario/comparison.hpp"
 #include "arclmi/scenario/flight.hpp"
 
@@ -31,13 +30,13 @@ inline constexpr std::uint64_t kDefaultInspectionSeed = 42;
 [[nodiscard]] FlightConfig PackageDeliveryConfig();
 /// Figures 3.16-3.17 for one controller: h_d = 10 + sin(0.5 t), 1 m/s NW wind, 7 m/s downward
 /// gust 5-12 s, 0.5 kg released at 10 s, 30 s.
-[[nodiscard]] FlightConfig ControllerComparisonConfig(controllers::arc_lmi::ControllerType type);
+[[nodiscard]] FlightConfig ControllerComparisonConfig(const std::string& controller);
 /// Section 3.3.2: 0.25 kg on board, around a right-angle corner at 10 m, Dryden turbulence (seed)
 /// and a 7 m/s downward gust 6-12 s, 45 s.
 [[nodiscard]] FlightConfig BuildingInspectionConfig(std::uint64_t seed = kDefaultInspectionSeed);
 
 /// The three controllers of the comparison in report order.
-[[nodiscard]] std::vector<controllers::arc_lmi::ControllerType> ComparisonControllers();
+[[nodiscard]] std::vector<std::string> ComparisonControllers();
 
 /// Where a mission run is, for a progress display (the I/O edge decides how to show it).
 struct RunProgress {

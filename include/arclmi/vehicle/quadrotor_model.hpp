@@ -22,6 +22,7 @@
 #include <Eigen/Geometry>
 
 #include "arclmi/vehicle/quadrotor_params.hpp"
+#include "arclmi/vehicle/rotor_geometry.hpp"
 
 namespace arclmi::vehicle {
 
@@ -66,11 +67,6 @@ struct RotorWrench {
 [[nodiscard]] RotorWrench RotorWrenchFromSpeeds(const Eigen::Vector4d& omega_radps,
                                                 const QuadrotorParams& params);
 
-/// The matrix M of (3.18): [T, tau_phi, tau_theta, tau_psi] = M [Omega_1^2 .. Omega_4^2].
-[[nodiscard]] Eigen::Matrix4d MixingMatrix(const QuadrotorParams& params);
-/// The closed form (3.19)-(3.22), the exact inverse of MixingMatrix.
-[[nodiscard]] Eigen::Matrix4d InverseMixingMatrix(const QuadrotorParams& params);
-
 /// The constants of the plant derivative that depend only on the parameters: computed once per
 /// parameter set (DeriveParams) instead of at every derivative evaluation. Holding them apart
 /// keeps QuadrotorDerivative a pure function of (state, input, params, derived).
@@ -85,49 +81,20 @@ struct QuadrotorDerivedParams {
 /// InverseMixingMatrix): the same numbers, bit for bit, as computing them at each use.
 [[nodiscard]] QuadrotorDerivedParams DeriveParams(const QuadrotorParams& params);
 
-/// [rad/s] rotor speed commands after clamping to [omega_min, omega_max].
+/// [rad/s] rotor speed commands after the plant's clamping to [omega_min, omega_max] (the
+/// controllers' allocation is allocation/allocation.hpp).
 struct RotorCommand {
   Eigen::Vector4d omega_radps = Eigen::Vector4d::Zero();  ///< [rad/s] clamped commands
   std::array<bool, 4> saturated{};  ///< rotor i was clamped (at either limit, or Omega_i^2 < 0)
-  /// [-] fraction of the commanded yaw torque realised: 1 except in MixToRotorSpeedsYawLast()
-  /// when the full yaw torque would push a rotor past a limit.
-  double yaw_fraction = 1.0;
   [[nodiscard]] bool AnySaturated() const {
     return saturated[0] || saturated[1] || saturated[2] || saturated[3];
   }
 };
 
-/// Motor mixing (3.19): speeds that realise thrust T [N] and torques tau_B [N m], with each
-/// Omega_i^2 clamped into [omega_min^2, omega_max^2] (a negative Omega_i^2 counts as saturated,
-/// errata 14). Never throws; NaN inputs give omega_min with every rotor flagged.
-[[nodiscard]] RotorCommand MixToRotorSpeeds(double thrust_newton, const Eigen::Vector3d& tau_B,
-                                            const QuadrotorParams& params);
-/// The same with the inverse mixing matrix of `params` precomputed (InverseMixingMatrix).
-[[nodiscard]] RotorCommand MixToRotorSpeeds(double thrust_newton, const Eigen::Vector3d& tau_B,
-                                            const QuadrotorParams& params,
-                                            const Eigen::Matrix4d& inverse_mixing);
-
-/// Motor mixing (3.19) with yaw de-prioritised at the rotor limits (as PX4's mixer does): thrust T
-/// [N] and the roll and pitch torques are mixed first; the yaw torque tau_B(2) [N m] is then
-/// scaled by the largest yaw_fraction in [0, 1] that keeps every Omega_i^2 inside
-/// [omega_min^2, omega_max^2]. Yaw acts through the drag coefficient b alone (b / k_t = 6.6 mm
-/// against 0.21 m roll arms for Table 3.1), so a yaw demand past the limit would otherwise pin a
-/// diagonal rotor pair at its limits and take the roll and pitch authority the vehicle needs to
-/// stay up. When thrust, roll and pitch alone already violate a limit the yaw torque is dropped
-/// (yaw_fraction 0) and the rest is clamped per rotor as in MixToRotorSpeeds(). Identical to
-/// MixToRotorSpeeds() whenever that saturates no rotor. Never throws.
-[[nodiscard]] RotorCommand MixToRotorSpeedsYawLast(double thrust_newton,
-                                                   const Eigen::Vector3d& tau_B,
-                                                   const QuadrotorParams& params,
-                                                   const Eigen::Matrix4d& inverse_mixing);
-
 /// Clamps commanded speeds [rad/s] to [omega_min, omega_max] and flags the clamped rotors; a NaN
 /// command becomes omega_min (flagged). This is what the plant applies before the motor lag.
 [[nodiscard]] RotorCommand ClampRotorCommand(const Eigen::Vector4d& omega_cmd_radps,
                                              const QuadrotorParams& params);
-
-/// [rad/s] Omega_r = Omega1 - Omega2 + Omega3 - Omega4 (errata 10).
-[[nodiscard]] double RelativeRotorSpeed(const Eigen::Vector4d& omega_radps);
 
 /// [rad/s] equal rotor speeds whose thrust balances the weight: sqrt(m g / (4 k_t)).
 [[nodiscard]] double MeanHoverRotorSpeed(const QuadrotorParams& params);

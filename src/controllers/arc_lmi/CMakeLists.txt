@@ -1,8 +1,10 @@
-# The cascaded ARC-LMI quadrotor autopilot (thesis Section 3.2).
+# The cascaded ARC-LMI quadrotor autopilot (thesis Section 3.2) and its controller entries.
 add_library(arclmi_arc_lmi STATIC
   autopilot.cpp
-  channels.cpp)
+  channels.cpp
+  arc_lmi_controller.cpp)
 target_include_directories(arclmi_arc_lmi PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arclmi_arc_lmi
-  PUBLIC arclmi_control arclmi_guidance arclmi_lmi arclmi_vehicle Eigen3::Eigen
+  PUBLIC arclmi_controllers arclmi_control arclmi_allocation arclmi_guidance arclmi_lmi
+         arclmi_vehicle_params Eigen3::Eigen
   PRIVATE arclmi_warnings)

@@ -11,7 +11,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "arclmi/control/channel_design.hpp"
-#include "arclmi/vehicle/quadrotor_model.hpp"
+#include "arclmi/vehicle/rotor_geometry.hpp"
 
 namespace arclmi::controllers::arc_lmi {
 
@@ -150,7 +150,7 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
   ap.config_ = config;
   ap.model_ = nominal_model;
   ap.coefficients_ = ComputeChannelCoefficients(nominal_model);
-  ap.inverse_mixing_ = vehicle::InverseMixingMatrix(nominal_model);
+  ap.allocation_ = allocation::MakeAllocationModel(nominal_model);
   const ChannelCoefficients& c = ap.coefficients_;
   const ChannelSwitches sw = SwitchesFor(config.type);
 
@@ -228,12 +228,13 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
   // The hover trim of the nominal model is the fallback command before any valid step.
   {
     Command& h = st.last_command;
-    const vehicle::RotorCommand rc =
-        vehicle::MixToRotorSpeeds(m * nominal_model.g_mps2, Eigen::Vector3d::Zero(), nominal_model);
-    h.omega_cmd_radps = rc.omega_radps;
+    const allocation::Allocation rc =
+        allocation::Allocate(m * nominal_model.g_mps2, Eigen::Vector3d::Zero(), ap.allocation_);
+    h.allocation = rc;
+    h.omega_cmd_radps = rc.omega_cmd_radps;
     h.thrust_newton = m * nominal_model.g_mps2;
     h.mass_estimate_kg = m;
-    h.rotor_saturated = rc.saturated;
+    h.rotor_saturated = rc.rotor_saturated;
     h.any_rotor_saturated = rc.AnySaturated();
     h.valid = false;
   }
@@ -416,11 +417,11 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   cmd.torque_B_Nm << out[kRoll].u, out[kPitch].u, out[kYaw].u;
 
   // --- Motor mixing (3.19), yaw de-prioritised at the rotor limits, then clamped (errata 14).
-  const vehicle::RotorCommand rc =
-      vehicle::MixToRotorSpeedsYawLast(thrust, cmd.torque_B_Nm, model_, inverse_mixing_);
-  cmd.yaw_torque_fraction = rc.yaw_fraction;
-  cmd.omega_cmd_radps = rc.omega_radps;
-  cmd.rotor_saturated = rc.saturated;
+  const allocation::Allocation rc = allocation::Allocate(thrust, cmd.torque_B_Nm, allocation_);
+  cmd.allocation = rc;
+  cmd.yaw_torque_fraction = rc.axis_fraction(allocation::kYaw);
+  cmd.omega_cmd_radps = rc.omega_cmd_radps;
+  cmd.rotor_saturated = rc.rotor_saturated;
   cmd.any_rotor_saturated = rc.AnySaturated();
   cmd.mass_estimate_kg = 1.0 / est[kAltitude].theta_u_hat;
 
@@ -463,7 +464,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
                     &state_.filter(i, 0), &state_.filter(i, 1));
     }
   }
-  state_.tau_psi_prev_nm = rc.yaw_fraction * out[kYaw].u;  // the yaw torque the rotors realise
+  state_.tau_psi_prev_nm = cmd.yaw_torque_fraction * out[kYaw].u;  // the yaw torque the rotors realise
   cmd.valid = true;
   state_.last_command = cmd;
   state_.has_command = true;

@@ -23,8 +23,9 @@
 
 #include <Eigen/Core>
 
+#include "arclmi/allocation/allocation.hpp"
 #include "arclmi/control/arc_channel.hpp"
-#include "arclmi/guidance/reference.hpp"
+#include "arclmi/controllers/flight_controller.hpp"
 #include "arclmi/lmi/synthesis.hpp"
 #include "arclmi/vehicle/quadrotor_params.hpp"
 
@@ -193,19 +194,10 @@ struct DesignReport {
   std::string reason;  ///< first failing channel and why; empty when ok
 };
 
-/// Plant measurements available to the controller at one step.
-struct Measurement {
-  double t_s = 0.0;                                       ///< [s]
-  Eigen::Vector3d p_N_m = Eigen::Vector3d::Zero();        ///< [m] position in N (h = -D)
-  Eigen::Vector3d v_N_mps = Eigen::Vector3d::Zero();      ///< [m/s] inertial velocity in N
-  Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();    ///< [rad] phi, theta, psi (ZYX)
-  Eigen::Vector3d w_B_radps = Eigen::Vector3d::Zero();    ///< [rad/s] body rates p, q, r
-  Eigen::Vector4d omega_radps = Eigen::Vector4d::Zero();  ///< [rad/s] rotor speeds, for Omega_r
-};
-
-/// Guidance output at one step: the one struct guidance produces (include/arclmi/guidance/
-/// reference.hpp; the autopilot depends on guidance, not the reverse).
-using Reference = guidance::Reference;
+/// What the controller measures at one step, and the guidance output: the types of the
+/// controller seam (controllers/flight_controller.hpp).
+using Measurement = controllers::Measurement;
+using Reference = controllers::Reference;
 
 /// Telemetry of one channel at one step.
 struct ChannelTelemetry {
@@ -233,10 +225,12 @@ struct Command {
   Eigen::Vector2d u2_u4 = Eigen::Vector2d::Zero();  ///< [-] intermediate inputs of (3.69)
   double mass_estimate_kg = 0.0;                    ///< [kg] 1 / c_m_hat of the altitude channel
   /// [-] fraction of torque_B_Nm(2) the mixer realised (< 1 only when the full yaw torque would
-  /// push a rotor past a limit: vehicle::MixToRotorSpeedsYawLast).
+  /// push a rotor past a limit: allocation::MixYawLast).
   double yaw_torque_fraction = 1.0;
   bool any_rotor_saturated = false;
   std::array<bool, 4> rotor_saturated{};
+  /// The shared allocation's result (allocation::Allocate) of thrust_newton and torque_B_Nm.
+  allocation::Allocation allocation;
   bool tilt_saturated = false;  ///< (3.79) or an asin clamp was active
   /// False when the measurement, reference or dt was non-finite / invalid or the design
   /// failed: the command then repeats the last valid one (hover trim before any) and no
@@ -292,7 +286,7 @@ class Autopilot {
   std::array<control::ArcChannelInput, kChannelCount> inputs_;  ///< preallocated regressors
   /// Scratch for the channel outputs of one Update() (every field rewritten each step).
   std::array<control::ArcChannelOutput, kChannelCount> outputs_;
-  Eigen::Matrix4d inverse_mixing_ = Eigen::Matrix4d::Identity();  ///< (3.19) of model_, once
+  allocation::AllocationModel allocation_;  ///< the mixing of model_ and its rotor limits, once
 };
 
 }  // namespace arclmi::controllers::arc_lmi

@@ -1,0 +1,29 @@
+#pragma once
+/// @file
+/// The registry of flight controllers: the one place a controller's name is spelled. The
+/// mission-file parser, `arclmi list`, `arclmi compare`, `--help` and the docs read it. Adding a
+/// controller is one folder under controllers/ (its FlightController and its ControllerEntry)
+/// and one line in src/controllers/registry.cpp.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arclmi/controllers/controller_entry.hpp"
+
+namespace arclmi::controllers {
+
+/// Every registered controller, in the order of tables and listings.
+[[nodiscard]] const std::vector<ControllerEntry>& Registry();
+
+/// The entry named `name`, or nullptr.
+[[nodiscard]] const ControllerEntry* FindController(std::string_view name);
+/// The entry named `name`; throws std::invalid_argument naming the allowed names.
+[[nodiscard]] const ControllerEntry& RequireController(std::string_view name);
+
+/// The registered names in registry order.
+[[nodiscard]] std::vector<std::string> ControllerNames();
+/// "arc-lmi, direct-adaptive, drc": the names joined for messages and help texts.
+[[nodiscard]] std::string ControllerNameList();
+
+}  // namespace arclmi::controllers

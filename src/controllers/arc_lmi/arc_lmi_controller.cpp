@@ -1,0 +1,226 @@
+// The ARC-LMI cascade behind the controller seam: schema, factory, telemetry, design summary.
+#include "arclmi/controllers/arc_lmi/arc_lmi_controller.hpp"
+
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace arclmi::controllers::arc_lmi {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr ValueRange kPositive{0.0, kInf, true, false};
+constexpr ValueRange kNonNegative{0.0, kInf, false, false};
+constexpr ValueRange kFraction{0.0, 1.0, false, true};  // [0, 1)
+
+/// A field of one channel's configuration inside AutopilotConfig.
+using Accessor = std::function<double&(AutopilotConfig&)>;
+template <class Section>
+Accessor Member(Section AutopilotConfig::*section, double Section::*field) {
+  return [section, field](AutopilotConfig& c) -> double& { return (c.*section).*field; };
+}
+
+struct Binding {
+  DesignValueSpec spec;
+  Accessor field;
+};
+
+struct FieldInfo {
+  const char* key;
+  const char* unit;
+  const char* description;
+  ValueRange range;
+};
+
+template <class Section>
+void AddSection(const char* section, Section AutopilotConfig::*member,
+                const std::vector<std::pair<FieldInfo, double Section::*>>& fields,
+                std::vector<Binding>& out) {
+  AutopilotConfig defaults = DefaultAutopilotConfig();
+  for (const auto& [info, field] : fields) {
+    Binding b{{section, info.key, info.unit, info.description, 0.0, info.range},
+              Member(member, field)};
+    b.spec.default_value = b.field(defaults);
+    out.push_back(std::move(b));
+  }
+}
+
+std::vector<Binding> MakeBindings() {
+  using A = AttitudeChannelConfig;
+  using H = AltitudeChannelConfig;
+  using P = PositionChannelConfig;
+  const std::vector<std::pair<FieldInfo, double A::*>> attitude = {
+      {{"alpha_per_s", "1/s", "LMI decay rate alpha", kPositive}, &A::alpha_per_s},
+      {{"epsilon", "rad^2/s^3", "eps of (3.50): bound on eta times the smoothing loss", kPositive},
+       &A::epsilon},
+      {{"delta_radps2", "rad/s^2", "bound on |Delta| (residuals, cross terms)", kNonNegative},
+       &A::delta_radps2},
+      {{"coefficient_spread", "", "relative half-width of the bounds of c1..c3", kFraction},
+       &A::coefficient_spread},
+      {{"input_gain_min_ratio", "", "c4_min / c4_nominal", kPositive}, &A::input_gain_min_ratio},
+      {{"input_gain_max_ratio", "", "c4_max / c4_nominal", kPositive}, &A::input_gain_max_ratio},
+      {{"gamma_coefficients", "", "adaptation gain Gamma of c1..c3", kNonNegative},
+       &A::gamma_coefficients},
+      {{"gamma_input_gain", "", "adaptation gain Gamma of c4", kNonNegative}, &A::gamma_input_gain},
+  };
+  const std::vector<std::pair<FieldInfo, double H::*>> altitude = {
+      {{"alpha_per_s", "1/s", "LMI decay rate alpha", kPositive}, &H::alpha_per_s},
+      {{"epsilon", "m^2/s^3", "eps of (3.50)", kPositive}, &H::epsilon},
+      {{"delta_mps2", "m/s^2", "bound on |Delta_h|", kNonNegative}, &H::delta_mps2},
+      {{"mass_min_kg", "kg", "lower mass bound: c_m = 1/m <= 1/mass_min", kPositive},
+       &H::mass_min_kg},
+      {{"mass_max_kg", "kg", "upper mass bound: c_m = 1/m >= 1/mass_max", kPositive},
+       &H::mass_max_kg},
+      {{"gamma_c_m", "", "adaptation gain Gamma of c_m = 1/m", kNonNegative}, &H::gamma_c_m},
+      {{"c_h_min_per_m", "1/m", "lower bound of c_h = k_u / m", kNonNegative}, &H::c_h_min_per_m},
+      {{"c_h_max_per_m", "1/m", "upper bound of c_h", kNonNegative}, &H::c_h_max_per_m},
+      {{"gamma_c_h", "", "adaptation gain Gamma of c_h", kNonNegative}, &H::gamma_c_h},
+  };
+  const std::vector<std::pair<FieldInfo, double P::*>> position = {
+      {{"k_position_per_s", "1/s", "backstepping gain k1 (N) or k3 (E)", kPositive},
+       &P::k_position_per_s},
+      {{"k_velocity_per_s", "1/s", "backstepping gain k2 (N) or k4 (E) of (3.70), (3.71)",
+        kPositive},
+       &P::k_velocity_per_s},
+      {{"epsilon", "m^2/s^3", "eps of the robust term", kPositive}, &P::epsilon},
+      {{"delta_mps2", "m/s^2", "bound on |Delta_N| (wind drag and turbulence)", kNonNegative},
+       &P::delta_mps2},
+      {{"mass_min_kg", "kg", "lower mass bound: c1 = 1/m <= 1/mass_min", kPositive},
+       &P::mass_min_kg},
+      {{"mass_max_kg", "kg", "upper mass bound: c1 = 1/m >= 1/mass_max", kPositive},
+       &P::mass_max_kg},
+      {{"gamma_c1", "", "adaptation gain Gamma of c1 = 1/m", kNonNegative}, &P::gamma_c1},
+      {{"c2_min_per_m", "1/m", "lower bound of c2 = k_s / m", kNonNegative}, &P::c2_min_per_m},
+      {{"c2_max_per_m", "1/m", "upper bound of c2", kNonNegative}, &P::c2_max_per_m},
+      {{"gamma_c2", "", "adaptation gain Gamma of c2", kNonNegative}, &P::gamma_c2},
+  };
+  std::vector<Binding> b;
+  AddSection("roll", &AutopilotConfig::roll, attitude, b);
+  AddSection("pitch", &AutopilotConfig::pitch, attitude, b);
+  AddSection("yaw", &AutopilotConfig::yaw, attitude, b);
+  AddSection("altitude", &AutopilotConfig::altitude, altitude, b);
+  AddSection("north", &AutopilotConfig::north, position, b);
+  AddSection("east", &AutopilotConfig::east, position, b);
+  return b;
+}
+
+const std::vector<Binding>& Bindings() {
+  static const std::vector<Binding> kBindings = MakeBindings();
+  return kBindings;
+}
+
+const std::vector<TelemetryColumn>& ArcTelemetryColumns() {
+  static const std::vector<TelemetryColumn> kColumns = {
+      {std::string(kMassEstimateColumn), "1 / c_m_hat of the altitude channel"},
+  };
+  return kColumns;
+}
+
+ControllerEntry Entry(ControllerType type, const char* description) {
+  ControllerEntry e;
+  e.name = ToString(type);
+  e.description = description;
+  for (const Binding& b : Bindings()) e.design_values.push_back(b.spec);
+  e.check = [type](const DesignValues& values) { (void)ConfigFromDesignValues(type, values); };
+  e.make = [type](const vehicle::QuadrotorParams& model, const DesignValues& values,
+                  double period_s) -> std::unique_ptr<FlightController> {
+    return std::make_unique<ArcLmiController>(ConfigFromDesignValues(type, values), model,
+                                              period_s);
+  };
+  return e;
+}
+
+}  // namespace
+
+const std::vector<DesignValueSpec>& DesignValueSchema() {
+  static const std::vector<DesignValueSpec> kSchema = [] {
+    std::vector<DesignValueSpec> s;
+    for (const Binding& b : Bindings()) s.push_back(b.spec);
+    return s;
+  }();
+  return kSchema;
+}
+
+AutopilotConfig ConfigFromDesignValues(ControllerType type, const DesignValues& values) {
+  AutopilotConfig c = DefaultAutopilotConfig(type);
+  for (const Binding& b : Bindings()) {
+    if (const auto it = values.find(b.spec.Path()); it != values.end()) b.field(c) = it->second;
+  }
+  c.Validate();
+  return c;
+}
+
+DesignSummary SummarizeDesign(const DesignReport& report) {
+  DesignSummary s;
+  s.ok = report.ok;
+  s.reason = report.reason;
+  // The gain of each channel and the radius (2.40) certifies (errata 4, design notes: the flight
+  // results are met empirically, not certified by that radius).
+  for (const ChannelDesignReport& c : report.channels) {
+    if (c.name.empty()) continue;
+    if (!c.ok() && s.failed_part.empty()) s.failed_part = c.name;
+    nlohmann::json ch;
+    ch["uses_lmi"] = c.uses_lmi;
+    if (c.uses_lmi) {
+      ch["K"] = {c.config.K(0), c.config.K(1)};
+      ch["alpha_per_s"] = c.config.alpha;
+      ch["epsilon"] = c.config.epsilon;
+      ch["lambda_min_P"] = c.config.lambda_min_P;
+      ch["certified_radius"] = c.certified_radius;
+    }
+    if (!c.ok()) ch["reason"] = c.reason;
+    s.details[c.name] = ch;
+  }
+  return s;
+}
+
+ArcLmiController::ArcLmiController(const AutopilotConfig& config,
+                                   const vehicle::QuadrotorParams& model, double period_s)
+    : FlightController(period_s),
+      autopilot_(Autopilot::Build(config, model)),
+      design_(SummarizeDesign(autopilot_.design())),
+      last_(autopilot_.state().last_command) {}
+
+controllers::Command ArcLmiController::Update(const Measurement& measurement,
+                                              const Reference& reference) {
+  last_ = autopilot_.Update(measurement, reference, period_s());
+  controllers::Command c;
+  c.thrust_newton = last_.thrust_newton;
+  c.torque_B_Nm = last_.torque_B_Nm;
+  c.allocation = last_.allocation;
+  c.euler_cmd_rad = last_.euler_cmd_rad;
+  c.valid = last_.valid;
+  return c;
+}
+
+void ArcLmiController::Reset() {
+  autopilot_.Reset();
+  last_ = autopilot_.state().last_command;
+}
+
+const std::vector<TelemetryColumn>& ArcLmiController::telemetry_columns() const {
+  return ArcTelemetryColumns();
+}
+
+void ArcLmiController::Telemetry(std::span<double> values) const {
+  if (values.size() != ArcTelemetryColumns().size()) {
+    throw std::invalid_argument("ArcLmiController::Telemetry: " + std::to_string(values.size()) +
+                                " values for " + std::to_string(ArcTelemetryColumns().size()) +
+                                " columns");
+  }
+  values[0] = last_.mass_estimate_kg;
+}
+
+std::vector<ControllerEntry> RegistryEntries() {
+  return {
+      Entry(ControllerType::kArcLmi,
+            "ARC-LMI cascade of thesis Section 3.2: adaptive robust channels, LMI gains"),
+      Entry(ControllerType::kDirectAdaptive,
+            "the ARC-LMI cascade without its robust term (u_r = 0), Section 3.3.1"),
+      Entry(ControllerType::kDeterministicRobust,
+            "the ARC-LMI cascade with its estimates frozen (deterministic robust), Section 3.3.1"),
+  };
+}
+
+}  // namespace arclmi::controllers::arc_lmi

@@ -1,0 +1,44 @@
+// The registered controllers: one line per controller folder.
+#include "arclmi/controllers/registry.hpp"
+
+#include <stdexcept>
+
+#include "arclmi/controllers/arc_lmi/arc_lmi_controller.hpp"
+
+namespace arclmi::controllers {
+
+const std::vector<ControllerEntry>& Registry() {
+  static const std::vector<ControllerEntry> kRegistry = [] {
+    std::vector<ControllerEntry> all;
+    for (ControllerEntry& e : arc_lmi::RegistryEntries()) all.push_back(std::move(e));
+    return all;
+  }();
+  return kRegistry;
+}
+
+const ControllerEntry* FindController(std::string_view name) {
+  for (const ControllerEntry& e : Registry()) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+const ControllerEntry& RequireController(std::string_view name) {
+  if (const ControllerEntry* e = FindController(name)) return *e;
+  throw std::invalid_argument("controller \"" + std::string(name) + "\": allowed " +
+                              ControllerNameList());
+}
+
+std::vector<std::string> ControllerNames() {
+  std::vector<std::string> names;
+  for (const ControllerEntry& e : Registry()) names.push_back(e.name);
+  return names;
+}
+
+std::string ControllerNameList() {
+  std::string list;
+  for (const ControllerEntry& e : Registry()) list += (list.empty() ? "" : ", ") + e.name;
+  return list;
+}
+
+}  // namespace arclmi::controllers
