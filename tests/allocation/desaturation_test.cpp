@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "arclmi/allocation/allocation.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
 
 namespace {
@@ -64,7 +65,7 @@ TEST(Desaturation, IdenticalToThePlainInverseWhenNothingSaturates) {
   for (int k = 0; k < 5000; ++k) {
     const double t = thrust(rng);
     const Vector3d tau(torque(rng), torque(rng), yaw(rng));
-    const auto plain = arclmi::vehicle::MixToRotorSpeeds(t, tau, s.params, s.inverse);
+    const auto plain = arclmi::allocation::MixClamped(t, tau, arclmi::allocation::MakeAllocationModel(s.params));
     if (plain.AnySaturated()) continue;
     ++checked;
     const DesaturatedWrench d = s.Run(t, tau);
@@ -138,7 +139,8 @@ TEST(Desaturation, CollectiveGivenUpBeforeRollAndPitch) {
   EXPECT_LT(s.Slack(d.thrust_newton + 1e-6, tau, 1.0, 0.0), 0.0);
   // A per-rotor clamp pins all four rotors: the pitch torque is then the arm difference alone,
   // nose DOWN (l_theta_b > l_theta_f), against the demand: how the vehicle flipped.
-  const auto clamped = arclmi::vehicle::MixToRotorSpeeds(1400.0, tau, s.params, s.inverse);
+  const auto clamped = arclmi::allocation::MixClamped(
+      1400.0, tau, arclmi::allocation::MakeAllocationModel(s.params));
   EXPECT_LT(arclmi::vehicle::RotorWrenchFromSpeeds(clamped.omega_radps, s.params).tau_B(1), 0.0);
 
   // Near zero thrust the collective is raised instead, so the torque is still delivered.
