@@ -82,7 +82,6 @@ TEST(Mixer, YawLastKeepsThrustRollPitchAndRealisesTheLargestFeasibleYaw) {
   ASSERT_LT(c.yaw_fraction, 1.0);
   EXPECT_TRUE(c.AnySaturated());  // a rotor sits at its limit: reported
   const RotorWrench got = RotorWrenchFromSpeeds(c.omega_radps, p);
-  constexpr double kWrenchTol = 1e-9;  // [N, N m] sqrt and back on ~1e5 rad^2/s^2
   EXPECT_NEAR(got.thrust_newton, T, kWrenchTol * T);
   EXPECT_NEAR(got.tau_B(0), tau(0), kWrenchTol);
   EXPECT_NEAR(got.tau_B(1), tau(1), kWrenchTol);
