@@ -108,7 +108,7 @@ TEST(MissionControllerComparison, ArcLmiHasTheSmallestGustAndLateErrors) {
   // What we report, in the order of ComparisonControllers(): ARC-LMI, direct adaptive, DRC.
   ASSERT_EQ(flights.size(), 3u);
   for (std::size_t i = 0; i < flights.size(); ++i) {
-    SCOPED_TRACE(autopilot::ToString(flights[i].config.autopilot.type));
+    SCOPED_TRACE(flights[i].config.controller);
     EXPECT_TRUE(MatchesReported(flights[i].metrics.max_altitude_error_gust_m, kComparisonGust[i]));
     EXPECT_TRUE(
         MatchesReported(flights[i].metrics.mean_altitude_error_after_m, kComparisonLate[i]));
