@@ -367,4 +367,23 @@ TEST_F(CampaignCli, SlurmArrayVariablesChooseTheShard) {
   EXPECT_EQ(runs, (std::vector<int>{2, 6, 10, 14}));
 }
 
+TEST(ShippedCampaigns, EveryFileChecksAndHasItsDocumentedSize) {
+  // campaigns/*.yaml as docs/campaigns.md describes them (checked as `campaign run` checks them).
+  const std::pair<const char*, const char*> expected[] = {
+      {"delivery-wind-envelope", "432 runs = 144 grid cells x 3 draws x 1 controllers"},
+      {"inspection-200-seeds", "200 runs = 200 grid cells x 1 draws x 1 controllers"},
+      {"controllers-over-seeds", "150 runs = 1 grid cells x 50 draws x 3 controllers"},
+  };
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(ARCLMI_SOURCE_DIR) / "campaigns"))
+    files += e.path().extension() == ".yaml" ? 1 : 0;
+  EXPECT_EQ(files, std::size(expected));
+  for (const auto& [name, size] : expected) {
+    const fs::path file = fs::path(ARCLMI_SOURCE_DIR) / "campaigns" / (std::string(name) + ".yaml");
+    const auto r = RunCli("campaign check " + Q(file));
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    EXPECT_NE(r.out.find(size), std::string::npos) << r.out;
+  }
+}
+
 }  // namespace
