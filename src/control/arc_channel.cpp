@@ -66,8 +66,8 @@ void ArcChannelConfig::Validate() const {
     RequireFinite("theta_min" + idx, theta_min(i));
     RequireFinite("theta_max" + idx, theta_max(i));
     if (theta_max(i) < theta_min(i)) {
-      Fail("theta_max" + idx, theta_max(i), ">= theta_min" + idx + " = " +
-                                                std::to_string(theta_min(i)));
+      Fail("theta_max" + idx, theta_max(i),
+           ">= theta_min" + idx + " = " + std::to_string(theta_min(i)));
     }
     if (!(gamma(i) > 0.0) || !std::isfinite(gamma(i))) Fail("gamma" + idx, gamma(i), "> 0");
   }
@@ -126,7 +126,8 @@ void EvaluateImpl(const ArcChannelConfig& config, const ArcChannelState& state,
   // u_s = +K z (2.25), thesis sign (errata item 3): K has negative entries.
   out.u_s = config.K.dot(z);
 
-  // rho0 (2.31): |phi_adapt|^T (theta_max - theta_min) + delta >= |phi_adapt^T theta_tilde + Delta|.
+  // rho0 (2.31): |phi_adapt|^T (theta_max - theta_min) + delta >= |phi_adapt^T theta_tilde +
+  // Delta|.
   double rho0 = input.delta;
   for (Eigen::Index i = 0; i < p; ++i) {
     rho0 += std::abs(input.phi_adapt(i)) * (config.theta_max(i) - config.theta_min(i));
@@ -136,8 +137,8 @@ void EvaluateImpl(const ArcChannelConfig& config, const ArcChannelState& state,
   // Input gain of the plant: g = g_u theta_u.
   const double gain = config.input_gain_uncertain ? input.g_u * state.theta_u_hat : input.g_u;
 
-  out.u_r = config.robust_term ? SmoothedRobustTerm(out.rho, out.eta, config.epsilon, config.kappa)
-                               : 0.0;
+  out.u_r =
+      config.robust_term ? SmoothedRobustTerm(out.rho, out.eta, config.epsilon, config.kappa) : 0.0;
   out.u_bar = out.u_m + out.u_s + out.u_r;
   out.u = out.u_bar / gain;  // (2.34) / Remark 2.2.1
 
@@ -150,14 +151,17 @@ void EvaluateImpl(const ArcChannelConfig& config, const ArcChannelState& state,
   // eta phi_adapt^T theta_tilde, and theta_tilde_dot = -theta_hat_dot cancels it.
   bool rates_finite = true;
   for (Eigen::Index i = 0; i < p; ++i) {
-    out.theta_hat_dot(i) = ProjectRate(state.theta_hat(i), config.gamma(i) * input.phi_adapt(i) * out.eta,
-                                       config.theta_min(i), config.theta_max(i));
+    out.theta_hat_dot(i) =
+        ProjectRate(state.theta_hat(i), config.gamma(i) * input.phi_adapt(i) * out.eta,
+                    config.theta_min(i), config.theta_max(i));
     rates_finite = rates_finite && std::isfinite(out.theta_hat_dot(i));
   }
   if (config.input_gain_uncertain) {
-    // Regressor of theta_u_tilde is phi_u = g_u u (above): theta_u_hat_dot = Proj(gamma_u g_u u eta).
-    out.theta_u_hat_dot = ProjectRate(state.theta_u_hat, config.gamma_u * input.g_u * out.u * out.eta,
-                                      config.theta_u_min, config.theta_u_max);
+    // Regressor of theta_u_tilde is phi_u = g_u u (above): theta_u_hat_dot = Proj(gamma_u g_u u
+    // eta).
+    out.theta_u_hat_dot =
+        ProjectRate(state.theta_u_hat, config.gamma_u * input.g_u * out.u * out.eta,
+                    config.theta_u_min, config.theta_u_max);
   }
   if (!rates_finite || !std::isfinite(out.theta_u_hat_dot)) {
     out.valid = false;
@@ -172,8 +176,8 @@ void EvaluateArcChannelInto(const ArcChannelConfig& config, const ArcChannelStat
                             const ArcChannelInput& input, ArcChannelOutput* out) {
   *out = ArcChannelOutput{};
   const Eigen::Index p = config.theta_min.size();
-  if (state.theta_hat.size() != p || input.phi_model.size() != p ||
-      input.phi_adapt.size() != p || config.theta_max.size() != p || config.gamma.size() != p) {
+  if (state.theta_hat.size() != p || input.phi_model.size() != p || input.phi_adapt.size() != p ||
+      config.theta_max.size() != p || config.gamma.size() != p) {
     out->theta_hat_dot = ParamVector::Zero(p);
     out->valid = false;  // sizes disagree: a wiring bug; command nothing rather than read past ends
     return;
@@ -229,9 +233,8 @@ void AdvanceImpl(const ArcChannelConfig& config, const ArcChannelOutput& output,
 void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOutput& output,
                              double dt_s, ArcChannelState* state) {
   const Eigen::Index p = config.theta_min.size();
-  if (!config.adaptation || !(dt_s > 0.0) || !std::isfinite(dt_s) ||
-      state->theta_hat.size() != p || output.theta_hat_dot.size() != p ||
-      config.theta_max.size() != p) {
+  if (!config.adaptation || !(dt_s > 0.0) || !std::isfinite(dt_s) || state->theta_hat.size() != p ||
+      output.theta_hat_dot.size() != p || config.theta_max.size() != p) {
     return;
   }
   switch (p) {  // unrolled loops for the sizes in use, as in EvaluateArcChannelInto

@@ -33,6 +33,17 @@ bool LimitTilt(Eigen::Vector3d* axis, const Eigen::Vector3d& reference, double m
   return true;
 }
 
+Eigen::Vector3d ZyxEulerFromRotation(const Eigen::Matrix3d& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), -std::asin(std::clamp(R(2, 0), -1.0, 1.0)),
+          std::atan2(R(1, 0), R(0, 0))};
+}
+
+Eigen::Quaterniond QuaternionFromZyxEuler(double phi, double theta, double psi) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()));
+}
+
 double AttitudeErrorFunction(const Eigen::Matrix3d& R_NB, const Eigen::Matrix3d& R_d_NB) {
   return 0.5 * (3.0 - (R_d_NB.transpose() * R_NB).trace());
 }

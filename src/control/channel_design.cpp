@@ -60,8 +60,8 @@ ArcChannelDesign DesignArcChannel(const lmi::PolytopicSystem& system,
   design.config = base;
   design.synthesis = lmi::SynthesizeStateFeedback(system, options);
   if (!design.synthesis.ok()) {
-    design.reason = std::string("LMI synthesis ") + lmi::ToString(design.synthesis.status) +
-                    ": " + design.synthesis.reason;
+    design.reason = std::string("LMI synthesis ") + lmi::ToString(design.synthesis.status) + ": " +
+                    design.synthesis.reason;
     return design;
   }
   const Eigen::RowVector2d K = design.synthesis.K;

@@ -11,6 +11,14 @@ target_link_libraries(arclmi_controllers
          nlohmann_json::nlohmann_json
   PRIVATE arclmi_warnings)
 
+# What the baselines share behind the seam (measurement conversion, fallback, allocation call).
+add_library(arclmi_baseline_controllers STATIC
+  baseline_controller.cpp)
+target_include_directories(arclmi_baseline_controllers PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(arclmi_baseline_controllers
+  PUBLIC arclmi_controllers arclmi_control arclmi_allocation Eigen3::Eigen
+  PRIVATE arclmi_warnings)
+
 add_subdirectory(arc_lmi)
 add_subdirectory(px4)
 add_subdirectory(se3)
@@ -21,4 +29,5 @@ add_library(arclmi_controller_registry STATIC
 target_include_directories(arclmi_controller_registry PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arclmi_controller_registry
   PUBLIC arclmi_controllers
-  PRIVATE arclmi_arc_lmi arclmi_warnings)
+  PRIVATE arclmi_arc_lmi arclmi_controller_px4 arclmi_controller_se3 arclmi_controller_indi
+          arclmi_warnings)

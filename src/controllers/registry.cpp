@@ -4,6 +4,9 @@
 #include <stdexcept>
 
 #include "arclmi/controllers/arc_lmi/arc_lmi_controller.hpp"
+#include "arclmi/controllers/indi/indi_flight_controller.hpp"
+#include "arclmi/controllers/px4/px4_controller.hpp"
+#include "arclmi/controllers/se3/se3_flight_controller.hpp"
 
 namespace arclmi::controllers {
 
@@ -11,6 +14,9 @@ const std::vector<ControllerEntry>& Registry() {
   static const std::vector<ControllerEntry> kRegistry = [] {
     std::vector<ControllerEntry> all;
     for (ControllerEntry& e : arc_lmi::RegistryEntries()) all.push_back(std::move(e));
+    all.push_back(px4::RegistryEntry());
+    for (ControllerEntry& e : se3::RegistryEntries()) all.push_back(std::move(e));
+    all.push_back(indi::RegistryEntry());
     return all;
   }();
   return kRegistry;

@@ -27,15 +27,25 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   throw std::invalid_argument(msg.str());
 }
 
-controllers::Measurement Measure(double t_s, const vehicle::QuadrotorState& s) {
+/// The plant's state as measured, and the accelerometer's specific force R^T (a - g e3) with a
+/// from the plant's derivative in the air of the last step (the rotor command plays no part in a).
+controllers::Measurement Measure(double t_s, const vehicle::QuadrotorState& s,
+                                 const Eigen::Vector3d& v_wind_N,
+                                 const vehicle::QuadrotorParams& params,
+                                 const vehicle::QuadrotorDerivedParams& derived) {
   controllers::Measurement m;
   m.t_s = t_s;
   m.p_N_m = s.p_N;
   m.v_N_mps = s.v_N;
   const vehicle::EulerAngles e = vehicle::EulerFromQuaternion(s.q_NB);
   m.euler_rad = {e.phi_rad, e.theta_rad, e.psi_rad};
+  m.q_NB = s.q_NB.normalized();
   m.w_B_radps = s.w_B;
   m.omega_radps = s.omega_radps;
+  const vehicle::QuadrotorStateVector xdot = vehicle::QuadrotorDerivativeClampedCommand(
+      vehicle::PackState(s), s.omega_radps, v_wind_N, params, derived);
+  const Eigen::Vector3d a_N = xdot.segment<3>(vehicle::state_index::kVelocity);
+  m.specific_force_B_mps2 = m.q_NB.conjugate() * (a_N - Eigen::Vector3d(0.0, 0.0, params.g_mps2));
   return m;
 }
 
@@ -278,7 +288,7 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   std::vector<double> row(result.log.columns().size());
   auto controller = [&](double t_s, const vehicle::QuadrotorState& s) {
     if (payload_on_board && t_s >= config.payload->release_time_s) release(t_s);
-    const controllers::Measurement meas = Measure(t_s, s);
+    const controllers::Measurement meas = Measure(t_s, s, last_wind_N, params, derived);
     guidance::Reference ref;
     if (waypoints) {
       std::size_t n_new = 0;

@@ -48,7 +48,7 @@ using ParamVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxParams, 1>;
 struct ArcChannelConfig {
   Eigen::RowVector2d K = Eigen::RowVector2d::Zero();  ///< u_s = K z
   Eigen::Matrix2d P = Eigen::Matrix2d::Identity();    ///< Lyapunov matrix P = S^-1
-  double alpha = 1.0;         ///< [1/s] decay rate K was designed for
+  double alpha = 1.0;                                 ///< [1/s] decay rate K was designed for
   double lambda_min_P = 1.0;  ///< smallest eigenvalue of P, for the bound (2.40)
   double epsilon = 1.0;       ///< eps of (2.33): bound on eta (rho sgn - S(rho sgn))
   double kappa = kKappa;
@@ -77,19 +77,20 @@ struct ArcChannelConfig {
 /// What the channel carries from step to step: its parameter estimates.
 struct ArcChannelState {
   ParamVector theta_hat;     ///< size p, inside [theta_min, theta_max]
-  double theta_u_hat = 1.0;   ///< estimate of the input gain (1 if known)
+  double theta_u_hat = 1.0;  ///< estimate of the input gain (1 if known)
 };
 
 /// The signals of one evaluation, supplied by the plant-specific wrapper.
 struct ArcChannelInput {
-  double z1 = 0.0;       ///< x1 - x_d
-  double z2 = 0.0;       ///< x2 - xdot_d
-  double xdd_d = 0.0;    ///< desired acceleration
-  double f_known = 0.0;  ///< known part of the drift
+  double z1 = 0.0;        ///< x1 - x_d
+  double z2 = 0.0;        ///< x2 - xdot_d
+  double xdd_d = 0.0;     ///< desired acceleration
+  double f_known = 0.0;   ///< known part of the drift
   ParamVector phi_model;  ///< regressor used in u_m (size p)
-  ParamVector phi_adapt;  ///< regressor of the non-polytopic remainder, used in rho and adaptation (size p)
-  double delta = 0.0;    ///< bound on |Delta| (2.7)
-  double g_u = 1.0;      ///< known input function, nonzero
+  ParamVector
+      phi_adapt;  ///< regressor of the non-polytopic remainder, used in rho and adaptation (size p)
+  double delta = 0.0;  ///< bound on |Delta| (2.7)
+  double g_u = 1.0;    ///< known input function, nonzero
 };
 
 struct ArcChannelOutput {
@@ -162,8 +163,8 @@ inline void SetRobustBound(const ArcChannelConfig& config, double theta_u_hat, d
     const double r_raw = (config.theta_u_max - config.theta_u_min) / theta_u_hat;
     out.input_gain_ratio = std::min(r_raw, config.max_input_gain_ratio);
     out.input_gain_ratio_capped = r_raw > config.max_input_gain_ratio;
-    out.rho = (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) /
-              (1.0 - out.input_gain_ratio);
+    out.rho =
+        (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) / (1.0 - out.input_gain_ratio);
   } else {
     out.input_gain_ratio = 0.0;
     out.input_gain_ratio_capped = false;
@@ -185,7 +186,7 @@ inline void SetRobustBound(const ArcChannelConfig& config, double theta_u_hat, d
 /// function comes from another channel (the position laws' -T) can begin before it is known.
 template <int kP>
 inline void ArcChannelFixedBegin(const ArcChannelConfig& config, const ArcChannelState& state,
-                                   const ArcChannelInput& input, ArcChannelOutput* out_ptr) {
+                                 const ArcChannelInput& input, ArcChannelOutput* out_ptr) {
   static_assert(kP >= 1 && kP <= 3, "the summation order is Eigen's only for p <= 3");
   ArcChannelOutput& out = *out_ptr;
   out.theta_hat_dot.resize(kP);
@@ -202,7 +203,8 @@ inline void ArcChannelFixedBegin(const ArcChannelConfig& config, const ArcChanne
   // u_s = +K z (2.25), thesis sign (errata item 3): K has negative entries.
   out.u_s = config.K(0) * z1 + config.K(1) * z2;
 
-  // rho0 (2.31): |phi_adapt|^T (theta_max - theta_min) + delta >= |phi_adapt^T theta_tilde + Delta|.
+  // rho0 (2.31): |phi_adapt|^T (theta_max - theta_min) + delta >= |phi_adapt^T theta_tilde +
+  // Delta|.
   double rho0 = input.delta;
   for (int i = 0; i < kP; ++i) {
     rho0 += std::abs(input.phi_adapt(i)) * (config.theta_max(i) - config.theta_min(i));
@@ -238,16 +240,17 @@ inline void ArcChannelFixedEnd(const ArcChannelConfig& config, const ArcChannelS
   // eta phi_adapt^T theta_tilde, and theta_tilde_dot = -theta_hat_dot cancels it.
   bool rates_finite = true;
   for (int i = 0; i < kP; ++i) {
-    out.theta_hat_dot(i) = ProjectRate(state.theta_hat(i),
-                                       config.gamma(i) * input.phi_adapt(i) * out.eta,
-                                       config.theta_min(i), config.theta_max(i));
+    out.theta_hat_dot(i) =
+        ProjectRate(state.theta_hat(i), config.gamma(i) * input.phi_adapt(i) * out.eta,
+                    config.theta_min(i), config.theta_max(i));
     rates_finite = rates_finite && std::isfinite(out.theta_hat_dot(i));
   }
   if (config.input_gain_uncertain) {
-    // Regressor of theta_u_tilde is phi_u = g_u u (above): theta_u_hat_dot = Proj(gamma_u g_u u eta).
-    out.theta_u_hat_dot = ProjectRate(state.theta_u_hat,
-                                      config.gamma_u * input.g_u * out.u * out.eta,
-                                      config.theta_u_min, config.theta_u_max);
+    // Regressor of theta_u_tilde is phi_u = g_u u (above): theta_u_hat_dot = Proj(gamma_u g_u u
+    // eta).
+    out.theta_u_hat_dot =
+        ProjectRate(state.theta_u_hat, config.gamma_u * input.g_u * out.u * out.eta,
+                    config.theta_u_min, config.theta_u_max);
   }
   if (!rates_finite || !std::isfinite(out.theta_u_hat_dot)) {
     out.valid = false;

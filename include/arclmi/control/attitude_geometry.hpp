@@ -30,6 +30,13 @@ namespace arclmi::control {
 /// the reference is turned towards x.
 bool LimitTilt(Eigen::Vector3d* axis, const Eigen::Vector3d& reference, double max_angle_rad);
 
+/// [rad] the ZYX Euler angles (phi, theta, psi) of R_NB: theta = -asin R31, phi = atan2(R32, R33),
+/// psi = atan2(R21, R11).
+[[nodiscard]] Eigen::Vector3d ZyxEulerFromRotation(const Eigen::Matrix3d& R_NB);
+/// q_NB = q_z(psi) q_y(theta) q_x(phi) of ZYX Euler angles (phi, theta, psi) [rad].
+[[nodiscard]] Eigen::Quaterniond QuaternionFromZyxEuler(double phi_rad, double theta_rad,
+                                                        double psi_rad);
+
 /// [-] Lee's attitude error function Psi(R, R_d) = tr(I - R_d^T R) / 2 in [0, 2].
 [[nodiscard]] double AttitudeErrorFunction(const Eigen::Matrix3d& R_NB,
                                            const Eigen::Matrix3d& R_d_NB);

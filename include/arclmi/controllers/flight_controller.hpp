@@ -16,6 +16,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "arclmi/allocation/allocation.hpp"
@@ -25,12 +26,17 @@ namespace arclmi::controllers {
 
 /// What the controller measures at one step (today: the plant's state, exactly).
 struct Measurement {
-  double t_s = 0.0;                                       ///< [s]
-  Eigen::Vector3d p_N_m = Eigen::Vector3d::Zero();        ///< [m] position in N (h = -D)
-  Eigen::Vector3d v_N_mps = Eigen::Vector3d::Zero();      ///< [m/s] inertial velocity in N
-  Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();    ///< [rad] phi, theta, psi (ZYX)
+  double t_s = 0.0;                                     ///< [s]
+  Eigen::Vector3d p_N_m = Eigen::Vector3d::Zero();      ///< [m] position in N (h = -D)
+  Eigen::Vector3d v_N_mps = Eigen::Vector3d::Zero();    ///< [m/s] inertial velocity in N
+  Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();  ///< [rad] phi, theta, psi (ZYX)
+  /// The same attitude as a unit quaternion (rotates B into N).
+  Eigen::Quaterniond q_NB = Eigen::Quaterniond::Identity();
   Eigen::Vector3d w_B_radps = Eigen::Vector3d::Zero();    ///< [rad/s] body rates p, q, r
   Eigen::Vector4d omega_radps = Eigen::Vector4d::Zero();  ///< [rad/s] rotor speeds
+  /// [m/s^2] the specific force in B, what an accelerometer at the centre of mass reads:
+  /// R_NB^T (a_N - g e3), a_N the plant's acceleration (gravity, thrust, drag in the wind).
+  Eigen::Vector3d specific_force_B_mps2 = Eigen::Vector3d::Zero();
 };
 
 /// The desired motion at one step: the one struct guidance produces (guidance/reference.hpp).

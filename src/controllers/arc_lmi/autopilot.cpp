@@ -330,9 +330,8 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   cmd.u2_u4 << out[kNorth].u, out[kEast].u;
 
   // --- Angle commands (3.76), (3.77), corrected (3.78) (errata 19), with the measured heading.
-  const AngleCommand angles =
-      InvertAngleCommandsWithHeading(out[kNorth].u, out[kEast].u, cos_psi, sin_psi,
-                                     config_.max_tilt_rad);
+  const AngleCommand angles = InvertAngleCommandsWithHeading(out[kNorth].u, out[kEast].u, cos_psi,
+                                                             sin_psi, config_.max_tilt_rad);
   cmd.tilt_saturated = angles.saturated;
   cmd.euler_raw_cmd_rad << angles.phi_d_rad, angles.theta_d_rad, ref.psi_d_rad;
 
@@ -464,7 +463,8 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
                     &state_.filter(i, 0), &state_.filter(i, 1));
     }
   }
-  state_.tau_psi_prev_nm = cmd.yaw_torque_fraction * out[kYaw].u;  // the yaw torque the rotors realise
+  state_.tau_psi_prev_nm =
+      cmd.yaw_torque_fraction * out[kYaw].u;  // the yaw torque the rotors realise
   cmd.valid = true;
   state_.last_command = cmd;
   state_.has_command = true;

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "arclmi/control/attitude_geometry.hpp"
-#include "arclmi/vehicle/quadrotor_model.hpp"
+#include "arclmi/vehicle/rotor_geometry.hpp"
 
 namespace arclmi::controllers::indi {
 
@@ -76,10 +76,8 @@ IndiOutput IndiController::Update(const control::VehicleState& s, const guidance
                                   double dt) {
   IndiOutput out;
   const Eigen::Matrix3d R = s.q_NB.toRotationMatrix();
-  // ZYX Euler angles of the measured attitude (theta = -asin R31, phi = atan2(R32, R33)).
-  const double theta = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
-  const double phi = std::atan2(R(2, 1), R(2, 2));
-  const double psi = std::atan2(R(1, 0), R(0, 0));
+  const Eigen::Vector3d euler = control::ZyxEulerFromRotation(R);
+  const double phi = euler(0), theta = euler(1), psi = euler(2);
 
   // --- The matched filter H(s) on every incremental signal.
   rate_filter_.Update(s.w_B_radps, dt);
@@ -97,10 +95,10 @@ IndiOutput IndiController::Update(const control::VehicleState& s, const guidance
                                config_.k_velocity_per_s.cwiseProduct(ref.v_d_N_mps - s.v_N_mps) +
                                config_.k_position_per_s2.cwiseProduct(ref.p_d_N_m - s.p_N_m);
   out.accel_ref_N_mps2 = nu_a;
-  // Specific thrust along -z_B from the filtered specific force (no mass needed).
-  const Eigen::Vector3d r_f = R * Eigen::Vector3d::UnitZ();
-  const double specific_thrust =
-      std::max((g_ * Eigen::Vector3d::UnitZ() - a_f).dot(r_f), kMinSpecificThrustFraction * g_);
+  // The papers' T / m: the filtered thrust of the measured rotor speeds over the nominal mass
+  // (not the accelerometer's specific force along z_B, which carries the vertical drag: in a
+  // 7 m/s downdraught it reads 40 % below T / m and the outer loop's gain rises accordingly).
+  const double specific_thrust = std::max(wrench_f(0) / m_, kMinSpecificThrustFraction * g_);
   const Eigen::Matrix3d G = OuterEffectiveness(att_f(0), att_f(1), psi, specific_thrust, m_);
   // The acceleration increment bounded so that the linearisation still holds.
   const Eigen::Vector3d a_diff = (nu_a - a_f)
@@ -118,9 +116,7 @@ IndiOutput IndiController::Update(const control::VehicleState& s, const guidance
 
   // --- Inner loop: attitude error -> rate reference -> angular acceleration reference,
   // increment through J.
-  const Eigen::Quaterniond q_c = Eigen::AngleAxisd(ref.psi_d_rad, Eigen::Vector3d::UnitZ()) *
-                                 Eigen::AngleAxisd(theta_c, Eigen::Vector3d::UnitY()) *
-                                 Eigen::AngleAxisd(phi_c, Eigen::Vector3d::UnitX());
+  const Eigen::Quaterniond q_c = control::QuaternionFromZyxEuler(phi_c, theta_c, ref.psi_d_rad);
   const Eigen::Vector3d e = control::QuaternionAttitudeError(s.q_NB, q_c);
   const Eigen::Vector3d w_ref = (config_.k_attitude_per_s.cwiseProduct(e) +
                                  R.transpose() * Eigen::Vector3d::UnitZ() * ref.psi_dot_d_radps)

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "arclmi/vehicle/quadrotor_model.hpp"
+#include "arclmi/vehicle/rotor_geometry.hpp"
 
 namespace arclmi::controllers::px4 {
 

@@ -248,7 +248,8 @@ struct AutopilotState {
   double filter_dt_s = 0.0;              ///< [s] the step the cached decays below belong to
   double filter_decay_roll_pitch = 1.0;  ///< exp(-w dt) for phi, theta
   double filter_decay_yaw = 1.0;         ///< exp(-w dt) for psi
-  double tau_psi_prev_nm = 0.0;  ///< [N m] last yaw torque realised (roll's cross-term compensation)
+  double tau_psi_prev_nm =
+      0.0;  ///< [N m] last yaw torque realised (roll's cross-term compensation)
   Command last_command;
   bool has_command = false;
 };

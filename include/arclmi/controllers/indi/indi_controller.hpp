@@ -12,9 +12,9 @@
 /// with a_f, phi_f, theta_f the filtered accelerometer-derived acceleration and attitude, wdot_f
 /// the derivative of the filtered rates, and T_f, tau_f the thrust and torque of the filtered
 /// measured rotor speeds: one filter H(s) on all of them, so the increments compare signals of
-/// the same delay ("matched" filters, as both papers require). The only model the law uses is the
-/// nominal inertia J, the nominal mass in the thrust effectiveness and the rotor coefficients
-/// (k_t, b, arms) that turn rotor speeds into thrust and torque.
+/// the same delay ("matched" filters, as both papers require). G is evaluated at T_f / m. The
+/// only model the law uses is the nominal inertia J, the nominal mass (in G) and the rotor
+/// coefficients (k_t, b, arms) that turn rotor speeds into thrust and torque.
 /// Deterministic, no I/O, never throws on the flight path.
 
 #include <Eigen/Core>
