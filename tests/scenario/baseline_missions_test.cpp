@@ -1,0 +1,65 @@
+// The baselines' acceptance in the closed loop (issue 11): each flies the delivery's waypoints
+// without the package in still air (its model exact) within 0.15 m, and every shipped mission
+// (built in and as files) and the inspection's Dryden seeds 1, 7, 42, 2024 without crashing,
+// whatever its error there. Bands, not exact floats; no timed assertion.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "arclmi/config/mission_file.hpp"
+#include "arclmi/scenario/flight.hpp"
+#include "arclmi/scenario/missions.hpp"
+
+namespace arclmi::scenario {
+namespace {
+
+const std::vector<std::string> kBaselines = {"px4", "se3", "se3-i", "indi"};
+
+FlightResult Fly(FlightConfig c, const std::string& controller) {
+  c.controller = controller;
+  FlightResult f = FlyMission(c);
+  std::printf("[%s/%s] status=%s completed=%d max_err=%.4f m rms=%.4f m tilt=%.1f deg\n",
+              c.name.c_str(), controller.c_str(), ToString(f.metrics.status), f.metrics.completed,
+              f.metrics.max_position_error_m, f.metrics.rms_position_error_m,
+              f.metrics.max_tilt_deg);
+  return f;
+}
+
+TEST(BaselineMissions, DeliveryWaypointsWithoutThePackageInStillAirWithin15Cm) {
+  FlightConfig c = PackageDeliveryConfig();
+  c.payload.reset();
+  c.wind = env::WindFieldOptions{};
+  for (const std::string& name : kBaselines) {
+    SCOPED_TRACE(name);
+    const FlightResult f = Fly(c, name);
+    ASSERT_EQ(f.metrics.status, FlightStatus::kOk) << f.metrics.reason;
+    EXPECT_TRUE(f.metrics.completed) << f.metrics.reason;
+    EXPECT_LT(f.metrics.max_position_error_m, 0.15);
+  }
+}
+
+TEST(BaselineMissions, FlyEveryShippedMissionWithoutCrashing) {
+  std::vector<FlightConfig> missions = {PackageDeliveryConfig(),
+                                        ControllerComparisonConfig("arc-lmi")};
+  for (std::uint64_t seed : {1u, 7u, 42u, 2024u}) missions.push_back(BuildingInspectionConfig(seed));
+  for (const char* file :
+       {"package-delivery.yaml", "controller-comparison.yaml", "building-inspection.yaml"}) {
+    missions.push_back(
+        config::LoadMissionFile(std::string(ARCLMI_SOURCE_DIR) + "/scenarios/" + file)
+            .flights.front());
+  }
+  for (const FlightConfig& mission : missions) {
+    for (const std::string& name : kBaselines) {
+      SCOPED_TRACE(mission.name + " / " + name);
+      const FlightResult f = Fly(mission, name);
+      EXPECT_EQ(f.metrics.status, FlightStatus::kOk) << f.metrics.reason;
+      EXPECT_LT(f.metrics.max_tilt_deg, 60.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace arclmi::scenario
