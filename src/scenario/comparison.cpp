@@ -2,6 +2,7 @@
 #include "arclmi/scenario/comparison.hpp"
 
 #include <algorithm>
+#include <vector>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -132,6 +133,12 @@ std::vector<ComparisonMetric> ComparisonMetrics(const FlightConfig& base) {
   m.push_back({"max_position_error_m", "max ‖ξ_e‖", "m", true});
   m.push_back({"rms_position_error_m", "rms ‖ξ_e‖", "m", true});
   m.push_back({"max_altitude_error_m", "max |h_e|", "m", true});
+  // Beside the tracking error: what a restart of the trajectory generator cannot reset.
+  m.push_back({"max_path_deviation_m", "max path dev.", "m", true});
+  m.push_back({"rms_path_deviation_m", "rms path dev.", "m", true});
+  if (std::holds_alternative<WaypointPlan>(base.reference)) {
+    m.push_back({"completion_time_s", "mission time", "s", true});
+  }
   if (base.gust_window_s) {
     m.push_back({"max_altitude_error_gust_m",
                  "max |h_e| " + FormatSeconds(base.gust_window_s->first) + "–" +
@@ -161,6 +168,9 @@ double MetricValue(const FlightResult& f, const ComparisonMetric& metric) {
       {"max_position_error_m", [](const FlightMetrics& x) { return x.max_position_error_m; }},
       {"rms_position_error_m", [](const FlightMetrics& x) { return x.rms_position_error_m; }},
       {"max_altitude_error_m", [](const FlightMetrics& x) { return x.max_altitude_error_m; }},
+      {"max_path_deviation_m", [](const FlightMetrics& x) { return x.max_path_deviation_m; }},
+      {"rms_path_deviation_m", [](const FlightMetrics& x) { return x.rms_path_deviation_m; }},
+      {"completion_time_s", [](const FlightMetrics& x) { return x.completion_time_s; }},
       {"max_altitude_error_gust_m",
        [](const FlightMetrics& x) { return x.max_altitude_error_gust_m; }},
       {"mean_altitude_error_after_m",
@@ -259,18 +269,24 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
       json agg;
       agg["controller"] = plan.controllers[c];
       std::size_t count = 0, ran = 0, completed = 0;
-      json mean = json::object(), worst = json::object();
+      json mean = json::object(), median = json::object(), worst = json::object();
       for (std::size_t k = 0; k < metrics.size(); ++k) {
         double sum = 0.0, w = kNan;
-        std::size_t n = 0;
+        std::vector<double> values;
         for (std::size_t i = c; i < flights.size(); i += per_seed) {
           const double v = shown[i][k];
           if (!RanToEnd(flights[i]) || !std::isfinite(v)) continue;
           sum += v;
-          ++n;
+          values.push_back(v);
           if (!std::isfinite(w) || better(metrics[k], w, v)) w = v;
         }
+        const std::size_t n = values.size();
+        std::sort(values.begin(), values.end());
+        const double mid = n == 0 ? kNan
+                           : n % 2 == 1 ? values[n / 2]
+                                        : 0.5 * (values[n / 2 - 1] + values[n / 2]);
         mean[metrics[k].key] = n > 0 ? json(sum / static_cast<double>(n)) : json(nullptr);
+        median[metrics[k].key] = n > 0 ? json(mid) : json(nullptr);
         worst[metrics[k].key] = n > 0 ? json(w) : json(nullptr);
       }
       for (std::size_t i = c; i < flights.size(); i += per_seed) {
@@ -282,6 +298,7 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
       agg["ran_to_end"] = ran;
       agg["completed"] = completed;
       agg["mean"] = mean;
+      agg["median"] = median;
       agg["worst"] = worst;
       table["aggregate"].push_back(agg);
     }
@@ -339,7 +356,8 @@ std::string ComparisonTableMarkdown(const json& table) {
     }
   }
   if (seeded && table.contains("aggregate")) {
-    md << "\nOver the seeds, mean (worst) of the flights that ran to the end:\n\n"
+    md << "\nOver the seeds, median (worst) of the flights that ran to the end (crashed = "
+          "flights - ran to the end):\n\n"
        << "| controller | ran to the end | completed |";
     for (const json& m : metrics) md << " " << Heading(m) << " |";
     md << "\n|---|---:|---:|";
@@ -352,7 +370,8 @@ std::string ComparisonTableMarkdown(const json& table) {
          << agg.at("completed").get<std::size_t>() << of << " |";
       for (const json& m : metrics) {
         const std::string key = m.at("key").get<std::string>();
-        md << " " << Cell(agg.at("mean").at(key)) << " (" << Cell(agg.at("worst").at(key)) << ") |";
+        md << " " << Cell(agg.at("median").at(key)) << " (" << Cell(agg.at("worst").at(key))
+           << ") |";
       }
       md << "\n";
     }

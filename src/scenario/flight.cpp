@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "arclmi/controllers/registry.hpp"
+#include "arclmi/guidance/planned_path.hpp"
 #include "arclmi/sim/multi_rate_loop.hpp"
 #include "arclmi/sim/plant_step.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
@@ -254,9 +255,11 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   s0.v_N = config.initial_v_N_mps;
 
   std::optional<guidance::WaypointGuidance> waypoints;
+  guidance::PlannedPath planned_path;
   const auto* sinusoid = std::get_if<guidance::SinusoidalAltitudeReference>(&config.reference);
   if (const auto* plan = std::get_if<WaypointPlan>(&config.reference)) {
     waypoints.emplace(plan->config, plan->waypoints, 0.0, s0.p_N, s0.v_N, config.initial_psi_rad);
+    planned_path = guidance::PlannedPath(s0.p_N, plan->waypoints);
     m.waypoints_total = plan->waypoints.size();
   }
 
@@ -265,7 +268,7 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   const double omega_max = base.omega_max_radps;
 
   // Running metrics.
-  double sum_sq_error = 0.0;
+  double sum_sq_error = 0.0, sum_sq_path = 0.0;
   std::size_t n_control = 0, n_saturated = 0;
   double sum_late = 0.0;
   std::size_t n_late = 0;
@@ -300,6 +303,7 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
           m.max_pre_restart_error_m = std::max(m.max_pre_restart_error_m, e.error_before_restart_m);
         }
         if (e.kind == guidance::GuidanceEvent::Kind::kReached) ++m.waypoints_reached;
+        if (e.kind == guidance::GuidanceEvent::Kind::kComplete) m.completion_time_s = e.t_s;
         if (e.kind == guidance::GuidanceEvent::Kind::kAction &&
             e.action == guidance::WaypointAction::kReleasePayload) {
           release(t_s);
@@ -312,6 +316,12 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
 
     const double position_error = (ref.p_d_N_m - s.p_N).norm();
     const double altitude_error = std::abs(ref.p_d_N_m.z() - s.p_N.z());
+    const double path_deviation =
+        waypoints ? planned_path.Distance(s.p_N, *waypoints) : position_error;
+    if (std::isfinite(path_deviation)) {
+      m.max_path_deviation_m = std::max(m.max_path_deviation_m, path_deviation);
+      sum_sq_path += path_deviation * path_deviation;
+    }
     if (std::isfinite(position_error)) {
       m.max_position_error_m = std::max(m.max_position_error_m, position_error);
       m.max_altitude_error_m = std::max(m.max_altitude_error_m, altitude_error);
@@ -436,6 +446,7 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   m.sim_time_s = loop.t_s;
   m.stop_time_s = loop.t_s;
   m.rms_position_error_m = n_control > 0 ? std::sqrt(sum_sq_error / n_control) : 0.0;
+  m.rms_path_deviation_m = n_control > 0 ? std::sqrt(sum_sq_path / n_control) : 0.0;
   m.rotor_saturation_fraction = n_control > 0 ? static_cast<double>(n_saturated) / n_control : 0.0;
   m.mean_altitude_error_after_m = n_late > 0 ? sum_late / n_late : 0.0;
   m.mass_estimate_final_kg = mass_estimate();
@@ -443,6 +454,8 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   m.max_position_error_m = std::max(m.max_position_error_m, m.max_pre_restart_error_m);
   if (waypoints) result.events = waypoints->events();
   m.completed = m.status == FlightStatus::kOk && (!waypoints || waypoints->completed());
+  if (!waypoints && m.completed) m.completion_time_s = loop.t_s;
+  if (!m.completed) m.completion_time_s = kNaN;
   if (m.status == FlightStatus::kOk) {
     std::ostringstream why;
     if (waypoints && !waypoints->completed()) {

@@ -231,6 +231,9 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   j["rms_position_error_m"] = m.rms_position_error_m;
   j["max_altitude_error_m"] = m.max_altitude_error_m;
   j["max_pre_restart_error_m"] = m.max_pre_restart_error_m;
+  j["max_path_deviation_m"] = m.max_path_deviation_m;
+  j["rms_path_deviation_m"] = m.rms_path_deviation_m;
+  j["completion_time_s"] = NumberOrNull(m.completion_time_s);
   j["max_rotor_speed_ratio"] = m.max_rotor_speed_ratio;
   j["rotor_saturation_fraction"] = m.rotor_saturation_fraction;
   j["max_roll_pitch_torque_shortfall_nm"] = m.max_roll_pitch_torque_shortfall_nm;

@@ -64,17 +64,20 @@ struct ComparisonMetric {
 ///              "waypoints_reached", "waypoints_total", "values": {key: number | null},
 ///              "best": [keys where this row is best within its seed]}],
 ///    "aggregate": [{"controller", "flights", "ran_to_end", "completed", "mean": {key: v},
-///                   "worst": {key: v}}]}
+///                   "median": {key: v}, "worst": {key: v}}]}
 /// "values" are scaled (percent where the unit is %). Best = the smallest (largest where
 /// !lower_is_better) among the flights of the same seed that ran to the end; ties are all best;
 /// a crashed flight is never best. "aggregate" is over the seeds (only with two or more), of the
-/// flights that ran to the end (null where none did).
+/// flights that ran to the end (null where none did; a metric undefined for a flight, e.g. the
+/// mission time of an unfinished one, is left out of it: "completed" counts those).
+/// The metrics include the distance to the planned path and the mission time, which a restart of
+/// the trajectory generator at a waypoint cannot reset, beside the tracking error.
 [[nodiscard]] nlohmann::json ComparisonTableJson(const std::string& mission,
                                                  std::span<const FlightResult> flights,
                                                  const ComparisonPlan& plan);
 
 /// The same table as Markdown: a heading, one row per flight with the best value of each column
-/// in bold, and with seeds a second table of mean (worst) over the seeds. 4 significant digits.
+/// in bold, and with seeds a second table of median (worst) over the seeds. 4 significant digits.
 [[nodiscard]] std::string ComparisonTableMarkdown(const nlohmann::json& table);
 
 }  // namespace arclmi::scenario

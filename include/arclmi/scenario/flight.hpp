@@ -122,6 +122,14 @@ struct FlightMetrics {
   double rms_position_error_m = 0.0;     ///< over controller steps
   double max_altitude_error_m = 0.0;     ///< max |h - h_d|
   double max_pre_restart_error_m = 0.0;  ///< max ||xi_d - xi|| just before a guidance restart
+  /// [m] max and rms over controller steps of the distance to the planned path (the leg being
+  /// flown, guidance/planned_path.hpp): unlike ||xi_d - xi|| no restart of the trajectory
+  /// generator resets it. Without waypoints (the sinusoidal reference) it is ||xi_d - xi||.
+  double max_path_deviation_m = 0.0;
+  double rms_path_deviation_m = 0.0;
+  /// [s] when the mission completed (every waypoint reached and held; the end of the run for a
+  /// reference without waypoints that ran to the end); NaN when it did not.
+  double completion_time_s = std::numeric_limits<double>::quiet_NaN();
   double max_rotor_speed_ratio = 0.0;    ///< max Omega_i / Omega_max of the plant's rotors
   double rotor_saturation_fraction = 0.0;  ///< fraction of controller steps with a clamped rotor
   /// [N m] largest |realised - commanded| roll or pitch torque over controller steps, realised =
