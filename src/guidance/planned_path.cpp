@@ -20,11 +20,11 @@ PlannedPath::PlannedPath(const Eigen::Vector3d& start, const std::vector<Waypoin
   for (const Waypoint& w : waypoints) points_.push_back(w.PositionNed());
 }
 
-double PlannedPath::Distance(const Eigen::Vector3d& p, std::size_t active, bool at_waypoint) const {
+double PlannedPath::Distance(const Eigen::Vector3d& p, std::size_t active) const {
   if (points_.size() < 2) return points_.empty() ? 0.0 : (p - points_.front()).norm();
   const std::size_t end = std::min(active + 1, points_.size() - 1);  // points_[0] is the start
-  if (at_waypoint) return (p - points_[end]).norm();
-  return DistanceToSegment(p, points_[end - 1], points_[end]);
+  const double leg = DistanceToSegment(p, points_[end - 1], points_[end]);
+  return end >= 2 ? std::min(leg, DistanceToSegment(p, points_[end - 2], points_[end - 1])) : leg;
 }
 
 }  // namespace arclmi::guidance

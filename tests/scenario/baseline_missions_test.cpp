@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -38,6 +39,13 @@ TEST(BaselineMissions, DeliveryWaypointsWithoutThePackageInStillAirWithin15Cm) {
     ASSERT_EQ(f.metrics.status, FlightStatus::kOk) << f.metrics.reason;
     EXPECT_TRUE(f.metrics.completed) << f.metrics.reason;
     EXPECT_LT(f.metrics.max_position_error_m, 0.15);
+    // The measures no restart resets: the distance to the planned legs stays small in still
+    // air, and the mission time is when the last hold ended, within the flight.
+    EXPECT_GT(f.metrics.max_path_deviation_m, 0.0);
+    EXPECT_LT(f.metrics.max_path_deviation_m, 0.15);
+    EXPECT_LE(f.metrics.rms_path_deviation_m, f.metrics.max_path_deviation_m);
+    EXPECT_GT(f.metrics.completion_time_s, 0.0);
+    EXPECT_LE(f.metrics.completion_time_s, f.metrics.sim_time_s);
   }
 }
 
@@ -57,6 +65,11 @@ TEST(BaselineMissions, FlyEveryShippedMissionWithoutCrashing) {
       const FlightResult f = Fly(mission, name);
       EXPECT_EQ(f.metrics.status, FlightStatus::kOk) << f.metrics.reason;
       EXPECT_LT(f.metrics.max_tilt_deg, 60.0);
+      if (std::holds_alternative<guidance::SinusoidalAltitudeReference>(mission.reference)) {
+        // No waypoints, no plan beside the reference: the path deviation is the tracking error.
+        EXPECT_DOUBLE_EQ(f.metrics.max_path_deviation_m, f.metrics.max_position_error_m);
+        EXPECT_DOUBLE_EQ(f.metrics.rms_path_deviation_m, f.metrics.rms_position_error_m);
+      }
     }
   }
 }

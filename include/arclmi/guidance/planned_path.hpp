@@ -25,16 +25,18 @@ class PlannedPath {
   /// The path from start_N_m [m] through the waypoints in order (NED).
   PlannedPath(const Eigen::Vector3d& start_N_m, const std::vector<Waypoint>& waypoints);
 
-  /// [m] the distance from p to the leg being flown: while flying towards waypoint `active`,
-  /// the segment from the previous waypoint (the start for waypoint 0) to it; while holding at
-  /// it, or once the mission is complete, the waypoint itself. `active` past the last
+  /// [m] the cross-track distance from p to the planned path near waypoint `active`: the nearer
+  /// of its leg (from the previous waypoint, the start for waypoint 0, to it) and the leg before
+  /// (which ends where this one starts), flying towards it, holding at it and, for the last,
+  /// once the mission is complete. A vehicle on the line short of a waypoint when it is
+  /// "reached" (within the reached radius) is on the path, so the radius sets no floor; an
+  /// overshoot past the waypoint or a drift during the hold counts. `active` past the last
   /// waypoint is read as the last.
-  [[nodiscard]] double Distance(const Eigen::Vector3d& p_N_m, std::size_t active,
-                                bool at_waypoint) const;
-  /// [m] the same for the state of a sequencer: its active waypoint, holding or complete.
+  [[nodiscard]] double Distance(const Eigen::Vector3d& p_N_m, std::size_t active) const;
+  /// [m] the same for the active waypoint of a sequencer.
   [[nodiscard]] double Distance(const Eigen::Vector3d& p_N_m,
                                 const WaypointGuidance& guidance) const {
-    return Distance(p_N_m, guidance.active_waypoint(), guidance.holding() || guidance.completed());
+    return Distance(p_N_m, guidance.active_waypoint());
   }
 
  private:
