@@ -16,7 +16,7 @@ wind:                      # the wind: section of docs/wind.md
   constant: {speed_mps: 1.0, from_deg: 315}   # from the north-west (captions of Figs. 3.13, 3.16)
 
 controller:
-  type: arc-lmi            # arc-lmi | direct-adaptive | drc, or a list of them (a comparison)
+  type: arc-lmi            # a name of `arclmi list`, or a list of them (a comparison)
   altitude: {gamma_c_m: 5} # any design value of DefaultAutopilotConfig may be overridden
 
 guidance:

@@ -219,6 +219,17 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
                                 {"ranked", m.ranked}});
   }
 
+  // What each controller was told about the mass (its design summary's "told"), from its first
+  // flight: the same design for every seed.
+  table["told_about_mass"] = json::object();
+  for (std::size_t c = 0; c < std::min(per_seed, flights.size()); ++c) {
+    const json& details = flights[c].design.details;
+    if (!details.contains("told")) continue;
+    const json& told = details.at("told");
+    table["told_about_mass"][flights[c].config.controller] = {
+        {"mass_kg", told.value("mass_kg", kNan)}, {"mass", told.value("mass", std::string())}};
+  }
+
   // Shown values, [flight][metric]; NaN where undefined.
   std::vector<std::vector<double>> shown(flights.size(), std::vector<double>(metrics.size()));
   for (std::size_t i = 0; i < flights.size(); ++i) {
@@ -342,6 +353,17 @@ std::string ComparisonTableMarkdown(const json& table) {
       md << " " << (bold ? "**" + cell + "**" : cell) << " |";
     }
     md << "\n";
+  }
+  if (table.contains("told_about_mass") && !table.at("told_about_mass").empty()) {
+    md << "\nWhat each controller was told about the mass (every one the nominal model's; "
+          "no controller is told the payload):\n\n";
+    for (const json& controller : table.at("controllers")) {
+      const std::string name = controller.get<std::string>();
+      if (!table.at("told_about_mass").contains(name)) continue;
+      const json& told = table.at("told_about_mass").at(name);
+      md << "- " << name << ": " << Cell(told.at("mass_kg")) << " kg; "
+         << MarkdownEscape(told.at("mass").get<std::string>()) << "\n";
+    }
   }
   bool any_failed = false;
   for (const json& row : table.at("rows")) any_failed = any_failed || !row.at("completed");

@@ -117,12 +117,22 @@ TEST(Baselines, ResetReturnsToTheFirstCommandAndTelemetryHasItsWidth) {
 TEST(Baselines, DesignSummariesSayWhatTheyWereToldAboutTheMass) {
   vehicle::QuadrotorParams model = vehicle::IrisTable31();
   model.mass_kg = 1.4;
-  for (const std::string& name : kBaselines) {
+  // Every registered controller (the ARC-LMI family too): the mass it was given and one line
+  // on what it does with it, which the comparison's table repeats.
+  for (const std::string& name : ControllerNames()) {
     SCOPED_TRACE(name);
     auto c = RequireController(name).make(model, {}, kPeriodS);
+    ASSERT_TRUE(c->design().details.contains("told"));
     const nlohmann::json& told = c->design().details.at("told");
     EXPECT_DOUBLE_EQ(told.at("mass_kg").get<double>(), 1.4);
+    EXPECT_FALSE(told.at("mass").get<std::string>().empty());
   }
+  // ARC-LMI is told the bounds its adaptation stays within; drc's estimate is frozen.
+  auto arc = RequireController("arc-lmi").make(model, {}, kPeriodS);
+  EXPECT_EQ(arc->design().details.at("told").at("mass_bounds_kg"), nlohmann::json({1.2, 2.0}));
+  EXPECT_NE(RequireController("drc").make(model, {}, kPeriodS)->design().details.at("told").at(
+                "mass").get<std::string>().find("frozen"),
+            std::string::npos);
   // PX4: MPC_THR_HOVER is the told mass's hover thrust, m g / T_max.
   auto px4 = RequireController("px4").make(model, {}, kPeriodS);
   const double t_max = 4.0 * model.k_t_ns2 * model.omega_max_radps * model.omega_max_radps;

@@ -137,10 +137,15 @@ TEST(ComparisonMetrics, OnlyWhatTheMissionHas) {
   // Always.
   for (const auto* keys : {&inspection, &delivery, &comparison}) {
     for (const char* k : {"max_position_error_m", "rms_position_error_m", "max_altitude_error_m",
+                          "max_path_deviation_m", "rms_path_deviation_m",
                           "max_rotor_speed_ratio", "rotor_saturation_fraction", "cpu_time_s"}) {
       EXPECT_TRUE(Has(*keys, k)) << k;
     }
   }
+  // The mission time where there are waypoints to complete; not for the sinusoidal reference.
+  EXPECT_TRUE(Has(inspection, "completion_time_s"));
+  EXPECT_TRUE(Has(delivery, "completion_time_s"));
+  EXPECT_FALSE(Has(comparison, "completion_time_s"));
 }
 
 TEST(ComparisonMetrics, EveryMetricHasAValueAndTheMassErrorNeedsARelease) {
@@ -213,6 +218,43 @@ TEST(ComparisonTable, ACrashedFlightIsNeverBestNorAveraged) {
   EXPECT_EQ(da.at("flights"), 2);
   // Worst of a larger-is-better metric is the smallest.
   EXPECT_DOUBLE_EQ(arc.at("worst").at("min_building_clearance_m").get<double>(), 1.0);
+}
+
+TEST(ComparisonTable, TheAggregateHasTheMedianAndAnUnfinishedFlightHasNoMissionTime) {
+  const ComparisonPlan plan{{kArc}, {1, 7, 42, 2024}};
+  std::vector<FlightResult> flights = {Flight(kArc, 0.10), Flight(kArc, 0.50), Flight(kArc, 0.20),
+                                       Flight(kArc, 0.30)};
+  const double times[] = {40.0, 44.0, 41.0, 43.0};
+  for (std::size_t i = 0; i < flights.size(); ++i) flights[i].metrics.completion_time_s = times[i];
+  flights[3].metrics.completed = false;  // ran to the end, unfinished: no mission time
+  flights[3].metrics.completion_time_s = std::numeric_limits<double>::quiet_NaN();
+  const json t = ComparisonTableJson("building-inspection", flights, plan);
+  const json& agg = t.at("aggregate").at(0);
+  // An even count: the mean of the middle two (0.20, 0.30); the mean is (0.1+0.5+0.2+0.3)/4.
+  EXPECT_NEAR(agg.at("median").at("max_position_error_m").get<double>(), 0.25, 1e-15);
+  EXPECT_NEAR(agg.at("mean").at("max_position_error_m").get<double>(), 0.275, 1e-15);
+  // The mission time over the three that completed: median 41, worst 44.
+  EXPECT_DOUBLE_EQ(agg.at("median").at("completion_time_s").get<double>(), 41.0);
+  EXPECT_DOUBLE_EQ(agg.at("worst").at("completion_time_s").get<double>(), 44.0);
+  EXPECT_TRUE(Row(t, 3).at("values").at("completion_time_s").is_null());
+  EXPECT_NE(ComparisonTableMarkdown(t).find("median (worst)"), std::string::npos);
+}
+
+TEST(ComparisonTable, SaysWhatEachControllerWasToldAboutTheMass) {
+  const ComparisonPlan plan{{kArc, kDrc}, {1, 7}};
+  std::vector<FlightResult> flights = {Flight(kArc, 0.1), Flight(kDrc, 0.2), Flight(kArc, 0.1),
+                                       Flight(kDrc, 0.2)};
+  flights[0].design.details["told"] = {{"mass_kg", 1.282}, {"mass", "adapted"}};
+  flights[1].design.details["told"] = {{"mass_kg", 1.282}, {"mass", "frozen | fixed"}};
+  const json t = ComparisonTableJson("m", flights, plan);
+  EXPECT_EQ(t.at("told_about_mass").at(kArc).at("mass"), "adapted");
+  EXPECT_DOUBLE_EQ(t.at("told_about_mass").at(kDrc).at("mass_kg").get<double>(), 1.282);
+  const std::string md = ComparisonTableMarkdown(t);
+  EXPECT_NE(md.find("- arc-lmi: 1.282 kg; adapted"), std::string::npos) << md;
+  EXPECT_NE(md.find("- drc: 1.282 kg; frozen \\| fixed"), std::string::npos) << md;
+  // A controller whose summary says nothing is left out, not invented.
+  flights[1].design.details.erase("told");
+  EXPECT_FALSE(ComparisonTableJson("m", flights, plan).at("told_about_mass").contains(kDrc));
 }
 
 TEST(ComparisonTable, UndefinedValuesAreNullAndOneSeedHasNoAggregate) {

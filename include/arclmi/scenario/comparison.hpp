@@ -59,6 +59,8 @@ struct ComparisonMetric {
 /// The comparison table:
 ///   {"mission", "controllers": [...], "seeds": [...] (with seeds),
 ///    "metrics": [{key, label, unit, lower_is_better, ranked}],
+///    "told_about_mass": {controller: {"mass_kg", "mass": one line}} (from each controller's
+///              design summary, "told"; a controller whose summary has none is left out),
 ///    "rows": [{"controller", "seed" (with seeds), "status", "reason", "completed" (the mission:
 ///              every waypoint and hold), "ran_to_end" (status completed: no crash),
 ///              "waypoints_reached", "waypoints_total", "values": {key: number | null},
@@ -77,7 +79,8 @@ struct ComparisonMetric {
                                                  const ComparisonPlan& plan);
 
 /// The same table as Markdown: a heading, one row per flight with the best value of each column
-/// in bold, and with seeds a second table of median (worst) over the seeds. 4 significant digits.
+/// in bold, what each controller was told about the mass, and with seeds a second table of
+/// median (worst) over the seeds. 4 significant digits.
 [[nodiscard]] std::string ComparisonTableMarkdown(const nlohmann::json& table);
 
 }  // namespace arclmi::scenario

@@ -180,7 +180,15 @@ ArcLmiController::ArcLmiController(const AutopilotConfig& config,
     : FlightController(period_s),
       autopilot_(Autopilot::Build(config, model)),
       design_(SummarizeDesign(autopilot_.design())),
-      last_(autopilot_.state().last_command) {}
+      last_(autopilot_.state().last_command) {
+  const bool adapts = SwitchesFor(config.type).adaptation;
+  design_.details["told"] = {
+      {"mass_kg", model.mass_kg},
+      {"mass_bounds_kg", {config.altitude.mass_min_kg, config.altitude.mass_max_kg}},
+      {"mass",
+       adapts ? "the nominal mass as the initial estimate of c_m = 1/m, adapted within the bounds"
+              : "the nominal mass, frozen (no adaptation); the robust term covers the bounds"}};
+}
 
 controllers::Command ArcLmiController::Update(const Measurement& measurement,
                                               const Reference& reference) {

@@ -66,7 +66,9 @@ DesignSummary Summary(const IndiConfig& c, const vehicle::QuadrotorParams& m) {
   auto v = [](const Eigen::Vector3d& x) { return nlohmann::json{x(0), x(1), x(2)}; };
   s.details["told"] = {{"mass_kg", m.mass_kg},
                        {"inertia_kgm2", v(J)},
-                       {"mass_use", "thrust effectiveness 1/m of the outer increment only"}};
+                       {"mass",
+                        "the nominal mass only in the thrust effectiveness 1/m of the outer "
+                        "increment; the measured specific force carries the rest"}};
   s.details["gains"] = {{"k_position_per_s2", v(c.k_position_per_s2)},
                         {"k_velocity_per_s", v(c.k_velocity_per_s)},
                         {"k_attitude_per_s", v(c.k_attitude_per_s)},

@@ -112,7 +112,11 @@ DesignSummary Summary(const Px4Params& p, const Px4Cascade& c, const vehicle::Qu
   nlohmann::json& d = s.details;
   d["told"] = {{"mass_kg", m.mass_kg},
                {"mpc_thr_hover", c.hover_thrust_param()},
-               {"hover_thrust_estimator", p.mpc_use_hte}};
+               {"hover_thrust_estimator", p.mpc_use_hte},
+               {"mass",
+                p.mpc_use_hte ? "the nominal mass as MPC_THR_HOVER = m g / T_max; PX4's "
+                                "hover-thrust estimator learns the hover thrust in flight"
+                              : "the nominal mass as MPC_THR_HOVER = m g / T_max, fixed"}};
   d["normalisation"] = {
       {"thrust_newton_per_norm", c.normalisation().thrust_newton_per_norm},
       {"torque_nm_per_norm",

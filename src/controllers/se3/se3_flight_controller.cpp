@@ -71,7 +71,13 @@ std::vector<TelemetryColumn> Columns(bool integral) {
 DesignSummary Summary(const Se3Config& c, const vehicle::QuadrotorParams& m) {
   DesignSummary s;
   const Eigen::Vector3d J = m.InertiaMatrix().diagonal();
-  s.details["told"] = {{"mass_kg", m.mass_kg}, {"inertia_kgm2", {J(0), J(1), J(2)}}};
+  s.details["told"] = {
+      {"mass_kg", m.mass_kg},
+      {"inertia_kgm2", {J(0), J(1), J(2)}},
+      {"mass", c.integral ? "the nominal mass in m g e3 and m a_d; the position integral "
+                            "absorbs a weight error"
+                          : "the nominal mass in m g e3 and m a_d, fixed: a weight error "
+                            "leaves a vertical offset"}};
   auto v = [](const Eigen::Vector3d& x) { return nlohmann::json{x(0), x(1), x(2)}; };
   s.details["gains"] = {{"k_x_N_per_m", v(m.mass_kg * c.k_x_per_s2)},
                         {"k_v_Ns_per_m", v(m.mass_kg * c.k_v_per_s)},
