@@ -13,6 +13,7 @@
 #include "arclmi/config/mission_file.hpp"
 #include "arclmi/scenario/flight.hpp"
 #include "arclmi/scenario/missions.hpp"
+#include "../support/reported_figure.hpp"
 
 namespace arclmi::scenario {
 namespace {
@@ -70,6 +71,54 @@ TEST(BaselineMissions, FlyEveryShippedMissionWithoutCrashing) {
         EXPECT_DOUBLE_EQ(f.metrics.max_path_deviation_m, f.metrics.max_position_error_m);
         EXPECT_DOUBLE_EQ(f.metrics.rms_path_deviation_m, f.metrics.rms_position_error_m);
       }
+    }
+  }
+}
+
+// README.md's rows of the baselines on the thesis missions (the flights of docs/baselines.md,
+// "Evaluation"): one constant per figure, 10 % margins.
+struct BaselineFigures {
+  std::string name;
+  testing::ReportedFigure delivery;     // max ||xi_e|| of the package delivery
+  testing::ReportedFigure gust;         // max |h_e| 5-12 s of the controller comparison
+  testing::ReportedRange inspection;    // max ||xi_e|| over Dryden seeds 1, 7, 42, 2024
+};
+
+const std::vector<BaselineFigures>& Figures() {
+  static const std::vector<BaselineFigures> kFigures = {
+      {"px4",
+       {"README.md, px4: delivery 0.58 m", 0.58, 0.1},
+       {"README.md, px4: Figure 3.17 gust 0.69 m", 0.69, 0.1},
+       {"README.md, px4: inspection 0.91-1.02 m", 0.91, 1.02, 0.1}},
+      {"se3",
+       {"README.md, se3: delivery 0.42 m", 0.42, 0.1},
+       {"README.md, se3: Figure 3.17 gust 1.39 m", 1.39, 0.1},
+       {"README.md, se3: inspection 1.19-1.70 m", 1.19, 1.70, 0.1}},
+      {"se3-i",
+       {"README.md, se3-i: delivery 0.24 m", 0.24, 0.1},
+       {"README.md, se3-i: Figure 3.17 gust 0.58 m", 0.58, 0.1},
+       {"README.md, se3-i: inspection 0.52-0.80 m", 0.52, 0.80, 0.1}},
+      {"indi",
+       {"README.md, indi: delivery 0.045 m", 0.045, 0.1},
+       {"README.md, indi: Figure 3.17 gust 0.087 m", 0.087, 0.1},
+       {"README.md, indi: inspection 0.096-0.13 m", 0.096, 0.13, 0.1}},
+  };
+  return kFigures;
+}
+
+TEST(BaselineMissions, TheReadmesFiguresOnTheThesisMissions) {
+  for (const BaselineFigures& b : Figures()) {
+    SCOPED_TRACE(b.name);
+    EXPECT_TRUE(testing::MatchesReported(
+        Fly(PackageDeliveryConfig(), b.name).metrics.max_position_error_m, b.delivery));
+    EXPECT_TRUE(testing::MatchesReported(
+        Fly(ControllerComparisonConfig("arc-lmi"), b.name).metrics.max_altitude_error_gust_m,
+        b.gust));
+    for (std::uint64_t seed : {1u, 7u, 42u, 2024u}) {
+      SCOPED_TRACE(seed);
+      EXPECT_TRUE(testing::MatchesReported(
+          Fly(BuildingInspectionConfig(seed), b.name).metrics.max_position_error_m,
+          b.inspection));
     }
   }
 }
