@@ -9,7 +9,7 @@ arclmi_add_test(mission_cli_test SOURCES mission_cli_test.cpp LIBS arclmi_report
 add_dependencies(mission_cli_test arclmi)
 arclmi_add_test(mission_file_test SOURCES mission_file_test.cpp LIBS arclmi_scenario)
 arclmi_add_test(comparison_test SOURCES comparison_test.cpp LIBS arclmi_scenario)
-arclmi_add_test(compare_cli_test SOURCES compare_cli_test.cpp LIBS arclmi_report
+arclmi_add_test(compare_cli_test SOURCES compare_cli_test.cpp LIBS arclmi_report arclmi_controller_registry
   nlohmann_json::nlohmann_json)
 add_dependencies(compare_cli_test arclmi)
 arclmi_add_test(example_mission_test SOURCES example_mission_test.cpp LIBS arclmi_scenario)

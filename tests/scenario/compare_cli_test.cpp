@@ -11,6 +11,7 @@
 
 #include "../support/cli_runner.hpp"
 #include "../support/required_tool.hpp"
+#include "arclmi/controllers/registry.hpp"
 #include "arclmi/report/gnuplot.hpp"
 #include "arclmi/report/time_series_log.hpp"
 
@@ -111,6 +112,31 @@ TEST(CompareCli, SeedForSeedEveryFlightIsTheRunOfThatSeed) {
   const json top = ReadJson(out / "summary.json");
   EXPECT_EQ(top.at("status"), "completed");
   EXPECT_EQ(top.at("seeds"), json({7, 2024}));
+}
+
+TEST(CompareCli, AFileWithOneControllerIsFlownByEveryRegisteredOneAndListNamesThem) {
+  // scenarios/package-delivery.yaml names one controller: the default is the registry, in its
+  // order, and each row says what that controller was told about the mass.
+  const fs::path out = FreshDir("registry");
+  const auto r = RunCli("compare " + Q(Shipped("package-delivery")) + " --out " + Q(out) +
+                        " --no-plots --no-report");
+  ASSERT_EQ(r.exit_code, 0) << r.out;  // none crashed (se3 ran to the end, unfinished)
+  const json table = ReadJson(out / "comparison.json");
+  const std::vector<std::string> names = arclmi::controllers::ControllerNames();
+  EXPECT_EQ(table.at("controllers"), json(names));
+  ASSERT_EQ(table.at("rows").size(), names.size());
+  const std::string md = ReadText(out / "comparison.md");
+  const auto list = RunCli("list");
+  ASSERT_EQ(list.exit_code, 0) << list.out;
+  for (const std::string& name : names) {
+    SCOPED_TRACE(name);
+    EXPECT_TRUE(RowOf(table, name)->at("ran_to_end").get<bool>());
+    EXPECT_TRUE(table.at("told_about_mass").contains(name));
+    EXPECT_NE(md.find("- " + name + ": 1.282 kg; "), std::string::npos);
+    const std::string& description = arclmi::controllers::RequireController(name).description;
+    EXPECT_NE(list.out.find(name + " "), std::string::npos) << list.out;
+    EXPECT_NE(list.out.find(description), std::string::npos) << list.out;
+  }
 }
 
 TEST(CompareCli, BuiltInNameWithTheFilesControllersAndTheThesisOrdering) {
