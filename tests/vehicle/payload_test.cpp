@@ -60,6 +60,21 @@ TEST(Payload, FactorsAreParameters) {
   EXPECT_NEAR(off.iyy_kgm2, 0.95 * 4.856e-3, kRel);
 }
 
+// Table 3.2 gives I_zz and I_xz the same factor (0.90), and k_s and k_u too, so its defaults
+// cannot tell a factor applied to the wrong entry: six distinct factors can.
+TEST(Payload, EachFactorScalesItsOwnEntry) {
+  const QuadrotorParams base = IrisTable31();
+  Payload pkg;
+  pkg.factors = {.ixx = 0.5, .iyy = 0.6, .izz = 0.7, .ixz = 0.8, .k_s = 1.1, .k_u = 1.2};
+  const QuadrotorParams off = ParamsAfterRelease(base, pkg);
+  EXPECT_NEAR(off.ixx_kgm2, 0.5 * base.ixx_kgm2, kRel * base.ixx_kgm2);
+  EXPECT_NEAR(off.iyy_kgm2, 0.6 * base.iyy_kgm2, kRel * base.iyy_kgm2);
+  EXPECT_NEAR(off.izz_kgm2, 0.7 * base.izz_kgm2, kRel * base.izz_kgm2);
+  EXPECT_NEAR(off.ixz_kgm2, 0.8 * base.ixz_kgm2, kRel * base.ixz_kgm2);
+  EXPECT_NEAR(off.k_s_kg_per_m, 1.1 * base.k_s_kg_per_m, kRel * base.k_s_kg_per_m);
+  EXPECT_NEAR(off.k_u_kg_per_m, 1.2 * base.k_u_kg_per_m, kRel * base.k_u_kg_per_m);
+}
+
 TEST(Payload, SwitchesAtTheReleaseTimeOrOnTheEvent) {
   const QuadrotorParams base = IrisTable31();
   Payload pkg;
