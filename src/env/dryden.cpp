@@ -158,6 +158,9 @@ TransverseExactStep TransverseExactCoefficients(double r) {
 }
 
 DrydenTurbulence::DrydenTurbulence(const DrydenOptions& o) : options_(o) {
+  const double psi = o.from_deg * kPi / 180.0;
+  rot_turbulence_to_N_ << std::cos(psi), -std::sin(psi), 0.0, std::sin(psi), std::cos(psi), 0.0,
+      0.0, 0.0, 1.0;
   Require(std::isfinite(o.w20_mps) && o.w20_mps >= 0.0,
           "w20_mps = " + std::to_string(o.w20_mps) + ": allowed value >= 0 [m/s]");
   Require(std::isfinite(o.from_deg), "from_deg must be finite [deg]");
@@ -252,18 +255,45 @@ DrydenOutput DrydenTurbulence::Step(double t_s, double dt_s, double h_m, double 
     h_m = 0.0;  // the flight path does not throw; a NaN state is caught
                 // by the plant's own checks
   if (!initialised_) Initialise(h_m);
-  const DrydenOutput out = Output(h_m);
+  const BankScales scales = ScalesInUse(h_m);
+  BringBanksIntoUse(scales);
+  const DrydenOutput out = OutputOf(scales);
   const double v = std::max(std::isfinite(airspeed_mps) ? std::max(airspeed_mps, 0.0) : 0.0,
                             options_.airspeed_floor_mps);
   if (options_.mode == DrydenMode::kExact) {
-    AdvanceExact(dt_s, h_m, v);
+    AdvanceExact(dt_s, scales, v);
   } else {
-    AdvanceZoh(t_s, dt_s, h_m, v);
+    AdvanceZoh(t_s, dt_s, scales, v);
   }
   return out;
 }
 
-void DrydenTurbulence::AdvanceExact(double dt_s, double h_m, double v_mps) {
+double DrydenTurbulence::HighBankWeight(double h_m) {
+  // Thresholds compared in metres (304.8 m, 609.6 m exactly), not after a rounding ft conversion.
+  const double h_low_m = FeetToMeters(kLowAltitudeCeilingFt);
+  const double h_high_m = FeetToMeters(kHighAltitudeFloorFt);
+  if (h_m >= h_high_m) return 1.0;
+  if (h_m > h_low_m) return (h_m - h_low_m) / (h_high_m - h_low_m);
+  return 0.0;
+}
+
+DrydenTurbulence::BankScales DrydenTurbulence::ScalesInUse(double h_m) const {
+  BankScales s;
+  s.high_weight = HighBankWeight(h_m);
+  if (s.high_weight < 1.0) s.low = LowScales(h_m);
+  if (s.high_weight > 0.0) s.high = HighScales(h_m);
+  return s;
+}
+
+void DrydenTurbulence::BringBanksIntoUse(const BankScales& s) {
+  // A returning bank takes the running bank's normalised state (the header says why).
+  if (s.low && !low_in_use_) low_ = high_;
+  if (s.high && !high_in_use_) high_ = low_;
+  low_in_use_ = s.low.has_value();
+  high_in_use_ = s.high.has_value();
+}
+
+void DrydenTurbulence::AdvanceExact(double dt_s, const BankScales& s, double v_mps) {
   Noise n{};
   n.u = Normal(kChU);
   n.v1 = Normal(kChV1);
@@ -273,8 +303,8 @@ void DrydenTurbulence::AdvanceExact(double dt_s, double h_m, double v_mps) {
   n.p = options_.rates ? Normal(kChP) : 0.0;
   n.q = options_.rates ? Normal(kChQ) : 0.0;
   n.r = options_.rates ? Normal(kChR) : 0.0;
-  AdvanceBankExact(low_, LowScales(h_m), n, dt_s, v_mps);
-  AdvanceBankExact(high_, HighScales(h_m), n, dt_s, v_mps);
+  if (s.low) AdvanceBankExact(low_, *s.low, n, dt_s, v_mps);
+  if (s.high) AdvanceBankExact(high_, *s.high, n, dt_s, v_mps);
 }
 
 void DrydenTurbulence::AdvanceBankExact(Bank& bank, const DrydenScales& s, const Noise& n,
@@ -302,7 +332,7 @@ void DrydenTurbulence::AdvanceBankExact(Bank& bank, const DrydenScales& s, const
   bank.w = cw.phi * bank.w + cw.chol * Eigen::Vector2d(n.w1, n.w2);
 }
 
-void DrydenTurbulence::AdvanceZoh(double t_s, double dt_s, double h_m, double v_mps) {
+void DrydenTurbulence::AdvanceZoh(double t_s, double dt_s, const BankScales& s, double v_mps) {
   const double ts = options_.noise_sample_time_s;
   const double eps = 1e-9 * ts;  // a hit this close to the step end belongs to the next step
   const double t_end = t_s + dt_s;
@@ -311,18 +341,18 @@ void DrydenTurbulence::AdvanceZoh(double t_s, double dt_s, double h_m, double v_
   while (static_cast<double>(next_hit_) * ts < t_end - eps) {
     const double t_hit = static_cast<double>(next_hit_) * ts;
     if (t_hit > t_cur) {
-      AdvanceZohSegment(t_hit - t_cur, h_m, v_mps);
+      AdvanceZohSegment(t_hit - t_cur, s, v_mps);
       t_cur = t_hit;
     }
     DrawHeldNoise();
     ++next_hit_;
   }
-  if (t_end > t_cur) AdvanceZohSegment(t_end - t_cur, h_m, v_mps);
+  if (t_end > t_cur) AdvanceZohSegment(t_end - t_cur, s, v_mps);
 }
 
-void DrydenTurbulence::AdvanceZohSegment(double dt_s, double h_m, double v_mps) {
-  AdvanceBankZoh(low_, LowScales(h_m), dt_s, v_mps);
-  AdvanceBankZoh(high_, HighScales(h_m), dt_s, v_mps);
+void DrydenTurbulence::AdvanceZohSegment(double dt_s, const BankScales& s, double v_mps) {
+  if (s.low) AdvanceBankZoh(low_, *s.low, dt_s, v_mps);
+  if (s.high) AdvanceBankZoh(high_, *s.high, dt_s, v_mps);
 }
 
 void DrydenTurbulence::AdvanceBankZoh(Bank& bank, const DrydenScales& s, double dt_s,
@@ -389,36 +419,31 @@ Eigen::Matrix<double, 6, 1> DrydenTurbulence::BankOutput(const Bank& bank,
   return out;
 }
 
-DrydenOutput DrydenTurbulence::Output(double h_m) const {
-  DrydenOutput out;
-  const Eigen::Matrix<double, 6, 1> lo = BankOutput(low_, LowScales(h_m));
-  const Eigen::Matrix<double, 6, 1> hi = BankOutput(high_, HighScales(h_m));
-  // Thresholds compared in metres (304.8 m, 609.6 m exactly), not after a rounding ft conversion.
-  const double h_low_m = FeetToMeters(kLowAltitudeCeilingFt);
-  const double h_high_m = FeetToMeters(kHighAltitudeFloorFt);
-  double weight = 0.0;
-  if (h_m >= h_high_m) {
-    weight = 1.0;
-  } else if (h_m > h_low_m) {
-    weight = (h_m - h_low_m) / (h_high_m - h_low_m);
-  }
+DrydenOutput DrydenTurbulence::Output(double h_m) const { return OutputOf(ScalesInUse(h_m)); }
+
+DrydenOutput DrydenTurbulence::OutputOf(const BankScales& s) const {
+  // A bank not in use shows the state it would take when it comes back (BringBanksIntoUse).
+  const Bank& low = low_in_use_ ? low_ : high_;
+  const Bank& high = high_in_use_ ? high_ : low_;
+  Eigen::Matrix<double, 6, 1> lo = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> hi = Eigen::Matrix<double, 6, 1>::Zero();
+  if (s.low) lo = BankOutput(low, *s.low);
+  if (s.high) hi = BankOutput(high, *s.high);
   // The block blends the two banks' outputs, not their parameters (§1.5).
   Eigen::Matrix<double, 6, 1> mix = lo;
-  if (weight >= 1.0) {
+  if (!s.low) {
     mix = hi;
-  } else if (weight > 0.0) {
-    mix = lo + (hi - lo) * weight;
+  } else if (s.high) {
+    mix = lo + (hi - lo) * s.high_weight;
   }
-  out.high_weight = weight;
+  DrydenOutput out;
+  out.high_weight = s.high_weight;
   out.uvw_low_mps = lo.head<3>();
   out.uvw_high_mps = hi.head<3>();
   out.uvw_mps = mix.head<3>();
   out.pqr_rps = mix.tail<3>();
-  const double psi = options_.from_deg * kPi / 180.0;
-  Eigen::Matrix3d rot;
-  rot << std::cos(psi), -std::sin(psi), 0.0, std::sin(psi), std::cos(psi), 0.0, 0.0, 0.0, 1.0;
-  out.v_N = rot * out.uvw_mps;
-  out.w_N = rot * out.pqr_rps;
+  out.v_N = rot_turbulence_to_N_ * out.uvw_mps;
+  out.w_N = rot_turbulence_to_N_ * out.pqr_rps;
   return out;
 }
 

@@ -375,6 +375,74 @@ TEST(DrydenStatistics, AxesFollowTheWindDirectionAndBanksBlend) {
   EXPECT_EQ(mid.Output(609.6).uvw_mps, mid.Output(609.6).uvw_high_mps);
 }
 
+// Only the banks in use are advanced (dryden.hpp). Below 1000 ft the output is the one of the
+// previous version, which advanced both banks every step: its values after a 20 s climb from 10 m
+// to 300 m at 1 ms (w20 9 m/s, seed 2026), printed with %a. The tolerance only allows for libm
+// last-bit differences between platforms.
+TEST(DrydenStatistics, LowAltitudeOutputIsTheOneOfAdvancingBothBanks) {
+  constexpr double kLibmTol = 1e-12;  // [m/s], [rad/s]
+  const double expected[4][6] = {
+      {0x1.9af75970f088p-1, 0x1.12b89b2f40149p+1, 0x1.2115dadb0df9dp-2, 0.0, 0.0, 0.0},
+      {0x1.9af75970f088p-1, 0x1.12b89b2f40149p+1, 0x1.2115dadb0df9dp-2, -0x1.401c5a432755fp-3,
+       0x1.09d1511949debp-5, 0x1.796e6fb56f49dp-4},
+      {0x1.dea64915b8388p-5, -0x1.98cb32bdbe76cp+0, -0x1.60e39393759dp+0, 0.0, 0.0, 0.0},
+      {0x1.dea64915b8388p-5, -0x1.98cb32bdbe76cp+0, -0x1.60e39393759dp+0, -0x1.175a091710fd3p-2,
+       0x1.0e7d0486307b4p-7, -0x1.06fc7bc6adb9dp-4}};
+  for (int mode = 0; mode < 2; ++mode) {
+    for (int rates = 0; rates < 2; ++rates) {
+      DrydenOptions o;
+      o.w20_mps = 9.0;
+      o.seed = 2026;
+      o.rates = rates == 1;
+      o.stationary_start = mode == 0;
+      o.mode = mode == 0 ? DrydenMode::kExact : DrydenMode::kZoh;
+      DrydenTurbulence turb(o);
+      DrydenOutput out;
+      for (int k = 0; k < 20000; ++k) {
+        out = turb.Step(k * 1e-3, 1e-3, 10.0 + 290.0 * k / 20000.0, 2.0 + 1e-3 * k);
+      }
+      EXPECT_EQ(out.uvw_high_mps, Eigen::Vector3d::Zero());  // the high bank is not in use
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(out.uvw_mps(i), expected[2 * mode + rates][i], kLibmTol) << mode << rates;
+        EXPECT_NEAR(out.pqr_rps(i), expected[2 * mode + rates][3 + i], kLibmTol) << mode << rates;
+      }
+    }
+  }
+}
+
+// A bank that comes back into use takes the running bank's normalised state: the same
+// normalised u at the first step of the blend, and the stationary variance sigma^2 whichever bank
+// ran before (4 standard errors over independent seeds, s = sqrt(2 / N) for a Gaussian variance).
+TEST(DrydenStatistics, ReturningBankTakesTheRunningBanksState) {
+  const double h_low_m = 100.0, h_blend_m = 400.0, h_high_m = 3000.0;
+  const DrydenOptions o = Exact(DrydenSpec::kMilF8785C, 12.0, 5);
+  DrydenTurbulence turb(o);
+  for (int k = 0; k < 2000; ++k) (void)turb.Step(k * 0.01, 0.01, h_low_m, 6.0);
+  const DrydenOutput blend = turb.Step(20.0, 0.01, h_blend_m, 6.0);
+  ASSERT_GT(blend.high_weight, 0.0);
+  const double low_u = blend.uvw_low_mps(0) / turb.LowScales(h_blend_m).sigma_u_mps;
+  const double high_u = blend.uvw_high_mps(0) / turb.HighScales(h_blend_m).sigma_u_mps;
+  EXPECT_NEAR(low_u, high_u, 1e-12);
+
+  constexpr int kSeeds = 4000;
+  for (const auto& [from_m, to_m] : {std::pair{h_low_m, h_high_m}, std::pair{h_high_m, h_low_m}}) {
+    double sum_sq[3] = {0.0, 0.0, 0.0};
+    for (int seed = 0; seed < kSeeds; ++seed) {
+      DrydenTurbulence t(Exact(DrydenSpec::kMilF8785C, 12.0, 100 + seed));
+      for (int k = 0; k < 50; ++k) (void)t.Step(k * 0.01, 0.01, from_m, 6.0);
+      const DrydenOutput out = t.Step(0.5, 0.01, to_m, 6.0);
+      for (int i = 0; i < 3; ++i) sum_sq[i] += out.uvw_mps(i) * out.uvw_mps(i);
+    }
+    const DrydenScales s = to_m > from_m ? turb.HighScales(to_m) : turb.LowScales(to_m);
+    const double sigma[3] = {s.sigma_u_mps, s.sigma_v_mps, s.sigma_w_mps};
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(sum_sq[i] / kSeeds / (sigma[i] * sigma[i]), 1.0,
+                  kSigmas * std::sqrt(2.0 / kSeeds))
+          << "from " << from_m << " m to " << to_m << " m, axis " << i;
+    }
+  }
+}
+
 TEST(DrydenStatistics, ZeroAirspeedFreezesWithoutNaNAndTheFloorKeepsItAlive) {
   for (DrydenMode mode : {DrydenMode::kExact, DrydenMode::kZoh}) {
     DrydenOptions o;

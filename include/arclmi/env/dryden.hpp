@@ -11,6 +11,15 @@
 /// sigma multiplies them at the output, so altitude and airspeed may change every step without
 /// transients.
 ///
+/// Only the banks the output uses are advanced: the low bank below 1000 ft, the high bank above
+/// 2000 ft, both in between. A bank that comes back into use takes the normalised state of the
+/// bank that was running. Both normalised states have the same stationary law (u ~ N(0, 1),
+/// [p1 p2] ~ N(0, [[1, 1/2], [1/2, 1/2]]), independent of L), and the blend weight of the
+/// returning bank is 0 at the boundary, so the output stays continuous; the only difference from
+/// advancing both banks all along is that the two banks start the blend fully correlated instead
+/// of sharing the noise's history (correlation 2 sqrt(L1 L2) / (L1 + L2) for u, 0.96 for 1000 ft
+/// against 1750 ft). Below 1000 ft the output is the one of advancing both banks, bit for bit.
+///
 /// Frames: the block's low-altitude axes are u along the horizontal direction of the 6 m wind, v
 /// horizontal to its right, w down (Earth axes), turned into body axes by the DCM. Our plant takes
 /// the air velocity in N, so we output v_N = R(psi) [u v w] without a DCM. The high-altitude bank,
@@ -19,6 +28,7 @@
 /// docs/wind.md.
 
 #include <cstdint>
+#include <optional>
 #include <random>
 
 #include <Eigen/Core>
@@ -64,8 +74,10 @@ struct DrydenOutput {
   Eigen::Vector3d uvw_mps = Eigen::Vector3d::Zero();  ///< [m/s] blended [u v w] in turbulence axes
   Eigen::Vector3d pqr_rps =
       Eigen::Vector3d::Zero();  ///< [rad/s] blended [p q r] in turbulence axes
-  Eigen::Vector3d uvw_low_mps = Eigen::Vector3d::Zero();   ///< [m/s] the low bank alone
-  Eigen::Vector3d uvw_high_mps = Eigen::Vector3d::Zero();  ///< [m/s] the high bank alone
+  /// [m/s] the low bank alone; zero at or above 2000 ft, where it is not used
+  Eigen::Vector3d uvw_low_mps = Eigen::Vector3d::Zero();
+  /// [m/s] the high bank alone; zero at or below 1000 ft, where it is not used
+  Eigen::Vector3d uvw_high_mps = Eigen::Vector3d::Zero();
   double high_weight = 0.0;  ///< weight of the high bank in the blend, 0 .. 1
 };
 
@@ -90,6 +102,9 @@ class DrydenTurbulence {
 
   /// The output at the current state for height h_m [m] above ground (sigma and the blend use h).
   [[nodiscard]] DrydenOutput Output(double h_m) const;
+  /// Weight of the high bank in the output at h_m [m]: 0 at or below 1000 ft, 1 at or above
+  /// 2000 ft, linear in between (§1.5).
+  [[nodiscard]] static double HighBankWeight(double h_m);
 
   /// Returns the output at the start of the step [t_s, t_s + dt_s), then advances the state over
   /// it with h_m and the airspeed (floored) held. airspeed_mps: [m/s] speed relative to the mean
@@ -118,10 +133,19 @@ class DrydenTurbulence {
     double u, v1, v2, w1, w2, p, q, r;
   };
 
+  /// The scales of the banks in use at one height; a bank not in use has no scales.
+  struct BankScales {
+    double high_weight = 0.0;
+    std::optional<DrydenScales> low;
+    std::optional<DrydenScales> high;
+  };
+  [[nodiscard]] BankScales ScalesInUse(double h_m) const;
+  [[nodiscard]] DrydenOutput OutputOf(const BankScales& s) const;
   void Initialise(double h_m);
-  void AdvanceExact(double dt_s, double h_m, double v_mps);
-  void AdvanceZoh(double t_s, double dt_s, double h_m, double v_mps);
-  void AdvanceZohSegment(double dt_s, double h_m, double v_mps);
+  void BringBanksIntoUse(const BankScales& s);
+  void AdvanceExact(double dt_s, const BankScales& s, double v_mps);
+  void AdvanceZoh(double t_s, double dt_s, const BankScales& s, double v_mps);
+  void AdvanceZohSegment(double dt_s, const BankScales& s, double v_mps);
   void AdvanceBankExact(Bank& bank, const DrydenScales& s, const Noise& n, double dt_s,
                         double v_mps) const;
   void AdvanceBankZoh(Bank& bank, const DrydenScales& s, double dt_s, double v_mps) const;
@@ -133,6 +157,9 @@ class DrydenTurbulence {
   DrydenOptions options_;
   Bank low_;
   Bank high_;
+  bool low_in_use_ = true;   ///< the low bank was advanced over the last step
+  bool high_in_use_ = true;  ///< the high bank was advanced over the last step
+  Eigen::Matrix3d rot_turbulence_to_N_ = Eigen::Matrix3d::Identity();  ///< R(psi) of from_deg
   bool initialised_ = false;
   std::mt19937_64 streams_[8];  ///< kExact: u, v1, v2, w1, w2, p, q, r
   SimulinkNormalRng zoh_rng_[4] = {SimulinkNormalRng(0), SimulinkNormalRng(0), SimulinkNormalRng(0),
