@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "arclmi/report/gnuplot.hpp"
+#include "arclmi/report/html_report.hpp"
 #include "arclmi/report/output_directory.hpp"
 #include "arclmi/scenario/missions.hpp"
 
@@ -71,15 +72,72 @@ void WriteReleaseCsv(const fs::path& dir, const FlightResult& f) {
 }
 
 std::string Title(const FlightResult& f, const std::string& what) {
-  return "set title '" + f.config.name + " (" + f.config.controller +
-         "): " + what + "' noenhanced\n";
+  return "set title '" + f.config.name + " (" + f.config.controller + "): " + what +
+         "' noenhanced\n";
+}
+
+// The figures draw the log thinned to what their pixels can show, from data blocks in the script
+// (gnuplot then neither re-parses log.csv for every curve nor draws hidden segments; drawing is
+// what costs). A time series keeps, per pixel column of the figure's width, its lowest and highest
+// sample, and its first and last (report::MinMaxDecimate on the uniform log): every extremum
+// stays. A 3-D path keeps a sample once it is a pixel's worth of the plotted box from the last
+// kept one, and its last sample.
+void AppendNumber(std::string& out, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  out += buf;
+}
+
+void AppendBlock(std::ostringstream& gp, const std::string& name,
+                 const std::vector<const std::vector<double>*>& columns,
+                 const std::vector<std::size_t>& rows) {
+  std::string s = "$" + name + " << EOD\n";
+  for (std::size_t r : rows) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (c > 0) s += ',';  // the preamble's datafile separator
+      AppendNumber(s, (*columns[c])[r]);
+    }
+    s += '\n';
+  }
+  gp << s << "EOD\n";
+}
+
+// $name holds (t, y): y thinned for a figure width_px wide.
+void AppendSeriesBlock(std::ostringstream& gp, const std::string& name,
+                       const report::TimeSeriesLog& log, const std::vector<double>& t,
+                       const std::string& column, int width_px) {
+  const std::vector<double> y = log.Column(column);
+  AppendBlock(gp, name, {&t, &y},
+              report::MinMaxDecimate(y, 2 * static_cast<std::size_t>(width_px)));
+}
+
+// $name holds (e, n, h) of the path, thinned to tol_m [m].
+void AppendPathBlock(std::ostringstream& gp, const std::string& name, const std::vector<double>& e,
+                     const std::vector<double>& n, const std::vector<double>& h, double tol_m) {
+  std::vector<std::size_t> rows;
+  for (std::size_t r = 0; r < e.size(); ++r) {
+    if (!rows.empty() && r + 1 < e.size()) {
+      const std::size_t k = rows.back();
+      const double d2 = (e[r] - e[k]) * (e[r] - e[k]) + (n[r] - n[k]) * (n[r] - n[k]) +
+                        (h[r] - h[k]) * (h[r] - h[k]);
+      if (d2 < tol_m * tol_m) continue;  // also false for a non-finite sample: kept as a gap
+    }
+    rows.push_back(r);
+  }
+  AppendBlock(gp, name, {&e, &n, &h}, rows);
 }
 
 void PlotFlight(const fs::path& dir, const FlightResult& f) {
   std::vector<std::string> scripts;  // drawn by one gnuplot process at the end
-  const std::string log = "'log.csv'";
   const bool has_waypoints = std::holds_alternative<WaypointPlan>(f.config.reference);
   std::ostringstream gp;
+  const std::vector<double> t = f.log.Column("t_s");
+  constexpr int kWidthPx = 1000;  // GnuplotPngPreamble's default
+  // The time figures' curves: one data block each, named after the column.
+  auto curve = [&](const std::string& column, const std::string& style) {
+    AppendSeriesBlock(gp, column, f.log, t, column, kWidthPx);
+    return "$" + column + " using 1:2 " + style;
+  };
 
   // Figure 3.9 / 3.18: three-dimensional path with waypoints, release line and start.
   // Equal scales on N and E, and a span of at least 6 m, so a straight leg looks straight.
@@ -97,7 +155,8 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
   (void)h_lo;
   const double span = std::max({n_hi - n_lo, e_hi - e_lo, 6.0}) + 2.0;
   const double n_mid = 0.5 * (n_lo + n_hi), e_mid = 0.5 * (e_lo + e_hi);
-  gp << report::GnuplotPngPreamble("path_3d.png", 1000, 800) << Title(f, "3-D trajectory")
+  const int path_width_px = 1000;
+  gp << report::GnuplotPngPreamble("path_3d.png", path_width_px, 800) << Title(f, "3-D trajectory")
      << "set xlabel 'East [m]'\nset ylabel 'North [m]'\nset zlabel 'h [m]' rotate parallel\n"
      << "set view 55, 135\nset ticslevel 0\nset key outside right top\nset view equal xy\n"
      << "set xrange [" << e_mid - span / 2 << ":" << e_mid + span / 2 << "]\n"
@@ -122,10 +181,13 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
     gp << "set label " << obj++ << " 'building corner' at " << x0 + 0.3 << "," << y1 - 0.3 << ","
        << top << " tc rgb '#8c564b'\n";
   }
-  gp << "splot " << log
-     << " using 'e_m':'n_m':'h_m' with lines lw 2 lc rgb '#1f4e9c' title 'flown', " << log
-     << " using 'e_d_m':'n_d_m':'h_d_m' with lines dt 2 lc rgb 'black' title 'desired', " << log
-     << " using 'e_m':'n_m':(0) with lines lc rgb '#bbbbbb' title 'ground track'";
+  const double tol_m = span / path_width_px;
+  AppendPathBlock(gp, "flown", e, n, h, tol_m);
+  AppendPathBlock(gp, "desired", f.log.Column("e_d_m"), f.log.Column("n_d_m"),
+                  f.log.Column("h_d_m"), tol_m);
+  gp << "splot $flown using 1:2:3 with lines lw 2 lc rgb '#1f4e9c' title 'flown', "
+     << "$desired using 1:2:3 with lines dt 2 lc rgb 'black' title 'desired', "
+     << "$flown using 1:2:(0) with lines lc rgb '#bbbbbb' title 'ground track'";
   if (has_waypoints) {
     gp << ", 'waypoints.csv' using 'e_m':'n_m':'h_m' with impulses dt 3 lc rgb '#2ca02c' notitle"
        << ", 'waypoints.csv' using 'e_m':'n_m':'h_m' with points pt 7 ps 2.5 lc rgb '#2ca02c' "
@@ -135,17 +197,18 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
     gp << ", 'release.csv' using 'e_m':'n_m':'h_m' with lines dt 2 lw 2 lc rgb 'red' "
           "title 'package drop'";
   }
-  gp << ", " << log
-     << " every ::0::0 using 'e_m':'n_m':'h_m' with points pt 3 ps 3 lc rgb "
-        "'black' title 'start'\n";
+  gp << ", $flown every ::0::0 using 1:2:3 with points pt 3 ps 3 lc rgb 'black' title 'start'\n";
   scripts.push_back(gp.str());
 
   // Figure 3.10: altitude and reference.
   gp.str("");
   gp << report::GnuplotPngPreamble("altitude.png") << Title(f, "altitude")
-     << "set xlabel 't [s]'\nset ylabel 'h [m]'\n"
-     << "plot " << log << " using 't_s':'h_m' with lines lw 2 lc rgb '#1f4e9c' title 'h', " << log
-     << " using 't_s':'h_d_m' with lines dt 2 lc rgb 'black' title 'h_d'\n";
+     << "set xlabel 't [s]'\nset ylabel 'h [m]'\n";
+  {
+    const std::string h_curve = curve("h_m", "with lines lw 2 lc rgb '#1f4e9c' title 'h'");
+    const std::string h_d_curve = curve("h_d_m", "with lines dt 2 lc rgb 'black' title 'h_d'");
+    gp << "plot " << h_curve << ", " << h_d_curve << "\n";
+  }
   scripts.push_back(gp.str());
 
   // Figure 3.11 / 3.19: error norm and altitude error, with the thesis's claim.
@@ -153,11 +216,14 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
   const double top =
       1.25 * std::max(f.config.claimed_max_position_error_m, f.metrics.max_position_error_m);
   gp << report::GnuplotPngPreamble("errors.png") << Title(f, "tracking errors")
-     << "set xlabel 't [s]'\nset ylabel 'error [m]'\nset yrange [0:" << top << "]\n"
-     << "plot " << log
-     << " using 't_s':'position_error_m' with lines lw 2 lc rgb '#1f4e9c' "
-        "title '||{/Symbol x}_e||', "
-     << log << " using 't_s':'altitude_error_m' with lines lc rgb '#d62728' title '|h_e|'";
+     << "set xlabel 't [s]'\nset ylabel 'error [m]'\nset yrange [0:" << top << "]\n";
+  {
+    const std::string e_curve =
+        curve("position_error_m", "with lines lw 2 lc rgb '#1f4e9c' title '||{/Symbol x}_e||'");
+    const std::string h_curve =
+        curve("altitude_error_m", "with lines lc rgb '#d62728' title '|h_e|'");
+    gp << "plot " << e_curve << ", " << h_curve;
+  }
   if (f.config.claimed_max_position_error_m > 0) {
     gp << ", " << f.config.claimed_max_position_error_m
        << " with lines dt 3 lc rgb 'black' title 'thesis bound'";
@@ -176,13 +242,12 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
                              {"psi_rad", "psi_cmd_rad", "{/Symbol y} [deg]"}};
   for (int a = 0; a < 3; ++a) {
     const char* const* col = names[a];
+    AppendSeriesBlock(gp, col[0], f.log, t, col[0], kWidthPx);
+    AppendSeriesBlock(gp, col[1], f.log, t, col[1], kWidthPx);
     gp << "set ylabel '" << col[2] << "'\n"
-       << (a == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n") << "plot " << log
-       << " using 't_s':(column('" << col[0]
-       << "')*d) with lines lw 2 lc rgb '#1f4e9c' title "
-          "'flown', "
-       << log << " using 't_s':(column('" << col[1]
-       << "')*d) with lines dt 2 lc rgb 'black' title 'command'\n";
+       << (a == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n") << "plot $" << col[0]
+       << " using 1:($2*d) with lines lw 2 lc rgb '#1f4e9c' title 'flown', $" << col[1]
+       << " using 1:($2*d) with lines dt 2 lc rgb 'black' title 'command'\n";
   }
   gp << "unset multiplot\n";
   scripts.push_back(gp.str());
@@ -190,32 +255,40 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
   // Figure 3.13 / 3.21: the air velocity in N.
   gp.str("");
   gp << report::GnuplotPngPreamble("wind.png") << Title(f, "air velocity in N")
-     << "set xlabel 't [s]'\nset ylabel 'wind [m/s]'\n"
-     << "plot " << log << " using 't_s':'wind_n_mps' with lines title 'north', " << log
-     << " using 't_s':'wind_e_mps' with lines title 'east', " << log
-     << " using 't_s':'wind_d_mps' with lines title 'down'\n";
+     << "set xlabel 't [s]'\nset ylabel 'wind [m/s]'\n";
+  {
+    const std::string n_curve = curve("wind_n_mps", "with lines title 'north'");
+    const std::string e_curve = curve("wind_e_mps", "with lines title 'east'");
+    const std::string d_curve = curve("wind_d_mps", "with lines title 'down'");
+    gp << "plot " << n_curve << ", " << e_curve << ", " << d_curve << "\n";
+  }
   scripts.push_back(gp.str());
 
   // Figure 3.14 / 3.22: rotor speeds normalised by the limit.
   gp.str("");
   gp << report::GnuplotPngPreamble("rotors.png") << Title(f, "rotor speeds / limit")
-     << "set xlabel 't [s]'\nset ylabel '{/Symbol W}_i / {/Symbol W}_{max}'\nset yrange [0:1.05]\n"
-     << "plot 1 with lines dt 3 lc rgb 'black' title 'limit'";
-  for (int i = 1; i <= 4; ++i) {
-    gp << ", " << log << " using 't_s':'omega" << i << "_ratio' with lines title 'rotor " << i
-       << "'";
+     << "set xlabel 't [s]'\nset ylabel '{/Symbol W}_i / {/Symbol W}_{max}'\nset yrange [0:1.05]\n";
+  {
+    std::string rotors;
+    for (int i = 1; i <= 4; ++i) {
+      const std::string rotor = std::to_string(i);
+      rotors += ", " + curve("omega" + rotor + "_ratio", "with lines title 'rotor " + rotor + "'");
+    }
+    gp << "plot 1 with lines dt 3 lc rgb 'black' title 'limit'" << rotors << "\n";
   }
-  gp << "\n";
   scripts.push_back(gp.str());
 
   // Figure 3.15 / 3.23: mass estimate and true total mass.
   gp.str("");
   gp << report::GnuplotPngPreamble("mass.png") << Title(f, "total mass")
-     << "set xlabel 't [s]'\nset ylabel 'mass [kg]'\n"
-     << "plot " << log
-     << " using 't_s':'mass_estimate_kg' with lines lw 2 lc rgb '#1f4e9c' "
-        "title 'estimate', "
-     << log << " using 't_s':'mass_true_kg' with lines dt 2 lw 2 lc rgb '#d62728' title 'true'\n";
+     << "set xlabel 't [s]'\nset ylabel 'mass [kg]'\n";
+  {
+    const std::string estimate =
+        curve("mass_estimate_kg", "with lines lw 2 lc rgb '#1f4e9c' title 'estimate'");
+    const std::string truth =
+        curve("mass_true_kg", "with lines dt 2 lw 2 lc rgb '#d62728' title 'true'");
+    gp << "plot " << estimate << ", " << truth << "\n";
+  }
   scripts.push_back(gp.str());
   report::RunGnuplot(scripts, dir);
 }
@@ -383,8 +456,8 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
   // Altitude tracking (the thesis's Figure 3.16 for the controller comparison).
   gp << report::GnuplotPngPreamble("comparison_altitude.png") << "set title '" << title
      << ": altitude" << note << "' noenhanced\nset xlabel 't [s]'\nset ylabel 'h [m]'\n"
-     << context.str()
-     << "plot " << csv << " using 't_s':'h_d_m' with lines dt 2 lw 2 lc rgb 'black' title 'h_d'";
+     << context.str() << "plot " << csv
+     << " using 't_s':'h_d_m' with lines dt 2 lw 2 lc rgb 'black' title 'h_d'";
   for (std::size_t i = 0; i < keys.size(); ++i) {
     gp << ", " << csv << " using 't_s':'h_" << keys[i] << "_m' with lines title '" << names[i]
        << "' noenhanced";
@@ -397,8 +470,7 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
                           const std::string& symbol, double bound_m) {
     gp.str("");
     gp << report::GnuplotPngPreamble(png, 1000, 900) << "max(a,b) = (a > b ? a : b)\n"
-       << "set multiplot layout 2,1 title '" << title << ": " << symbol << note
-       << "' noenhanced\n"
+       << "set multiplot layout 2,1 title '" << title << ": " << symbol << note << "' noenhanced\n"
        << context.str() << "set ylabel '" << symbol << " [m]' noenhanced\nunset xlabel\n";
     for (int pass = 0; pass < 2; ++pass) {
       if (pass == 1) {
