@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "arclmi/allocation/desaturation.hpp"
 #include "arclmi/vehicle/rotor_geometry.hpp"
 
 namespace arclmi::allocation {
@@ -27,13 +28,6 @@ double ClampSquaredSpeed(double omega_sq, double lo, double hi, bool& saturated)
   }
   saturated = false;
   return std::sqrt(omega_sq);
-}
-
-/// realised / commanded; 1 for nothing commanded, 0 for a non-finite command.
-double Fraction(double realised, double commanded) {
-  if (!std::isfinite(commanded)) return 0.0;
-  if (commanded == 0.0) return 1.0;
-  return realised / commanded;
 }
 
 }  // namespace
@@ -93,28 +87,18 @@ RotorSpeeds MixYawLast(double thrust_newton, const Vector3d& tau_B, const Alloca
 
 Allocation Allocate(double thrust_newton, const Vector3d& torque_B_Nm,
                     const AllocationModel& model) {
-  const RotorSpeeds r = MixYawLast(thrust_newton, torque_B_Nm, model);
+  const DesaturatedWrench d = DesaturateSequentially(thrust_newton, torque_B_Nm, model);
   Allocation a;
-  a.omega_cmd_radps = r.omega_radps;
-  a.rotor_saturated = r.saturated;
-  const Vector4d realised = model.mixing * r.omega_radps.cwiseAbs2();
+  a.omega_cmd_radps = d.omega_radps;
+  // The wrench the commanded speeds realise, from the speeds themselves (the plant's mixing).
+  const Vector4d realised = model.mixing * d.omega_radps.cwiseAbs2();
   a.thrust_newton = realised(kThrust);
   a.torque_B_Nm = realised.tail<3>();
-  if (!r.AnySaturated()) return a;  // every axis delivered (fractions 1)
-  Vector4d commanded;
-  commanded << thrust_newton, torque_B_Nm;
-  // Yaw scaled into the room thrust, roll and pitch left: those three are mixed exactly and the
-  // scale is the yaw's share. Yaw dropped (thrust, roll, pitch alone do not fit): yaw's share is
-  // 0 and the per-rotor clamp decided the other three. Non-finite input: the clamp decided all.
-  const bool finite = std::isfinite(thrust_newton) && torque_B_Nm.allFinite();
-  const bool exact_but_yaw = finite && r.yaw_fraction > 0.0;
-  for (int k = 0; k < 4; ++k) {
-    if (finite && k == kYaw) {
-      a.axis_fraction(k) = r.yaw_fraction;
-    } else {
-      a.axis_fraction(k) = exact_but_yaw ? 1.0 : Fraction(realised(k), commanded(k));
-    }
-  }
+  a.desaturated = d.desaturated;
+  if (!d.desaturated) return a;  // every axis delivered (fractions 1)
+  a.rotor_saturated = d.at_limit;
+  a.axis_fraction << d.thrust_fraction, d.roll_pitch_fraction, d.roll_pitch_fraction,
+      d.yaw_fraction;
   return a;
 }
 

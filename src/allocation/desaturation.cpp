@@ -11,9 +11,9 @@ using Eigen::Vector3d;
 using Eigen::Vector4d;
 
 /// Every rotor at omega_min, nothing realised: the answer to a non-finite demand.
-DesaturatedWrench Idle(const vehicle::QuadrotorParams& params) {
+DesaturatedWrench Idle(double omega_min_radps) {
   DesaturatedWrench out;
-  const double lo = std::max(params.omega_min_radps, 0.0);
+  const double lo = std::max(omega_min_radps, 0.0);
   out.omega_radps.setConstant(lo);
   out.omega_sq_radps2.setConstant(lo * lo);
   out.roll_pitch_fraction = 0.0;
@@ -53,10 +53,20 @@ double LargestShare(const Vector4d& u0, const Vector4d& delta, double lo, double
 DesaturatedWrench DesaturateSequentially(double thrust_newton, const Vector3d& tau_B_Nm,
                                          const vehicle::QuadrotorParams& params,
                                          const Eigen::Matrix4d& inverse_mixing) {
-  if (!std::isfinite(thrust_newton) || !tau_B_Nm.allFinite()) return Idle(params);
-  const double lo_speed = std::max(params.omega_min_radps, 0.0);
+  AllocationModel model;
+  model.inverse_mixing = inverse_mixing;
+  model.omega_min_radps = params.omega_min_radps;
+  model.omega_max_radps = params.omega_max_radps;
+  return DesaturateSequentially(thrust_newton, tau_B_Nm, model);
+}
+
+DesaturatedWrench DesaturateSequentially(double thrust_newton, const Vector3d& tau_B_Nm,
+                                         const AllocationModel& model) {
+  if (!std::isfinite(thrust_newton) || !tau_B_Nm.allFinite()) return Idle(model.omega_min_radps);
+  const Eigen::Matrix4d& inverse_mixing = model.inverse_mixing;
+  const double lo_speed = std::max(model.omega_min_radps, 0.0);
   const double lo = lo_speed * lo_speed;
-  const double hi = params.omega_max_radps * params.omega_max_radps;
+  const double hi = model.omega_max_radps * model.omega_max_radps;
 
   DesaturatedWrench out;
   Vector4d wrench;

@@ -371,7 +371,7 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
       for (int i = 0; i < 3; ++i) row[c++] = cmd.euler_cmd_rad[i];
       for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i];
       for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i] / omega_max;
-      row[c++] = cmd.thrust_newton;
+      row[c++] = cmd.allocation.thrust_newton;  // the realised collective thrust
       for (int i = 0; i < 3; ++i) row[c++] = last_wind_N[i];
       row[c++] = params.mass_kg;
       row[c++] = mass_estimate();

@@ -1,5 +1,5 @@
 // The allocation: the mixer (3.19) with per-rotor clamping, yaw last at the rotor limits, and the
-// shared Allocate() with its realised wrench and axis fractions, checked against the plant's own
+// shared Allocate() (the sequential desaturation) with its realised wrench and axis fractions, checked against the plant's own
 // forward mixing (vehicle::RotorWrenchFromSpeeds).
 #include "arclmi/allocation/allocation.hpp"
 
@@ -124,6 +124,7 @@ TEST(Allocate, DeliversEveryAxisExactlyInsideTheLimits) {
   const Vector3d tau(0.03, -0.02, 0.004);
   const Allocation a = Allocate(T, tau, model);
   ASSERT_FALSE(a.AnySaturated());
+  EXPECT_FALSE(a.desaturated);
   EXPECT_EQ(a.axis_fraction, Vector4d::Ones());
   EXPECT_EQ(a.omega_cmd_radps, MixClamped(T, tau, model).omega_radps);
   const RotorWrench plant = RotorWrenchFromSpeeds(a.omega_cmd_radps, p);
@@ -139,12 +140,14 @@ TEST(Allocate, ReportsTheYawShareWhenYawIsScaled) {
   const double T = 12.8;
   const Vector3d tau(0.15, -0.05, 0.12);  // the banked-turn wrench: the full yaw does not fit
   const Allocation a = Allocate(T, tau, model);
-  const RotorSpeeds r = MixYawLast(T, tau, model);
+  const RotorSpeeds r = MixYawLast(T, tau, model);  // the yaw-last mixer scales yaw alone too
   ASSERT_GT(r.yaw_fraction, 0.0);
   ASSERT_LT(r.yaw_fraction, 1.0);
+  EXPECT_TRUE(a.desaturated);
   EXPECT_TRUE(a.AnySaturated());
-  EXPECT_EQ(a.omega_cmd_radps, r.omega_radps);
-  EXPECT_EQ(a.axis_fraction, Vector4d(1.0, 1.0, 1.0, r.yaw_fraction));
+  EXPECT_LT((a.omega_cmd_radps - r.omega_radps).norm(), 1e-9);
+  EXPECT_EQ(a.axis_fraction.head<3>(), Eigen::Vector3d::Ones());
+  EXPECT_NEAR(a.axis_fraction(kYaw), r.yaw_fraction, 1e-12);
   // The realised wrench is the plant's, and it is the commanded one with yaw scaled.
   const RotorWrench plant = RotorWrenchFromSpeeds(a.omega_cmd_radps, p);
   EXPECT_NEAR(a.thrust_newton, plant.thrust_newton, 1e-12 * T);
@@ -153,33 +156,59 @@ TEST(Allocate, ReportsTheYawShareWhenYawIsScaled) {
   EXPECT_NEAR(a.torque_B_Nm(0), tau(0), kWrenchTol);
 }
 
-TEST(Allocate, ReportsWhatPerRotorClampingDelivered) {
+// Thrust and roll alone do not fit at 2 N: the per-rotor clamp (the allocation before the
+// desaturation) gives up part of the roll torque; Allocate() raises the collective instead and
+// delivers all of it, and reports the thrust share it took.
+TEST(Allocate, KeepsRollAndPitchByMovingTheCollective) {
   const QuadrotorParams p = IrisTable31();
   const AllocationModel model = MakeAllocationModel(p);
-  // Thrust and roll alone infeasible at 2 N: yaw dropped, the rest clamped per rotor.
   const double T = 2.0;
   const Vector3d tau(0.5, 0.0, 0.05);
+  const RotorWrench clamped = RotorWrenchFromSpeeds(MixClamped(T, tau, model).omega_radps, p);
+  ASSERT_LT(clamped.tau_B(0), 0.99 * tau(0));  // the clamp loses roll
   const Allocation a = Allocate(T, tau, model);
-  ASSERT_TRUE(a.AnySaturated());
+  ASSERT_TRUE(a.desaturated);
   const RotorWrench plant = RotorWrenchFromSpeeds(a.omega_cmd_radps, p);
-  EXPECT_NEAR(a.axis_fraction(kThrust), plant.thrust_newton / T, 1e-12);
-  EXPECT_NEAR(a.axis_fraction(kRoll), plant.tau_B(0) / tau(0), 1e-12);
-  EXPECT_LT(a.axis_fraction(kRoll), 1.0);   // the roll torque was not all delivered
-  EXPECT_EQ(a.axis_fraction(kPitch), 1.0);  // nothing asked of pitch
-  EXPECT_EQ(a.axis_fraction(kYaw), 0.0);    // given up, whatever yaw torque the clamp leaves
-  EXPECT_NE(plant.tau_B(2), 0.0);
   EXPECT_LT((a.torque_B_Nm - plant.tau_B).norm(), 1e-14);
+  EXPECT_NEAR(a.thrust_newton, plant.thrust_newton, 1e-12);
+  EXPECT_EQ(a.axis_fraction(kRoll), 1.0);
+  EXPECT_EQ(a.axis_fraction(kPitch), 1.0);
+  EXPECT_NEAR(a.torque_B_Nm(0), tau(0), kWrenchTol);
+  EXPECT_GT(a.axis_fraction(kThrust), 1.0);  // the collective was raised
+  EXPECT_NEAR(a.axis_fraction(kThrust), a.thrust_newton / T, 1e-9);
+  EXPECT_LE(a.axis_fraction(kYaw), 1.0);
+  EXPECT_NEAR(a.torque_B_Nm(2), a.axis_fraction(kYaw) * tau(2), kWrenchTol);
+}
+
+// The inspection's crash: the wound-up altitude law asks for 1400 N with a pitch torque. The
+// per-rotor clamp pins all four rotors, and with IRIS's unequal front and rear arms four pinned
+// rotors make a fixed pitch torque whatever was asked (here the reverse of the command);
+// Allocate() delivers the commanded pitch in full and gives up the thrust it cannot make.
+TEST(Allocate, GivesUpThrustNotPitchAtTheUpperLimit) {
+  const QuadrotorParams p = IrisTable31();
+  const AllocationModel model = MakeAllocationModel(p);
+  const Vector3d tau(0.0, 0.2, 0.01);
+  const RotorWrench clamped = RotorWrenchFromSpeeds(MixClamped(1400.0, tau, model).omega_radps, p);
+  EXPECT_LT(clamped.tau_B(1), -0.05);  // all four pinned: nose down, the pitch torque reversed
+  const Allocation a = Allocate(1400.0, tau, model);
+  ASSERT_TRUE(a.desaturated);
+  EXPECT_EQ(a.axis_fraction(kPitch), 1.0);
+  EXPECT_NEAR(a.torque_B_Nm(1), tau(1), kWrenchTol);
+  const double t_max = 4.0 * p.k_t_ns2 * p.omega_max_radps * p.omega_max_radps;
+  EXPECT_LT(a.thrust_newton, t_max);
+  EXPECT_GT(a.thrust_newton, 0.9 * t_max);
+  EXPECT_NEAR(a.axis_fraction(kThrust), a.thrust_newton / 1400.0, 1e-12);
+  EXPECT_TRUE(a.AnySaturated());
 }
 
 TEST(Allocate, NonFiniteCommandsDeliverNothingAndStayFinite) {
   const AllocationModel model = MakeAllocationModel(IrisTable31());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const Allocation a = Allocate(nan, Vector3d(0.0, nan, 0.0), model);
+  EXPECT_TRUE(a.desaturated);
   EXPECT_TRUE(a.AnySaturated());
   EXPECT_TRUE(a.omega_cmd_radps.allFinite());
-  EXPECT_EQ(a.axis_fraction(kThrust), 0.0);
-  EXPECT_EQ(a.axis_fraction(kPitch), 0.0);
-  EXPECT_EQ(a.axis_fraction(kRoll), 1.0);  // a zero command: nothing was asked
+  EXPECT_EQ(a.axis_fraction, Vector4d::Zero());
 }
 
 }  // namespace

@@ -17,3 +17,4 @@ arclmi_add_test(banked_turn_test SOURCES banked_turn_test.cpp LIBS arclmi_scenar
 # The baselines (px4, se3, se3-i, indi) on the shipped missions.
 arclmi_add_test(baseline_missions_test SOURCES baseline_missions_test.cpp
   LIBS arclmi_scenario)
+arclmi_add_test(envelope_test SOURCES envelope_test.cpp LIBS arclmi_scenario)

@@ -10,8 +10,10 @@
 /// speed limits): it does not depend on the plant model. The plant does the forward mixing with
 /// the same matrix (vehicle/rotor_geometry.hpp).
 ///
-/// Today's algorithm is MixYawLast(): thrust, roll and pitch first, yaw scaled into what is left
-/// (as PX4's mixer), per-rotor clamping when thrust, roll and pitch alone do not fit.
+/// The algorithm is the sequential desaturation of allocation/desaturation.hpp (PX4's order with
+/// airmode on roll and pitch): yaw is given up first, then the collective thrust is moved, and
+/// the roll/pitch torque pair is kept (scaled, never reversed, only when no collective fits it).
+/// MixClamped() and MixYawLast() remain as the references it is compared with.
 
 #include <array>
 
@@ -69,19 +71,21 @@ struct Allocation {
   Eigen::Vector4d omega_cmd_radps = Eigen::Vector4d::Zero();  ///< [rad/s] within the limits
   double thrust_newton = 0.0;  ///< [N] T the commanded speeds realise (M Omega^2, row 1)
   Eigen::Vector3d torque_B_Nm = Eigen::Vector3d::Zero();  ///< [N m] the torques they realise
-  /// [-] per axis (Axis order) the share of the command delivered: exactly 1 when no rotor was
-  /// clamped; for yaw the share the algorithm kept (MixYawLast's yaw_fraction: 0 when it gave yaw
-  /// up, even if the clamped rotors then make some yaw torque, which torque_B_Nm shows); for
-  /// thrust, roll and pitch realised / commanded when per-rotor clamping decided them (can be
-  /// < 0: a reversed torque); 1 for a zero command, 0 for a non-finite one.
+  /// [-] per axis (Axis order) the share of the command delivered: exactly 1 when the plain
+  /// inverse (3.19) fits the limits; otherwise the desaturation's shares: thrust T'/T (> 1 when
+  /// the collective was raised to make room near zero thrust), roll and pitch the same s in
+  /// [0, 1] (their direction kept), yaw y in [0, 1]. All 0 for a non-finite command.
   Eigen::Vector4d axis_fraction = Eigen::Vector4d::Ones();
-  std::array<bool, 4> rotor_saturated{};  ///< rotor i at a limit
+  /// The command did not fit the rotor limits: some axis was given up (in part).
+  bool desaturated = false;
+  std::array<bool, 4> rotor_saturated{};  ///< rotor i at a limit (only when desaturated)
   [[nodiscard]] bool AnySaturated() const {
     return rotor_saturated[0] || rotor_saturated[1] || rotor_saturated[2] || rotor_saturated[3];
   }
 };
 
-/// The allocation every controller calls: MixYawLast() and what it realises. Never throws.
+/// The allocation every controller calls: DesaturateSequentially() and what it realises (the
+/// wrench of the commanded speeds, M Omega^2). Never throws.
 [[nodiscard]] Allocation Allocate(double thrust_newton, const Eigen::Vector3d& torque_B_Nm,
                                   const AllocationModel& model);
 

@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 
+#include "arclmi/allocation/allocation.hpp"
 #include "arclmi/vehicle/quadrotor_params.hpp"
 
 namespace arclmi::allocation {
@@ -56,5 +57,9 @@ struct DesaturatedWrench {
                                                        const Eigen::Vector3d& tau_B_Nm,
                                                        const vehicle::QuadrotorParams& params,
                                                        const Eigen::Matrix4d& inverse_mixing);
+/// The same with the limits and inverse mixing of an AllocationModel (what Allocate() calls).
+[[nodiscard]] DesaturatedWrench DesaturateSequentially(double thrust_newton,
+                                                       const Eigen::Vector3d& tau_B_Nm,
+                                                       const AllocationModel& model);
 
 }  // namespace arclmi::allocation

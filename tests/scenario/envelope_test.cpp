@@ -1,0 +1,84 @@
+// The autopilot across its flight envelope: flights that flipped over inside the vehicle's
+// authority (docs/autopilot.md "Flight envelope"). Each mission is a shipped scenario with one
+// value changed; each of these flights crashed (tilt past 90 deg) with the per-rotor clamp the
+// sequential desaturation replaced, because every rotor pinned at its upper limit and the
+// realised pitch torque was a fixed nose-down one whatever the controller asked.
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "arclmi/config/mission_file.hpp"
+#include "arclmi/scenario/flight.hpp"
+
+namespace arclmi::scenario {
+namespace {
+
+std::string Scenario(const std::string& name) {
+  std::ifstream in(std::string(ARCLMI_SOURCE_DIR) + "/scenarios/" + name);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// `text` with `from` (which must occur) replaced by `to`.
+std::string Replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+std::vector<FlightResult> Fly(const std::string& yaml) {
+  const config::MissionFile m =
+      config::ReadMissionFile(config::YamlView::LoadString(yaml, "envelope.yaml"));
+  std::vector<FlightResult> results;
+  for (const FlightConfig& f : m.flights) results.push_back(FlyMission(f));
+  return results;
+}
+
+// The building inspection's 7 m/s downward gust: the altitude law asked for up to 1400 N (the
+// rotors give 39 N) and the pitch went from -0.3 to -88 deg in 0.6 s on Dryden seeds 75, 97,
+// 130 and 171 (of 1..200). Now the attitude holds well inside the 45 deg tilt command limit.
+TEST(Envelope, InspectionGustSeedsThatFlippedStayUp) {
+  const std::string base = Scenario("building-inspection.yaml");
+  for (int seed : {75, 97, 130, 171}) {
+    SCOPED_TRACE("Dryden seed " + std::to_string(seed));
+    const std::vector<FlightResult> r =
+        Fly(Replaced(base, "seed: 42}", "seed: " + std::to_string(seed) + "}"));
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_EQ(r[0].metrics.status, FlightStatus::kOk) << r[0].metrics.reason;
+    EXPECT_LT(r[0].metrics.max_tilt_deg, 50.0);
+    EXPECT_LT(r[0].metrics.max_position_error_m, 0.3);
+  }
+}
+
+// The controller comparison with a 9 m/s gust instead of 7: ARC-LMI flipped at 10.3 s while the
+// direct adaptive controller and the DRC flew through. Now all three fly through.
+TEST(Envelope, NineMetrePerSecondGustFlownByEveryController) {
+  const std::vector<FlightResult> r = Fly(
+      Replaced(Scenario("controller-comparison.yaml"), "peak_ned_mps: [0, 0, 7]",
+               "peak_ned_mps: [0, 0, 9]"));
+  ASSERT_EQ(r.size(), 3u);
+  for (const FlightResult& f : r) {
+    EXPECT_EQ(f.metrics.status, FlightStatus::kOk) << f.metrics.reason;
+    EXPECT_LT(f.metrics.max_tilt_deg, 20.0);
+  }
+  EXPECT_LT(r[0].metrics.max_altitude_error_gust_m, 0.15);  // arc-lmi: 0.070 m measured
+}
+
+// Package delivery with a 1.9 kg payload (3.18 kg in all, hover at 0.89 of the rotor speed
+// limit): it flipped at 0.64 s. Now it completes the mission.
+TEST(Envelope, HeavyPayloadTheRotorsCanLiftIsFlown) {
+  const std::vector<FlightResult> r =
+      Fly(Replaced(Scenario("package-delivery.yaml"), "mass_kg: 0.5", "mass_kg: 1.9"));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].metrics.status, FlightStatus::kOk) << r[0].metrics.reason;
+  EXPECT_EQ(r[0].metrics.waypoints_reached, 4u);
+  EXPECT_LT(r[0].metrics.max_tilt_deg, 30.0);
+  EXPECT_LT(r[0].metrics.max_position_error_m, 0.15);  // 0.086 m measured
+}
+
+}  // namespace
+}  // namespace arclmi::scenario
