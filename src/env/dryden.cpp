@@ -20,13 +20,6 @@ const double kSqrt2 = std::sqrt(2.0);
 
 enum Channel { kChU = 0, kChV1, kChV2, kChW1, kChW2, kChP, kChQ, kChR };
 
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30U)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27U)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31U);
-}
-
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("Dryden option " + what);
 }
@@ -180,25 +173,11 @@ DrydenTurbulence::DrydenTurbulence(const DrydenOptions& o) : options_(o) {
     for (int i = 0; i < 4; ++i) zoh_rng_[i] = SimulinkNormalRng(static_cast<double>(o.seed + i));
     DrawHeldNoise();
   } else {
-    for (int i = 0; i < 8; ++i) {
-      streams_[i].seed(SplitMix64(o.seed ^ SplitMix64(static_cast<std::uint64_t>(i) + 1U)));
-    }
+    for (int i = 0; i < 8; ++i) streams_[i] = NormalStream(o.seed, static_cast<std::uint64_t>(i));
   }
 }
 
-double DrydenTurbulence::Normal(int channel) {
-  // Marsaglia polar on 53-bit uniforms: the same numbers on every platform
-  // (std::normal_distribution is implementation-defined).
-  auto& g = streams_[channel];
-  double x = 0.0;
-  double s = 0.0;
-  do {
-    x = 2.0 * (static_cast<double>(g() >> 11U) * 0x1.0p-53) - 1.0;
-    const double y = 2.0 * (static_cast<double>(g() >> 11U) * 0x1.0p-53) - 1.0;
-    s = x * x + y * y;
-  } while (s >= 1.0 || s == 0.0);
-  return x * std::sqrt(-2.0 * std::log(s) / s);
-}
+double DrydenTurbulence::Normal(int channel) { return streams_[channel].Next(); }
 
 void DrydenTurbulence::DrawHeldNoise() {
   const double scale = std::sqrt(kPi / options_.noise_sample_time_s);  // N(0, pi/Ts), §1.6

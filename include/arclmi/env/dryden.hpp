@@ -29,11 +29,11 @@
 
 #include <cstdint>
 #include <optional>
-#include <random>
 
 #include <Eigen/Core>
 
 #include "arclmi/env/dryden_parameters.hpp"
+#include "arclmi/env/random.hpp"
 #include "arclmi/env/simulink_random.hpp"
 #include "arclmi/env/units.hpp"
 
@@ -161,7 +161,7 @@ class DrydenTurbulence {
   bool high_in_use_ = true;  ///< the high bank was advanced over the last step
   Eigen::Matrix3d rot_turbulence_to_N_ = Eigen::Matrix3d::Identity();  ///< R(psi) of from_deg
   bool initialised_ = false;
-  std::mt19937_64 streams_[8];  ///< kExact: u, v1, v2, w1, w2, p, q, r
+  NormalStream streams_[8];  ///< kExact: u, v1, v2, w1, w2, p, q, r (env/random.hpp)
   SimulinkNormalRng zoh_rng_[4] = {SimulinkNormalRng(0), SimulinkNormalRng(0), SimulinkNormalRng(0),
                                    SimulinkNormalRng(0)};
   Eigen::Vector4d held_noise_ = Eigen::Vector4d::Zero();

@@ -1,0 +1,30 @@
+#include "arclmi/env/random.hpp"
+
+#include <cmath>
+
+namespace arclmi::env {
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27U)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31U);
+}
+
+std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t stream) {
+  return SplitMix64(seed ^ SplitMix64(stream + 1U));
+}
+
+void PolarNormalPair(std::mt19937_64& g, double* x, double* y) {
+  double u = 0.0, v = 0.0, s = 0.0;
+  do {
+    u = 2.0 * (static_cast<double>(g() >> 11U) * 0x1.0p-53) - 1.0;
+    v = 2.0 * (static_cast<double>(g() >> 11U) * 0x1.0p-53) - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  const double f = std::sqrt(-2.0 * std::log(s) / s);
+  *x = u * f;
+  *y = v * f;
+}
+
+}  // namespace arclmi::env
