@@ -17,7 +17,25 @@ Vector3d InertialDragNed(const Vector3d& v_rel_N, const QuadrotorParams& p) {
   return -(k.array() * v_rel_N.array() * v_rel_N.array().abs()).matrix();
 }
 
+// [m/s^2] (R (-T e3) + F_drag) / m of (3.4): everything but gravity, the specific force in N.
+Vector3d NonGravitationalAccelerationNed(const Matrix3d& R_NB, double thrust_newton,
+                                         const Vector3d& v_N, const Vector3d& v_wind_N,
+                                         const QuadrotorParams& p) {
+  const Vector3d f_drag_N = p.drag_frame == DragFrame::kBody
+                                ? DragForceNed(v_N - v_wind_N, R_NB, p)
+                                : InertialDragNed(v_N - v_wind_N, p);  // R not needed
+  return (R_NB.col(2) * (-thrust_newton) + f_drag_N) / p.mass_kg;
+}
+
 }  // namespace
+
+Vector3d SpecificForceBody(const QuadrotorState& s, const Vector3d& v_wind_N,
+                           const QuadrotorParams& p, const QuadrotorDerivedParams& derived) {
+  const Matrix3d R_NB = s.q_NB.normalized().toRotationMatrix();
+  const double thrust_newton = derived.mixing.row(0).dot(s.omega_radps.array().square().matrix());
+  return R_NB.transpose() *
+         NonGravitationalAccelerationNed(R_NB, thrust_newton, s.v_N, v_wind_N, p);
+}
 
 Vector3d QuadrotorState::VelocityBody() const {
   return q_NB.normalized().toRotationMatrix().transpose() * v_N;
@@ -140,11 +158,8 @@ QuadrotorStateVector QuadrotorDerivativeClampedCommand(const QuadrotorStateVecto
   const double thrust_newton = wrench(0);
 
   // Translation (3.4): m a = m g e3 + R (-T e3) + F_drag.
-  const Vector3d f_drag_N = p.drag_frame == DragFrame::kBody
-                                ? DragForceNed(v_N - v_wind_N, R_NB, p)
-                                : InertialDragNed(v_N - v_wind_N, p);  // R not needed
-  const Vector3d a_N =
-      Vector3d(0.0, 0.0, p.g_mps2) + (R_NB.col(2) * (-thrust_newton) + f_drag_N) / p.mass_kg;
+  const Vector3d a_N = Vector3d(0.0, 0.0, p.g_mps2) +
+                       NonGravitationalAccelerationNed(R_NB, thrust_newton, v_N, v_wind_N, p);
 
   // Rotation (3.8): gyroscopic moment I_r Omega_r (w x e3) = I_r Omega_r [q, -p, 0] (errata 10).
   const double omega_r = RelativeRotorSpeed(omega);

@@ -133,6 +133,15 @@ struct RotorCommand {
                                            const Eigen::Matrix3d& R_NB,
                                            const QuadrotorParams& params);
 
+/// [m/s^2] the specific force in B, what an accelerometer at the centre of mass measures: the
+/// acceleration less gravity, (-T e3 + R_NB^T F_drag) / m, with T from the state's rotor speeds
+/// (3.18) and the drag of the air-relative velocity v_N - v_wind_N ((3.4) or (B.1)); the same
+/// forces as QuadrotorDerivative, i.e. R_NB^T (a_N - g e3). `derived` = DeriveParams(params).
+[[nodiscard]] Eigen::Vector3d SpecificForceBody(const QuadrotorState& state,
+                                                const Eigen::Vector3d& v_wind_N,
+                                                const QuadrotorParams& params,
+                                                const QuadrotorDerivedParams& derived);
+
 /// [kg m^2/s] total angular momentum of body and rotors in N: R_NB (I w_B - I_r Omega_r e3)
 /// (rotors 1, 3 spin about -z_B, rotors 2, 4 about +z_B).
 [[nodiscard]] Eigen::Vector3d TotalAngularMomentumNed(const QuadrotorState& state,
