@@ -232,8 +232,6 @@ NavigationFilter::NavigationFilter(const FilterConfig& config) : config_(config)
   gps_obs_ = Ring<Observation>(obs);
   baro_obs_ = Ring<Observation>(obs);
   mag_obs_ = Ring<Observation>(obs);
-  baro_acc_.weight = 0.0;
-  mag_acc_.weight = 0.0;
 }
 
 void NavigationFilter::Add(const sensors::SensorReadings& r) {
@@ -254,20 +252,24 @@ void NavigationFilter::AddBaro(const sensors::BaroSample& s) {
     ++n_baro_;
     return;
   }
-  if (baro_acc_.weight == 0.0) baro_acc_t0_s_ = s.t_s;
-  baro_acc_.t_s += s.t_s;
-  baro_acc_.a.x() += h - baro_datum_m_;
-  baro_acc_.weight += 1.0;
-  if (s.t_s - baro_acc_t0_s_ >= 1.0 / config_.baro_fusion_rate_hz - 0.5 * imu_dt_s_ ||
-      baro_acc_.weight >= 64.0) {
-    Observation o;
-    o.weight = baro_acc_.weight;
-    o.t_s = baro_acc_.t_s / o.weight - config_.baro_delay_s;
-    o.a = baro_acc_.a / o.weight;
-    baro_obs_.Push(o);
-    baro_acc_ = Observation{};
-    baro_acc_.weight = 0.0;
-  }
+  Average(&baro_acc_, s.t_s, Vector3d(h - baro_datum_m_, 0.0, 0.0), config_.baro_fusion_rate_hz,
+          config_.baro_delay_s, &baro_obs_);
+}
+
+void NavigationFilter::Average(Averaging* acc, double t_s, const Vector3d& value, double rate_hz,
+                               double delay_s, Ring<Observation>* out) {
+  if (acc->n == 0) acc->t0_s = t_s;
+  acc->sum_t_s += t_s;
+  acc->sum += value;
+  ++acc->n;
+  if (t_s - acc->t0_s < 1.0 / rate_hz - 0.5 * imu_dt_s_ && acc->n < 64) return;
+  // One observation: the mean, valid at the mean time less the delay, with n samples' weight.
+  Observation o;
+  o.weight = static_cast<double>(acc->n);
+  o.t_s = acc->sum_t_s / o.weight - delay_s;
+  o.a = acc->sum / o.weight;
+  out->Push(o);
+  *acc = Averaging{};
 }
 
 void NavigationFilter::AddMag(const sensors::MagSample& s) {
@@ -280,20 +282,8 @@ void NavigationFilter::AddMag(const sensors::MagSample& s) {
     ++n_mag_;
     return;
   }
-  if (mag_acc_.weight == 0.0) mag_acc_t0_s_ = s.t_s;
-  mag_acc_.t_s += s.t_s;
-  mag_acc_.a += s.m_B_gauss;
-  mag_acc_.weight += 1.0;
-  if (s.t_s - mag_acc_t0_s_ >= 1.0 / config_.mag_fusion_rate_hz - 0.5 * imu_dt_s_ ||
-      mag_acc_.weight >= 64.0) {
-    Observation o;
-    o.weight = mag_acc_.weight;
-    o.t_s = mag_acc_.t_s / o.weight - config_.mag_delay_s;
-    o.a = mag_acc_.a / o.weight;
-    mag_obs_.Push(o);
-    mag_acc_ = Observation{};
-    mag_acc_.weight = 0.0;
-  }
+  Average(&mag_acc_, s.t_s, s.m_B_gauss, config_.mag_fusion_rate_hz, config_.mag_delay_s,
+          &mag_obs_);
 }
 
 void NavigationFilter::AddGps(const sensors::GpsSample& s) {
@@ -318,8 +308,6 @@ void NavigationFilter::AddImu(const sensors::ImuSample& s) {
   if (!started_) {
     started_ = true;
     t_first_s_ = s.t_s - s.dt_s;
-    baro_acc_.weight = 0.0;
-    mag_acc_.weight = 0.0;
   }
   imu_dt_s_ = s.dt_s;
   if (phase_ == Phase::kCoarse) {

@@ -211,6 +211,11 @@ class NavigationFilter {
     Eigen::Vector3d b = Eigen::Vector3d::Zero();  // velocity (GPS)
     double weight = 1.0;                          // number of samples averaged
   };
+  struct Averaging {  // samples being averaged into one observation
+    double t0_s = 0.0, sum_t_s = 0.0;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+  };
   /// A fixed-capacity FIFO (no allocation after construction).
   template <class T>
   class Ring {
@@ -236,6 +241,9 @@ class NavigationFilter {
     std::size_t head_ = 0, size_ = 0;
   };
 
+  /// Adds a sample to `acc`; after 1 / rate_hz pushes their mean as one observation onto `out`.
+  void Average(Averaging* acc, double t_s, const Eigen::Vector3d& value, double rate_hz,
+               double delay_s, Ring<Observation>* out);
   void CoarseAlign(const sensors::ImuSample& sample);
   void InitialiseFromCoarse();
   void PredictOutput(const sensors::ImuSample& sample);
@@ -289,8 +297,7 @@ class NavigationFilter {
   Ring<Frame> frames_;
   Ring<OutputState> outputs_;
   Ring<Observation> gps_obs_, baro_obs_, mag_obs_;
-  Observation baro_acc_, mag_acc_;  // averaging in progress
-  double baro_acc_t0_s_ = 0.0, mag_acc_t0_s_ = 0.0;
+  Averaging baro_acc_, mag_acc_;
 
   // Output predictor (its state is output_'s p, v, q).
   Eigen::Vector3d delta_angle_correction_ = Eigen::Vector3d::Zero();
