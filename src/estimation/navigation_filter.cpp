@@ -122,8 +122,8 @@ void FilterConfig::Validate() const {
   RequireRange("output_position_tau_s", output_position_tau_s, predict_period_s, 10.0, "s");
   RequireRange("coarse_alignment_s", coarse_alignment_s, 0.05, 600.0, "s");
   RequireRange("alignment_s", alignment_s, coarse_alignment_s, 3600.0, "s (>= coarse_alignment_s)");
-  if (!start_p_N_m.allFinite())
-    throw std::invalid_argument("estimator.start_p_N_m: must be finite [m]");
+  if (!start_p_N_m.allFinite() || !start_v_N_mps.allFinite())
+    throw std::invalid_argument("estimator.start_p_N_m, start_v_N_mps: must be finite [m, m/s]");
   RequireRange("zero_velocity_sigma_mps", zero_velocity_sigma_mps, 1e-5, 10.0, "m/s");
   RequireRange("zero_position_sigma_m", zero_position_sigma_m, 1e-5, 10.0, "m");
   RequireRange("start_position_sigma_m", start_position_sigma_m, 1e-5, 100.0, "m");
@@ -340,8 +340,8 @@ void NavigationFilter::InitialiseFromCoarse() {
   const Vector3d& m_N = config_.mag_field_N_gauss;
 
   q_ = AttitudeFromGravityAndField(f, m, m_N);
-  p_ = config_.start_p_N_m;
-  v_.setZero();
+  v_ = config_.start_v_N_mps;
+  p_ = config_.start_p_N_m + v_ * (output_.t_s - (t_first_s_ + config_.alignment_s));
   bg_ = w.cwiseMax(-config_.gyro_bias_limit_radps).cwiseMin(config_.gyro_bias_limit_radps);
   ba_.setZero();
   bh_ = 0.0;
@@ -566,12 +566,15 @@ void NavigationFilter::FuseAlignment() {
   using M3 = Eigen::Matrix<double, kErrorStateSize, 3>;
   const double rv = config_.zero_velocity_sigma_mps * config_.zero_velocity_sigma_mps;
   const M3 PHt_v = P_.middleCols<3>(ei::kVelocity);
-  Fuse<3>(Aid::kZeroVelocity, PHt_v, PHt_v.middleRows<3>(ei::kVelocity), -v_,
-          Vector3d::Constant(rv), 1e6);
+  Fuse<3>(Aid::kZeroVelocity, PHt_v, PHt_v.middleRows<3>(ei::kVelocity),
+          Vector3d(config_.start_v_N_mps - v_), Vector3d::Constant(rv), 1e6);
   const double rp = config_.zero_position_sigma_m * config_.zero_position_sigma_m;
   const M3 PHt_p = P_.middleCols<3>(ei::kPosition);
-  Fuse<3>(Aid::kStartPosition, PHt_p, PHt_p.middleRows<3>(ei::kPosition),
-          Vector3d(config_.start_p_N_m - p_), Vector3d::Constant(rp), 1e6);
+  const Vector3d p_known =
+      config_.start_p_N_m +
+      config_.start_v_N_mps * (t_horizon_s_ - (t_first_s_ + config_.alignment_s));
+  Fuse<3>(Aid::kStartPosition, PHt_p, PHt_p.middleRows<3>(ei::kPosition), Vector3d(p_known - p_),
+          Vector3d::Constant(rp), 1e6);
 }
 
 void NavigationFilter::FuseGps(const Observation& o) {

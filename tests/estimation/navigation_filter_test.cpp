@@ -12,6 +12,7 @@
 
 #include <boost/math/distributions/chi_squared.hpp>
 
+#include "arclmi/estimation/navigation_system.hpp"
 #include "arclmi/sim/plant_step.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
 #include "arclmi/vehicle/quadrotor_params.hpp"
@@ -454,6 +455,64 @@ TEST(NavigationFilterAlignment, CoarseAttitudeFromGravityAndFieldIsExactWithoutE
         R.transpose() * Eigen::Vector3d(0, 0, -9.81), R.transpose() * m_N, m_N);
     EXPECT_LT(AttitudeErrorNed(q, a).norm(), 1e-12);
   }
+}
+
+}  // namespace
+}  // namespace arclmi::estimation
+
+namespace arclmi::estimation {
+namespace {
+
+TEST(NavigationSystem, AlignsBeforeTheFlightAndTracksAPlantThatStartsMoving) {
+  // The comparison mission starts climbing at 0.5 m/s: the alignment holds the vehicle at its
+  // start pose moving at that velocity, and the flight begins with the estimate already on it.
+  NavigationSpec spec;
+  spec.sensors = sensors::SensorProfile("rtk");
+  const vehicle::QuadrotorParams params = vehicle::IrisTable31();
+  const vehicle::QuadrotorDerivedParams derived = vehicle::DeriveParams(params);
+  const Eigen::Vector3d p0(1.0, 2.0, -10.0), v0(0.0, 0.0, -0.5);
+  vehicle::QuadrotorState x = vehicle::HoverState(p0, 0.4, params);
+  x.v_N = v0;
+  const double dt = 1e-3;
+  NavigationSystem nav(spec, params.g_mps2, p0, v0, x.q_NB, 0.0, dt);
+  ASSERT_TRUE(nav.filter().Aligned() || nav.Output().valid);
+  EXPECT_LT((nav.Output().v_N_mps - v0).norm(), 0.02);
+  EXPECT_LT((nav.Output().p_N_m - (p0 - v0 * dt)).norm(), 0.02);
+  const Eigen::Vector4d cmd = x.omega_radps;
+  for (int k = 0; k < 3000; ++k) {
+    const double t = k * dt;
+    sensors::TruthSample truth;
+    truth.t_s = t;
+    truth.p_N_m = x.p_N;
+    truth.v_N_mps = x.v_N;
+    truth.q_NB = x.q_NB;
+    truth.w_B_radps = x.w_B;
+    truth.f_B_mps2 = vehicle::SpecificForceBody(x, Eigen::Vector3d::Zero(), params, derived);
+    nav.Step(truth);
+    nav.AccumulateErrors(truth);
+    x = sim::StepPlantRk4(x, t, dt, {cmd, Eigen::Vector3d::Zero()}, params, derived);
+  }
+  EXPECT_TRUE(nav.filter().Aligned());
+  const EstimationErrors e = nav.Errors();
+  EXPECT_EQ(e.samples, 3000);
+  EXPECT_LT(e.max_position_error_m, 0.05);
+  EXPECT_LT(e.max_velocity_error_mps, 0.05);
+  // The heading is only as good as the alignment's levelled field (4 sigma: 3.5 deg).
+  EXPECT_LT(e.max_attitude_error_deg, 3.5);
+  EXPECT_GT(e.rms_position_error_m, 0.0);
+  EXPECT_LE(e.rms_position_error_m, e.max_position_error_m);
+}
+
+TEST(NavigationSystem, RefusesAnImuFasterThanThePlant) {
+  NavigationSpec spec;
+  spec.sensors = sensors::SensorProfile("gps");
+  EXPECT_THROW(NavigationSystem(spec, 9.81, Eigen::Vector3d(0, 0, -10), Eigen::Vector3d::Zero(),
+                                Eigen::Quaterniond::Identity(), 0.0, 0.002),
+               std::invalid_argument);
+  spec.sensors = sensors::SensorProfile("ideal");
+  EXPECT_THROW(NavigationSystem(spec, 9.81, Eigen::Vector3d(0, 0, -10), Eigen::Vector3d::Zero(),
+                                Eigen::Quaterniond::Identity(), 0.0, 0.001),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -13,13 +13,14 @@
 /// error dtheta in N (R_true = (I + [dtheta]x) R_hat), db_g, db_a, db_h, db_gps; with
 /// x_true = x_hat + dx for all but the attitude.
 ///
-/// Alignment from rest: the vehicle is held still at its known start position. Over the first
-/// coarse_alignment_s the filter averages the accelerometer (tilt), the magnetometer (heading), the
-/// gyroscope (its bias) and the barometer (its datum); it then starts with a covariance that is the
-/// linearised error of that coarse alignment, and until alignment_s it fuses zero velocity and the
-/// start position as measurements (fine alignment) along with the sensors. The start position is
-/// the local origin the mission's coordinates refer to (as PX4 places its local origin at the
-/// first fix), so the GPS's error at alignment becomes part of b_gps.
+/// Alignment from rest: the vehicle is held still at its known start position (or moved at a
+/// known constant velocity through it: start_v_N_mps, for a flight that starts moving). Over the
+/// first coarse_alignment_s the filter averages the accelerometer (tilt), the magnetometer
+/// (heading), the gyroscope (its bias) and the barometer (its datum); it then starts with a
+/// covariance that is the linearised error of that coarse alignment, and until alignment_s it fuses
+/// zero velocity and the start position as measurements (fine alignment) along with the sensors.
+/// The start position is the local origin the mission's coordinates refer to (as PX4 places its
+/// local origin at the first fix), so the GPS's error at alignment becomes part of b_gps.
 ///
 /// Pure and deterministic; no allocation after construction; never throws after construction
 /// (non-finite inputs are ignored and counted).
@@ -97,7 +98,10 @@ struct FilterConfig {
   // Alignment from rest.
   double coarse_alignment_s = 1.0;  ///< [s] averaging window, > 0
   double alignment_s = 5.0;         ///< [s] total (coarse + fine), >= coarse_alignment_s
-  Eigen::Vector3d start_p_N_m = Eigen::Vector3d::Zero();  ///< [m] known start position
+  /// [m] known position at the end of the alignment (the start of the flight)
+  Eigen::Vector3d start_p_N_m = Eigen::Vector3d::Zero();
+  /// [m/s] known constant velocity during the alignment (0: at rest)
+  Eigen::Vector3d start_v_N_mps = Eigen::Vector3d::Zero();
   double zero_velocity_sigma_mps = 0.003;  ///< [m/s] the fine alignment's zero-velocity fusion
   double zero_position_sigma_m = 0.003;    ///< [m] and its start-position fusion
   double start_position_sigma_m = 0.001;   ///< [m] initial uncertainty of the start position
