@@ -28,8 +28,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   throw std::invalid_argument(msg.str());
 }
 
-/// The plant's state as measured, and the accelerometer's specific force R^T (a - g e3) with a
-/// from the plant's derivative in the air of the last step (the rotor command plays no part in a).
+/// The plant's state as measured, and the accelerometer's specific force R^T (a - g e3) of the
+/// plant's forces (vehicle::SpecificForceBody) in the air of the last step.
 controllers::Measurement Measure(double t_s, const vehicle::QuadrotorState& s,
                                  const Eigen::Vector3d& v_wind_N,
                                  const vehicle::QuadrotorParams& params,
@@ -43,10 +43,7 @@ controllers::Measurement Measure(double t_s, const vehicle::QuadrotorState& s,
   m.q_NB = s.q_NB.normalized();
   m.w_B_radps = s.w_B;
   m.omega_radps = s.omega_radps;
-  const vehicle::QuadrotorStateVector xdot = vehicle::QuadrotorDerivativeClampedCommand(
-      vehicle::PackState(s), s.omega_radps, v_wind_N, params, derived);
-  const Eigen::Vector3d a_N = xdot.segment<3>(vehicle::state_index::kVelocity);
-  m.specific_force_B_mps2 = m.q_NB.conjugate() * (a_N - Eigen::Vector3d(0.0, 0.0, params.g_mps2));
+  m.specific_force_B_mps2 = vehicle::SpecificForceBody(s, v_wind_N, params, derived);
   return m;
 }
 
