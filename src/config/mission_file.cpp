@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "arclmi/config/sensors_file.hpp"
 #include "arclmi/config/vehicle_file.hpp"
 #include "arclmi/config/wind_file.hpp"
 #include "arclmi/controllers/registry.hpp"
@@ -188,7 +189,8 @@ scenario::Building ReadBuilding(const YamlView& b) {
 MissionFile ReadMissionFile(const YamlView& root) {
   root.RequireMap();
   root.CheckKeys({"name", "description", "vehicle", "payload", "wind", "controller", "guidance",
-                  "waypoints", "reference", "start", "simulation", "metrics", "buildings"});
+                  "waypoints", "reference", "start", "simulation", "metrics", "buildings",
+                  "sensors"});
   MissionFile m;
   m.name = root.String("name", "mission");
   m.description = root.String("description", "");
@@ -289,6 +291,18 @@ MissionFile ReadMissionFile(const YamlView& root) {
   }
   if (auto b = root.OptionalChild("buildings")) {
     for (const YamlView& e : b->Elements()) c.buildings.push_back(ReadBuilding(e));
+  }
+  if (auto s = root.OptionalChild("sensors")) {
+    c.navigation = ParseSensorsSection(*s);
+    // With the flight's own step: the IMU samples at most once a plant step.
+    if (!c.navigation.Ideal()) {
+      try {
+        estimation::RequireImuWithinPlantRate(c.navigation.sensors, c.plant_dt_s);
+      } catch (const std::invalid_argument& e) {
+        const bool set = s->Has("imu") && s->Child("imu").Has("rate_hz");
+        throw(set ? s->Child("imu").Child("rate_hz") : *s).Error(e.what());
+      }
+    }
   }
 
   // Without a controller section: the registry's first controller with its defaults.

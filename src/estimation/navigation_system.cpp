@@ -34,6 +34,15 @@ FilterConfig FilterConfigForFlight(const NavigationSpec& spec, double g_mps2,
   return c;
 }
 
+void RequireImuWithinPlantRate(const sensors::SensorSuiteSpec& sensors, double plant_dt_s) {
+  if (1.0 / sensors.imu.rate_hz < plant_dt_s * (1.0 - 1e-9)) {
+    throw std::invalid_argument(
+        "sensors.imu.rate_hz = " + std::to_string(sensors.imu.rate_hz) +
+        ": allowed <= 1 / plant_dt_s = " + std::to_string(1.0 / plant_dt_s) +
+        " [Hz] (one sample per plant step at most)");
+  }
+}
+
 NavigationSystem::NavigationSystem(const NavigationSpec& spec, double g_mps2,
                                    const Eigen::Vector3d& start_p_N_m,
                                    const Eigen::Vector3d& start_v_N_mps,
@@ -45,13 +54,7 @@ NavigationSystem::NavigationSystem(const NavigationSpec& spec, double g_mps2,
       filter_(FilterConfigForFlight(spec, g_mps2, start_p_N_m, start_v_N_mps)) {
   if (!(plant_dt_s > 0.0) || !std::isfinite(plant_dt_s))
     throw std::invalid_argument("NavigationSystem: plant_dt_s must be > 0 [s]");
-  const double imu_period = 1.0 / spec.sensors.imu.rate_hz;
-  if (imu_period < plant_dt_s * (1.0 - 1e-9)) {
-    throw std::invalid_argument(
-        "sensors.imu.rate_hz = " + std::to_string(spec.sensors.imu.rate_hz) +
-        ": allowed <= 1 / plant_dt_s = " + std::to_string(1.0 / plant_dt_s) +
-        " [Hz] (one sample per plant step at most)");
-  }
+  RequireImuWithinPlantRate(spec.sensors, plant_dt_s);
   // Held at the start pose, moving at the start velocity, with no acceleration.
   sensors::TruthSample truth;
   truth.q_NB = start_q_NB.normalized();

@@ -47,6 +47,38 @@ controllers::Measurement Measure(double t_s, const vehicle::QuadrotorState& s,
   return m;
 }
 
+// The measurement with sensors (Figure 3.4): the IMU's rates and specific force less the
+// filter's bias estimates for the inner loop, the filter's attitude, position and velocity for
+// the outer one; the rotor speeds are the plant's (the ESCs report them).
+controllers::Measurement Measure(double t_s, const estimation::NavigationOutput& nav,
+                                 const vehicle::QuadrotorState& s) {
+  controllers::Measurement m;
+  m.t_s = t_s;
+  m.p_N_m = nav.p_N_m;
+  m.v_N_mps = nav.v_N_mps;
+  m.q_NB = nav.q_NB.normalized();
+  const vehicle::EulerAngles e = vehicle::EulerFromQuaternion(m.q_NB);
+  m.euler_rad = {e.phi_rad, e.theta_rad, e.psi_rad};
+  m.w_B_radps = nav.w_B_radps;
+  m.omega_radps = s.omega_radps;
+  m.specific_force_B_mps2 = nav.f_B_mps2;
+  return m;
+}
+
+// What the sensors see of the plant at t_s, in the air v_wind_N.
+sensors::TruthSample Truth(double t_s, const vehicle::QuadrotorState& s,
+                           const Eigen::Vector3d& v_wind_N, const vehicle::QuadrotorParams& params,
+                           const vehicle::QuadrotorDerivedParams& derived) {
+  sensors::TruthSample truth;
+  truth.t_s = t_s;
+  truth.p_N_m = s.p_N;
+  truth.v_N_mps = s.v_N;
+  truth.q_NB = s.q_NB.normalized();
+  truth.w_B_radps = s.w_B;
+  truth.f_B_mps2 = vehicle::SpecificForceBody(s, v_wind_N, params, derived);
+  return truth;
+}
+
 bool StateFinite(const vehicle::QuadrotorState& s) {
   return s.p_N.allFinite() && s.v_N.allFinite() && s.q_NB.coeffs().allFinite() &&
          s.w_B.allFinite() && s.omega_radps.allFinite();
@@ -146,6 +178,16 @@ void FlightConfig::Validate() const {
   }
   if (gust_window_s && !(gust_window_s->second >= gust_window_s->first))
     Fail("gust_window_s.end", gust_window_s->second, ">= start", "s");
+  try {
+    navigation.sensors.Validate();
+    if (!navigation.Ideal()) {
+      (void)estimation::FilterConfigForFlight(navigation, plant.g_mps2, initial_p_N_m,
+                                              initial_v_N_mps);
+      estimation::RequireImuWithinPlantRate(navigation.sensors, plant_dt_s);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("flight.") + e.what());
+  }
 }
 
 std::vector<std::string> FlightLogColumns() {
@@ -186,6 +228,28 @@ std::vector<std::string> FlightLogColumns() {
           "payload_on_board"};
 }
 
+std::vector<std::string> EstimationLogColumns() {
+  return {"n_est_m",
+          "e_est_m",
+          "h_est_m",
+          "v_n_est_mps",
+          "v_e_est_mps",
+          "h_dot_est_mps",
+          "phi_est_rad",
+          "theta_est_rad",
+          "psi_est_rad",
+          "position_estimate_error_m",
+          "attitude_estimate_error_deg",
+          "n_3sigma_m",
+          "e_3sigma_m",
+          "h_3sigma_m",
+          "gps_innovation_n_m",
+          "gps_innovation_e_m",
+          "gps_innovation_d_m",
+          "gps_test_ratio",
+          "gps_rejected"};
+}
+
 std::unique_ptr<controllers::FlightController> MakeController(const FlightConfig& config) {
   // The controller knows the plant's rotor limits: it allocates where the motors clamp.
   vehicle::QuadrotorParams model = config.controller_model;
@@ -214,7 +278,11 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   config.Validate();
   FlightResult result;
   result.config = config;
-  result.log = report::TimeSeriesLog(FlightLogColumns());
+  std::vector<std::string> columns = FlightLogColumns();
+  if (!config.navigation.Ideal()) {
+    for (std::string& c : EstimationLogColumns()) columns.push_back(std::move(c));
+  }
+  result.log = report::TimeSeriesLog(columns);
   FlightMetrics& m = result.metrics;
 
   // The plant, with the payload on board from the start (errata 23).
@@ -264,6 +332,15 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
       sim::LoopTiming::FromRates(config.plant_dt_s, config.controller_rate_hz);
   const double omega_max = base.omega_max_radps;
 
+  // The sensors and the filter, aligned at the start pose before t = 0. The filter sees the
+  // plant at the start of every plant step, so the controller at t reads the samples up to
+  // t - plant_dt_s.
+  std::optional<estimation::NavigationSystem> nav;
+  if (!config.navigation.Ideal()) {
+    nav.emplace(config.navigation, params.g_mps2, s0.p_N, s0.v_N, s0.q_NB, 0.0,
+                config.plant_dt_s);
+  }
+
   // Running metrics.
   double sum_sq_error = 0.0, sum_sq_path = 0.0;
   std::size_t n_control = 0, n_saturated = 0;
@@ -288,11 +365,14 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   std::vector<double> row(result.log.columns().size());
   auto controller = [&](double t_s, const vehicle::QuadrotorState& s) {
     if (payload_on_board && t_s >= config.payload->release_time_s) release(t_s);
-    const controllers::Measurement meas = Measure(t_s, s, last_wind_N, params, derived);
+    const controllers::Measurement meas =
+        nav ? Measure(t_s, nav->Output(), s) : Measure(t_s, s, last_wind_N, params, derived);
+    if (nav) nav->AccumulateErrors(Truth(t_s, s, last_wind_N, params, derived));
     guidance::Reference ref;
     if (waypoints) {
+      // The guidance knows where the vehicle is from the controller's measurement.
       std::size_t n_new = 0;
-      ref = waypoints->Update(t_s, s.p_N, s.v_N, &n_new);
+      ref = waypoints->Update(t_s, meas.p_N_m, meas.v_N_mps, &n_new);
       const auto& events = waypoints->events();
       for (std::size_t i = events.size() - n_new; i < events.size(); ++i) {
         const guidance::GuidanceEvent& e = events[i];
@@ -377,6 +457,29 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
       row[c++] = cmd.allocation.AnySaturated() ? 1.0 : 0.0;
       row[c++] = waypoints ? static_cast<double>(waypoints->active_waypoint()) : 0.0;
       row[c++] = payload_on_board ? 1.0 : 0.0;
+      if (nav) {
+        row[c++] = meas.p_N_m.x();
+        row[c++] = meas.p_N_m.y();
+        row[c++] = -meas.p_N_m.z();
+        row[c++] = meas.v_N_mps.x();
+        row[c++] = meas.v_N_mps.y();
+        row[c++] = -meas.v_N_mps.z();
+        for (int i = 0; i < 3; ++i) row[c++] = meas.euler_rad[i];
+        row[c++] = (meas.p_N_m - s.p_N).norm();
+        row[c++] =
+            estimation::AttitudeErrorNed(s.q_NB.normalized(), meas.q_NB).norm() * kRadToDeg;
+        const estimation::DelayedState d = nav->filter().Delayed();
+        for (int i = 0; i < 3; ++i) {
+          const int k = estimation::error_index::kPosition + i;
+          row[c++] = 3.0 * std::sqrt(std::max(d.covariance(k, k), 0.0));
+        }
+        const estimation::AidStatistics& gps =
+            nav->filter().Statistics(estimation::Aid::kGpsPosition);
+        const bool fused = gps.last.t_s >= 0.0;
+        for (int i = 0; i < 3; ++i) row[c++] = fused ? gps.last.value(i) : kNaN;
+        row[c++] = fused ? gps.last.test_ratio : kNaN;
+        row[c++] = static_cast<double>(gps.rejected);
+      }
       result.log.Append(row);
     }
     return ControlOutput{cmd.allocation.omega_cmd_radps};
@@ -386,6 +489,7 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
                   const ControlOutput& out) {
     const env::WindSample air = wind.Step(t_s, s.p_N, s.v_N, dt_s);
     last_wind_N = air.v_wind_N;
+    if (nav) nav->Step(Truth(t_s, s, air.v_wind_N, params, derived));
     return sim::StepPlantRk4(s, t_s, dt_s, {out.omega_cmd_radps, air.v_wind_N}, params,
                              derived);
   };
@@ -450,6 +554,15 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   m.true_mass_final_kg = params.mass_kg;
   m.max_position_error_m = std::max(m.max_position_error_m, m.max_pre_restart_error_m);
   if (waypoints) result.events = waypoints->events();
+  if (nav) {
+    using estimation::Aid;
+    const estimation::NavigationFilter& f = nav->filter();
+    m.estimation_errors = nav->Errors();
+    m.gps_rejected =
+        f.Statistics(Aid::kGpsPosition).rejected + f.Statistics(Aid::kGpsVelocity).rejected;
+    m.baro_rejected = f.Statistics(Aid::kBaro).rejected;
+    m.mag_rejected = f.Statistics(Aid::kMag).rejected;
+  }
   m.completed = m.status == FlightStatus::kOk && (!waypoints || waypoints->completed());
   if (!waypoints && m.completed) m.completion_time_s = loop.t_s;
   if (!m.completed) m.completion_time_s = kNaN;

@@ -359,6 +359,21 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   if (f.config.late_window_start_s) {
     j[LateKey(*f.config.late_window_start_s)] = m.mean_altitude_error_after_m;
   }
+  // What the flight measured with; with sensors, the estimate's errors against the truth (the
+  // tracking errors above are the truth's, whatever the controller was told).
+  j["sensors"] = f.config.navigation.sensors.profile;
+  if (const auto& e = m.estimation_errors) {
+    j["sensors_seed"] = f.config.navigation.sensors.seed;
+    j["max_position_estimate_error_m"] = e->max_position_error_m;
+    j["rms_position_estimate_error_m"] = e->rms_position_error_m;
+    j["max_velocity_estimate_error_mps"] = e->max_velocity_error_mps;
+    j["rms_velocity_estimate_error_mps"] = e->rms_velocity_error_mps;
+    j["max_attitude_estimate_error_deg"] = e->max_attitude_error_deg;
+    j["rms_attitude_estimate_error_deg"] = e->rms_attitude_error_deg;
+    j["gps_rejected"] = m.gps_rejected;
+    j["baro_rejected"] = m.baro_rejected;
+    j["mag_rejected"] = m.mag_rejected;
+  }
   // The controller's design summary (e.g. the ARC-LMI's gains and certified radii).
   nlohmann::json design = f.design.details;
   design["ok"] = f.design.ok;

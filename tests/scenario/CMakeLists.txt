@@ -14,6 +14,7 @@ arclmi_add_test(compare_cli_test SOURCES compare_cli_test.cpp LIBS arclmi_report
 add_dependencies(compare_cli_test arclmi)
 arclmi_add_test(example_mission_test SOURCES example_mission_test.cpp LIBS arclmi_scenario)
 arclmi_add_test(banked_turn_test SOURCES banked_turn_test.cpp LIBS arclmi_scenario)
+arclmi_add_test(sensors_in_loop_test SOURCES sensors_in_loop_test.cpp LIBS arclmi_scenario)
 # The baselines (px4, se3, se3-i, indi) on the shipped missions.
 arclmi_add_test(baseline_missions_test SOURCES baseline_missions_test.cpp
   LIBS arclmi_scenario)

@@ -46,6 +46,10 @@ struct NavigationSpec {
                                                  const Eigen::Vector3d& start_p_N_m,
                                                  const Eigen::Vector3d& start_v_N_mps);
 
+/// Throws std::invalid_argument (naming sensors.imu.rate_hz, its value, the allowed range and the
+/// unit) unless the IMU samples at most once a plant step of plant_dt_s.
+void RequireImuWithinPlantRate(const sensors::SensorSuiteSpec& sensors, double plant_dt_s);
+
 /// Estimation errors against the truth, accumulated over the controller steps of a flight.
 struct EstimationErrors {
   double max_position_error_m = 0.0;  ///< max ||p_hat - p||

@@ -14,6 +14,7 @@
 /// past max_tilt_deg (angle between z_B and down), or when the caller's FlightMonitor says so;
 /// FlightMetrics::status names the reason.
 
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -27,6 +28,7 @@
 #include "arclmi/controllers/controller_entry.hpp"
 #include "arclmi/controllers/flight_controller.hpp"
 #include "arclmi/env/wind_field.hpp"
+#include "arclmi/estimation/navigation_system.hpp"
 #include "arclmi/guidance/waypoints.hpp"
 #include "arclmi/report/time_series_log.hpp"
 #include "arclmi/vehicle/payload.hpp"
@@ -86,6 +88,12 @@ struct FlightConfig {
 
   /// Buildings near the path: the runner reports the smallest distance flown from them.
   std::vector<Building> buildings;
+
+  /// What the controller and the guidance measure with (thesis Figure 3.4): profile `ideal`
+  /// (the default) hands them the true state; `rtk` or `gps` the sensors of that profile and the
+  /// navigation filter (estimation/navigation_system.hpp), aligned at the start pose for the
+  /// estimator's alignment_s before t = 0. The tracking errors stay measured against the truth.
+  estimation::NavigationSpec navigation;
 
   /// [m] the thesis's claimed bound on ||xi_e|| (0.1 delivery, 0.2 inspection; 0 = none): drawn
   /// in the error figure and reported, not enforced.
@@ -157,10 +165,21 @@ struct FlightMetrics {
   double cpu_time_s = 0.0;
   std::size_t waypoints_reached = 0;
   std::size_t waypoints_total = 0;
+  /// With sensors: the estimate the controller was given against the truth, over the controller
+  /// steps, and the measurements each innovation gate rejected. Empty with the ideal profile.
+  std::optional<estimation::EstimationErrors> estimation_errors;
+  std::int64_t gps_rejected = 0;   ///< GPS position and velocity fixes the gates rejected
+  std::int64_t baro_rejected = 0;  ///< barometer observations rejected
+  std::int64_t mag_rejected = 0;   ///< magnetometer observations rejected
 };
 
 /// The column names of FlightResult::log (units in the names).
 [[nodiscard]] std::vector<std::string> FlightLogColumns();
+/// The columns appended to the log of a flight with sensors: the estimate the controller was
+/// given (position, velocity, attitude), its errors against the truth, the filter's 3-sigma
+/// position bounds at its fusion horizon, the last GPS position innovation, its test ratio and
+/// the GPS fixes rejected so far.
+[[nodiscard]] std::vector<std::string> EstimationLogColumns();
 
 /// Result of FlyMission.
 struct FlightResult {
