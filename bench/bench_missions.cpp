@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "arclmi/scenario/missions.hpp"
+#include "arclmi/sensors/sensor_specs.hpp"
 
 namespace {
 
@@ -35,6 +36,19 @@ void BM_PackageDelivery(benchmark::State& state) {
 void BM_BuildingInspection(benchmark::State& state) {
   Fly(state, arclmi::scenario::BuildingInspectionConfig());
 }
+// The same delivery flown on the sensors and the navigation filter (thesis Figure 3.4): the
+// estimator's share of the closed loop is 1 - ideal / these (per CPU second). The 5 s alignment
+// before t = 0 is in the loop's time.
+void BM_PackageDeliveryRtk(benchmark::State& state) {
+  FlightConfig c = arclmi::scenario::PackageDeliveryConfig();
+  c.navigation.sensors = arclmi::sensors::SensorProfile("rtk");
+  Fly(state, c);
+}
+void BM_PackageDeliveryGps(benchmark::State& state) {
+  FlightConfig c = arclmi::scenario::PackageDeliveryConfig();
+  c.navigation.sensors = arclmi::sensors::SensorProfile("gps");
+  Fly(state, c);
+}
 
 // Argument: controller rate [Hz] over the 1 ms plant (1000 = controller every plant step).
 BENCHMARK(BM_PackageDelivery)
@@ -44,5 +58,7 @@ BENCHMARK(BM_PackageDelivery)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildingInspection)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PackageDeliveryRtk)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PackageDeliveryGps)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
