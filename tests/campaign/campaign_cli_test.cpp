@@ -31,22 +31,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using arclmi::testing::Q;
+using arclmi::testing::ReadText;
 using arclmi::testing::RunCli;
 using nlohmann::json;
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Q(const fs::path& p) {
-  std::string q(1, '\'');
-  q += p.string();
-  q += '\'';
-  return q;
-}
 
 // runs.csv without its two timing columns (the last two fields, numbers without commas).
 std::string WithoutTiming(const std::string& csv) {

@@ -16,22 +16,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using arclmi::testing::Q;
+using arclmi::testing::ReadText;
 using arclmi::testing::RunCli;
 using nlohmann::json;
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Q(const fs::path& p) {
-  std::string q(1, '\'');
-  q += p.string();
-  q += '\'';
-  return q;
-}
 
 // A campaign over two grid keys and a drawn one, with crashes (a 0.5 deg tilt limit), flown once
 // for the tests of this file.

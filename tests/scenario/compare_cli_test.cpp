@@ -19,6 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using arclmi::testing::Q;
+using arclmi::testing::ReadText;
 using arclmi::testing::RunCli;
 using nlohmann::json;
 
@@ -31,23 +33,8 @@ json ReadJson(const fs::path& p) {
   return json::parse(in);
 }
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string Shipped(const std::string& name) {
   return std::string(ARCLMI_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
-}
-
-// Shell-quoted path (appended piecewise: GCC 12 warns falsely on "'" + s + "'", -Wrestrict).
-std::string Q(const fs::path& p) {
-  std::string q(1, '\'');
-  q += p.string();
-  q += '\'';
-  return q;
 }
 
 const json* RowOf(const json& table, const std::string& controller, std::uint64_t seed = 0) {

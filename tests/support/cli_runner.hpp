@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 
 namespace arclmi::testing {
@@ -16,6 +17,23 @@ struct CliResult {
   int exit_code;    ///< the process's exit status, -1 if it did not exit normally
   std::string out;  ///< stdout and stderr, interleaved
 };
+
+/// The whole file as bytes ("" if it cannot be read).
+inline std::string ReadText(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A path in single quotes for RunCli (the test paths hold no quote). Appended piecewise: GCC 12
+/// warns falsely on "'" + s + "'" (-Wrestrict).
+inline std::string Q(const std::filesystem::path& p) {
+  std::string q(1, '\'');
+  q += p.string();
+  q += '\'';
+  return q;
+}
 
 /// Runs `arclmi ARGS` (ARGS already shell-quoted where needed) and captures its output.
 inline CliResult RunCli(const std::string& args) {
