@@ -5,6 +5,7 @@ add_executable(arclmi
   cmd_compare.cpp
   cmd_campaign.cpp
   run_support.cpp
+  cli_numbers.cpp
   cmd_wind.cpp
   cmd_report.cpp
   cmd_list.cpp)

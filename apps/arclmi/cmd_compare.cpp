@@ -13,6 +13,7 @@
 #include "arclmi/controllers/registry.hpp"
 #include "arclmi/scenario/comparison.hpp"
 #include "arclmi/scenario/missions.hpp"
+#include "cli_numbers.hpp"
 #include "commands.hpp"
 #include "run_support.hpp"
 
@@ -32,15 +33,16 @@ struct Base {
   std::string name;
   scenario::FlightConfig flight;
   std::vector<std::string> file_controllers;
+  bool from_file = false;
 };
 
 std::optional<Base> LoadBase(const std::string& who, const std::string& mission) {
   for (const scenario::BuiltInMission& m : scenario::BuiltInMissions()) {
-    if (m.name == mission) return Base{m.name, m.config(), {}};
+    if (m.name == mission) return Base{m.name, m.config(), {}, false};
   }
   std::optional<config::MissionFile> file = LoadMissionFileOrReport(who, mission);
   if (!file) return std::nullopt;
-  Base b{file->name, file->flights.front(), {}};
+  Base b{file->name, file->flights.front(), {}, true};
   if (file->flights.size() > 1) {
     for (const scenario::FlightConfig& f : file->flights)
       b.file_controllers.push_back(f.controller);
@@ -65,7 +67,10 @@ void RegisterCompareCommand(CLI::App& app) {
                   "mission (" +
                       builtin + ") [path or name]")
       ->required();
-  cmd->add_option("--out", f->output.out, "Output directory (replaced atomically) [path]")
+  cmd->add_option("--out", f->output.out,
+                  "Output directory [path]: new, empty, or earlier results of arclmi (replaced as "
+                  "a whole when complete); anything else is refused (README \"Output "
+                  "directories\")")
       ->required();
   cmd->add_option("--controllers", f->controllers,
                   "Controllers to fly, comma-separated, distinct, in table order: " +
@@ -78,11 +83,12 @@ void RegisterCompareCommand(CLI::App& app) {
                   "Dryden turbulence seeds, comma-separated, distinct [-]: every controller flies "
                   "every seed (needs turbulence in the mission's wind); default: the mission's "
                   "own wind, one flight per controller")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(Seed());
   f->output.payload =
       cmd->add_option("--payload-kg", f->output.payload_kg,
                       "Payload mass [kg], >= 0, for every flight (default: the mission's)")
-          ->check(CLI::Range(0.0, 1000.0));
+          ->check(NumberIn(0.0, 1000.0, "kg"));
   cmd->add_flag("--no-plots", f->output.no_plots, "Skip the PNG figures (default: write them)");
   cmd->add_flag("--no-report", f->output.no_report,
                 "Skip the report.html files (default: write them)");
@@ -90,7 +96,8 @@ void RegisterCompareCommand(CLI::App& app) {
                 "Also write log.mat (MATLAB/Octave) beside every log.csv; default: off");
   cmd->footer(
       "Exit status: 0 every flight completed, 1 a flight crashed or was infeasible (the results "
-      "are still written), 2 bad flags, 3 bad mission file, 4 I/O error, 130/143 interrupted.");
+      "are still written), 2 bad flags or a refused --out, 3 bad mission file, 4 I/O error or "
+      "--out busy, 130/143 interrupted.");
   cmd->callback([f] {
     const std::string who = "arclmi compare";
     std::optional<Base> base = LoadBase(who, f->mission);
@@ -113,10 +120,14 @@ void RegisterCompareCommand(CLI::App& app) {
     const scenario::MissionRunOptions options = f->output.Options();
     const std::string name = base->name;
     auto flight = std::make_shared<scenario::FlightConfig>(base->flight);
-    RunAndReport(who + " " + name, name, options,
-                 [name, flight, plan](const scenario::MissionRunOptions& o) {
-                   return scenario::RunComparison(name, *flight, plan, o);
-                 });
+    std::vector<std::filesystem::path> inputs;
+    if (base->from_file) inputs.push_back(f->mission);
+    RunAndReport(
+        who + " " + name, name, options,
+        [name, flight, plan](const scenario::MissionRunOptions& o) {
+          return scenario::RunComparison(name, *flight, plan, o);
+        },
+        inputs);
     if (PendingExitCode() == kExitOk || PendingExitCode() == kExitRunFailed)
       std::cout << "table: " << (std::filesystem::path(f->output.out) / "comparison.md").string()
                 << "\n";

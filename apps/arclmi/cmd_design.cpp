@@ -1,6 +1,9 @@
 // arclmi design FILE.yaml [--json]: Lemma 2.1.1 for a polytope file (docs/lmi.md).
 // Exit 0 only for a verified optimal design; 1 infeasible / not verified / solver trouble,
 // 3 malformed file, 4 unreadable file. One-line reason on stderr for every failure.
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -157,29 +160,28 @@ struct DesignArgs {
 
 int RunDesign(const DesignArgs& args) {
   const std::filesystem::path path(args.file);
-  {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) {
-      std::cerr << "arclmi design: cannot read " << args.file << ": no such file\n";
-      return kExitIoError;
-    }
-    if (std::filesystem::is_directory(path, ec)) {
-      std::cerr << "arclmi design: cannot read " << args.file << ": is a directory\n";
-      return kExitIoError;
-    }
-    std::ifstream probe(path);
-    if (!probe) {
-      std::cerr << "arclmi design: cannot read " << args.file
-                << ": permission denied or I/O error\n";
-      return kExitIoError;
-    }
-  }
   config::PolytopeFile file;
   try {
-    file = config::LoadPolytopeFile(path);
+    file = config::LoadPolytopeFile(path);  // one open: a FIFO or a pipe works
+  } catch (const config::FileReadError& e) {
+    std::cerr << "arclmi design: " << e.what() << "\n";
+    return e.too_large() ? kExitBadInput : kExitIoError;
   } catch (const config::ConfigError& e) {
     std::cerr << "arclmi design: " << e.what() << "\n";
     return kExitBadInput;
+  }
+  // On a terminal: a line per CSDP solve (a large problem takes minutes; README "Limits").
+  if (isatty(STDERR_FILENO) != 0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double vertices = std::ldexp(1.0, static_cast<int>(file.system.uncertain.size()));
+    file.options.progress = [t0, vertices, &file](int solve, double scale) {
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr,
+                   "arclmi design: CSDP solve %d (S >= %.3g I; %d states, %.0f vertices), %.0f s "
+                   "so far\n",
+                   solve, scale, file.system.n(), vertices, s);
+    };
   }
   lmi::SynthesisResult r;
   try {

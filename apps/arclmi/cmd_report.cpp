@@ -1,9 +1,13 @@
 // arclmi report DIR: (re)writes DIR/report.html from DIR/log.csv and DIR/summary.json.
+// Exit 0 written, 3 a malformed or empty log.csv, a summary.json that is not an object, a log
+// beyond the limits (README "Limits"), 4 unreadable or unwritable, 130/143 interrupted.
 #include <filesystem>
 #include <iostream>
 #include <string>
 
 #include "arclmi/report/html_report.hpp"
+#include "arclmi/report/interrupt.hpp"
+#include "cli_numbers.hpp"
 #include "commands.hpp"
 
 namespace arclmi::app {
@@ -21,14 +25,18 @@ void RegisterReportCommand(CLI::App& app) {
          "--max-points", *max_points,
          "most samples drawn per trace [count]; longer traces keep each interval's min and max")
       ->default_val(*max_points)
-      ->check(CLI::Range(std::size_t{4}, std::size_t{10'000'000}));
+      ->check(IntegerIn(4, 10'000'000, "count"));
   cmd->callback([dir, max_points] {
     report::HtmlReportOptions options;
     options.max_points_per_trace = *max_points;
+    report::StopSignals signals;  // a stop leaves report.html as it was
     try {
       const auto out = report::WriteHtmlReport(*dir, options);
       std::cout << out.string() << "\n";
       PendingExitCode() = kExitOk;
+    } catch (const report::Interrupted& e) {
+      std::cerr << "arclmi report: " << e.what() << "; " << *dir << "/report.html unchanged\n";
+      PendingExitCode() = 128 + e.signal();
     } catch (const report::ReportIoError& e) {
       std::cerr << "arclmi report: " << e.what() << "\n";
       PendingExitCode() = kExitIoError;

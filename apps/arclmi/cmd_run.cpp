@@ -2,9 +2,10 @@
 // Missions are rows of kMissions (name -> flags + runner); the quadrotor missions
 // package-delivery, controller-comparison and building-inspection are added as rows.
 // Exit 0 for a completed run, 1 if the run failed (design infeasible, crashed; the results are
-// still committed), 2 bad flags, 4 if the output cannot be written, 5 internal error, 128 + the
-// signal number (130 SIGINT, 143 SIGTERM) for an interrupted quadrotor run (only the staging
-// directory .NAME.partial is left). Progress goes to stderr when it is a terminal.
+// still committed), 2 bad flags or a refused --out (README "Output directories"), 4 if the output
+// cannot be written or another run is writing it, 5 internal error, 128 + the signal number (130
+// SIGINT, 143 SIGTERM) for an interrupted run (only the staging directory .NAME.partial-* is
+// left). Progress goes to stderr when it is a terminal.
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -17,11 +18,18 @@
 #include "arclmi/config/mission_file.hpp"
 #include "arclmi/scenario/manipulator.hpp"
 #include "arclmi/scenario/missions.hpp"
+#include "arclmi/report/interrupt.hpp"
+#include "arclmi/report/output_directory.hpp"
+#include "cli_numbers.hpp"
 #include "commands.hpp"
 #include "run_support.hpp"
 
 namespace arclmi::app {
 namespace {
+
+constexpr const char* kOutHelp =
+    "Output directory [path]: new, empty, or earlier results of arclmi (replaced as a whole "
+    "when the run is complete); anything else is refused (README \"Output directories\")";
 
 // ------------------------------------------------------------------ manipulator (Section 2.3)
 
@@ -44,29 +52,28 @@ void AddManipulatorMission(CLI::App& run) {
       "Single-link manipulator of thesis Section 2.3 under ARC-LMI: K synthesised from the "
       "polytope (2.52)-(2.54) by Lemma 2.1.1, 25 s with the switching disturbance until 15 s. "
       "Writes log.csv, summary.json, report.html and figures 2.2-2.4 into --out.");
-  cmd->add_option("--out", flags->out_dir, "Output directory (replaced atomically) [path]")
-      ->required();
+  cmd->add_option("--out", flags->out_dir, kOutHelp)->required();
   cmd->add_option("--alpha", flags->options.alpha_per_s,
                   "Decay rate alpha of the LMI design [1/s], > 0")
       ->default_val(defaults.alpha_per_s)
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber("1/s"));
   cmd->add_option("--epsilon", flags->options.epsilon,
                   "eps of the tanh smoothing (2.32)-(2.33) [rad/s * N m], > 0; the certified "
                   "radius is sqrt(eps / (lambda_min(P) alpha))")
       ->default_val(defaults.epsilon)
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber("rad/s N m"));
   cmd->add_option("--dt-s", flags->options.dt_s,
                   "Control period = RK4 step, control held over it [s], in (0, 0.01]")
       ->default_val(defaults.dt_s)
-      ->check(CLI::Range(1e-7, 1e-2));
+      ->check(NumberIn(1e-7, 1e-2, "s"));
   cmd->add_option("--duration-s", flags->options.duration_s, "Simulated time [s], > 0")
       ->default_val(defaults.duration_s)
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber("s"));
   cmd->add_option("--log-every", flags->options.log_every_steps,
                   "Write every N-th control step to log.csv [-], >= 1 (the summary and the "
                   "bound check use every step; 10 gives a 1 MB log instead of 9 MB)")
       ->default_val(defaults.log_every_steps)
-      ->check(CLI::PositiveNumber);
+      ->check(IntegerIn(1, 100'000'000, "steps"));
   cmd->add_flag("--no-robust", flags->no_robust,
                 "Turn the robust term u_r off (the thesis's direct adaptive comparison); "
                 "default: on");
@@ -84,6 +91,9 @@ void AddManipulatorMission(CLI::App& run) {
     o.robust_term = !flags->no_robust;
     o.adaptation = !flags->no_adaptation;
     o.locate_disturbance_switches = !flags->no_locate;
+    const std::string who = "arclmi run manipulator";
+    if (!CheckOutOrReport(who, flags->out_dir)) return;
+    report::StopSignals signals;
     scenario::ManipulatorResult result;
     try {
       result = scenario::RunManipulator(o);
@@ -92,11 +102,31 @@ void AddManipulatorMission(CLI::App& run) {
       PendingExitCode() = kExitUsage;
       return;
     }
+    if (const int sig = report::StopSignal(); sig != 0) {
+      std::cerr << who << ": interrupted by " << report::SignalName(sig)
+                << " during the simulation; nothing written\n";
+      PendingExitCode() = 128 + sig;
+      return;
+    }
     std::vector<std::string> warnings;
     try {
       warnings = scenario::WriteManipulatorRun(result, flags->out_dir,
                                                {!flags->no_plots, !flags->no_report, flags->mat});
+    } catch (const report::OutputRefused& e) {
+      std::cerr << who << ": " << e.what() << "\n";
+      PendingExitCode() = kExitUsage;
+      return;
+    } catch (const report::OutputBusy& e) {
+      std::cerr << who << ": " << e.what() << "\n";
+      PendingExitCode() = kExitIoError;
+      return;
     } catch (const std::exception& e) {
+      if (const int sig = report::StopSignal(); sig != 0) {
+        std::cerr << who << ": interrupted by " << report::SignalName(sig) << " (" << e.what()
+                  << "); nothing committed to " << flags->out_dir << "\n";
+        PendingExitCode() = 128 + sig;
+        return;
+      }
       std::cerr << "arclmi run manipulator: cannot write " << flags->out_dir << ": " << e.what()
                 << "\n";
       PendingExitCode() = kExitIoError;
@@ -134,7 +164,7 @@ void AddBuiltInMission(CLI::App& run, const scenario::BuiltInMission& mission) {
   auto* cmd = run.add_subcommand(mission.name, mission.description +
                                                    ". Writes log.csv, summary.json, report.html "
                                                    "and figures into --out (docs/missions.md).");
-  cmd->add_option("--out", *out, "Output directory (replaced atomically) [path]")->required();
+  cmd->add_option("--out", *out, kOutHelp)->required();
   cmd->add_flag("--no-plots", *no_plots, "Skip the PNG figures (default: write them)");
   cmd->add_flag("--no-report", *no_report, "Skip report.html (default: write it)");
   cmd->add_flag("--mat", options->mat,
@@ -144,10 +174,11 @@ void AddBuiltInMission(CLI::App& run, const scenario::BuiltInMission& mission) {
       cmd->add_option("--payload-kg", *payload_kg,
                       "Payload mass [kg], >= 0, replacing the mission's (default: the mission's; "
                       "a payload the rotors cannot lift makes the run crash)")
-          ->check(CLI::Range(0.0, 1000.0));
+          ->check(NumberIn(0.0, 1000.0, "kg"));
   if (mission.name == "building-inspection") {
-    cmd->add_option("--seed", options->seed, "Seed of the Dryden turbulence [-]")
-        ->default_val(scenario::kDefaultInspectionSeed);
+    cmd->add_option("--seed", options->seed, "Seed of the Dryden turbulence [-], 0 to 2^64 - 1")
+        ->default_val(scenario::kDefaultInspectionSeed)
+        ->check(Seed());
   }
   const std::string name = mission.name;
   const auto runner = mission.run;
@@ -177,8 +208,7 @@ void AddMissionFileMode(CLI::App& run) {
   auto f = std::make_shared<FileFlags>();
   run.add_option("MISSION_FILE", f->file,
                  "Mission file (YAML; scenarios/*.yaml are the shipped missions) [path]");
-  run.add_option("--out", f->output.out,
-                 "With MISSION_FILE: output directory (replaced atomically) [path]");
+  run.add_option("--out", f->output.out, std::string("With MISSION_FILE: ") + kOutHelp);
   run.add_flag("--no-plots", f->output.no_plots, "With MISSION_FILE: skip the PNG figures");
   run.add_flag("--no-report", f->output.no_report, "With MISSION_FILE: skip report.html");
   run.add_flag("--mat", f->output.mat,
@@ -186,10 +216,11 @@ void AddMissionFileMode(CLI::App& run) {
   f->output.payload =
       run.add_option("--payload-kg", f->output.payload_kg,
                      "With MISSION_FILE: payload mass [kg], >= 0, replacing the file's")
-          ->check(CLI::Range(0.0, 1000.0));
+          ->check(NumberIn(0.0, 1000.0, "kg"));
   auto* seed = run.add_option("--seed", f->seed,
                               "With MISSION_FILE: Dryden seed [-], replacing the file's (needs "
-                              "turbulence in its wind:)");
+                              "turbulence in its wind:)")
+                  ->check(Seed());
   CLI::App* self = &run;
   run.callback([f, seed, self] {
     if (!self->get_subcommands().empty()) return;  // a built-in mission ran
@@ -220,9 +251,13 @@ void AddMissionFileMode(CLI::App& run) {
     const scenario::MissionRunOptions options = f->output.Options();
     auto flights = std::make_shared<std::vector<scenario::FlightConfig>>(mission.flights);
     const std::string name = mission.name;
-    RunAndReport(who, name, options, [flights, name](const scenario::MissionRunOptions& o) {
-      return scenario::RunFlights(name, *flights, o);
-    });
+    const std::vector<std::filesystem::path> inputs = {f->file};
+    RunAndReport(
+        who, name, options,
+        [flights, name](const scenario::MissionRunOptions& o) {
+          return scenario::RunFlights(name, *flights, o);
+        },
+        inputs);
   });
 }
 

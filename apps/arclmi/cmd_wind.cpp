@@ -1,7 +1,15 @@
 // arclmi wind FILE.yaml --out DIR: the air a vehicle hovering at a fixed altitude meets
 // (docs/wind.md). Writes DIR/wind.csv, DIR/summary.json and DIR/wind.png through a staged
-// directory, so DIR is complete or untouched. Exit 0 ok, 2 bad flags, 3 bad wind file, 4 I/O.
+// directory, so DIR is complete or untouched. Exit 0 ok, 2 bad flags or a refused --out, 3 bad
+// wind file, 4 I/O or --out busy, 130/143 interrupted.
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <iomanip>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -18,12 +26,17 @@
 #include "arclmi/report/gnuplot.hpp"
 #include "arclmi/report/output_directory.hpp"
 #include "arclmi/report/time_series_log.hpp"
+#include "arclmi/report/interrupt.hpp"
+#include "cli_numbers.hpp"
 #include "commands.hpp"
+#include "run_support.hpp"
 
 namespace arclmi::app {
 namespace {
 
-constexpr double kMaxSamples = 2e7;  // keeps the CSV below a few GB
+// Most samples (README "Limits"): wind.csv is written row by row (memory stays flat), about
+// 300 bytes a row with the rates, so at most ~3 GB of disk and a few minutes.
+constexpr std::uint64_t kMaxSamples = 10'000'000;
 
 struct WindArgs {
   std::string file;
@@ -90,25 +103,24 @@ int RunWind(const WindArgs& a) {
               << "; allowed: 0 < dt <= duration [s]\n";
     return kExitUsage;
   }
-  const double samples = std::floor(a.duration_s / a.dt_s + 1e-9) + 1.0;
-  if (samples > kMaxSamples) {
-    std::cerr << "arclmi wind: " << samples << " samples (--duration-s / --dt-s) exceed the limit "
-              << kMaxSamples << "; use a larger --dt-s\n";
+  const double samples_d = std::floor(a.duration_s / a.dt_s + 1e-9) + 1.0;
+  if (!(samples_d <= static_cast<double>(kMaxSamples))) {
+    std::ostringstream msg;
+    msg << std::setprecision(17) << samples_d;
+    std::cerr << "arclmi wind: --duration-s " << a.duration_s << " / --dt-s " << a.dt_s << " gives "
+              << msg.str() << " samples; the limit is " << kMaxSamples
+              << " (README \"Limits\"); use a larger --dt-s or a shorter --duration-s\n";
     return kExitUsage;
   }
   const std::filesystem::path path(a.file);
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    std::cerr << "arclmi wind: cannot read " << a.file << ": no such file\n";
-    return kExitIoError;
-  }
-  if (std::filesystem::is_directory(path, ec)) {
-    std::cerr << "arclmi wind: cannot read " << a.file << ": is a directory\n";
-    return kExitIoError;
-  }
+  const std::vector<std::filesystem::path> inputs = {path};
+  if (!CheckOutOrReport("arclmi wind", a.out, inputs)) return PendingExitCode();
   env::WindFieldOptions options;
   try {
-    options = config::LoadWindFile(path);
+    options = config::LoadWindFile(path);  // one open: a FIFO works
+  } catch (const config::FileReadError& e) {
+    std::cerr << "arclmi wind: " << e.what() << "\n";
+    return e.too_large() ? kExitBadInput : kExitIoError;
   } catch (const config::ConfigError& e) {
     std::cerr << "arclmi wind: " << e.what() << "\n";
     return kExitBadInput;
@@ -127,16 +139,54 @@ int RunWind(const WindArgs& a) {
   if (rates) {
     for (const char* c : {"turb_p_rps", "turb_q_rps", "turb_r_rps"}) cols.emplace_back(c);
   }
-  report::TimeSeriesLog log(cols);
-  const auto n = static_cast<std::size_t>(samples);
-  log.Reserve(n);
+  const auto n = static_cast<std::size_t>(samples_d);
+  report::StopSignals signals;
+  std::optional<report::StagedDirectory> dir;  // claimed before the work, committed at the end
+  std::optional<report::CsvWriter> csv;
+  try {
+    dir.emplace(a.out, inputs);
+    csv.emplace(dir->path() / "wind.csv", cols);
+  } catch (const report::OutputRefused& e) {
+    std::cerr << "arclmi wind: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const report::OutputBusy& e) {
+    std::cerr << "arclmi wind: " << e.what() << "\n";
+    return kExitIoError;
+  } catch (const std::exception& e) {
+    std::cerr << "arclmi wind: cannot write " << a.out << ": " << e.what() << "\n";
+    return kExitIoError;
+  }
+  // An interruption or a failed write ends here: nothing committed, the staging directory named.
+  auto fail = [&](const std::exception& e) {
+    csv.reset();
+    if (const int sig = report::StopSignal(); sig != 0) {
+      dir->Abort(std::string("interrupted by ") + report::SignalName(sig));
+      std::cerr << "arclmi wind: interrupted by " << report::SignalName(sig)
+                << "; nothing committed to " << a.out << "; partial results (not results) in "
+                << dir->path().string() << "\n";
+      return 128 + sig;
+    }
+    std::cerr << "arclmi wind: cannot write " << a.out << ": " << e.what()
+              << "; partial files (not results) in " << dir->path().string() << "\n";
+    return static_cast<int>(kExitIoError);
+  };
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  auto last_shown = std::chrono::steady_clock::now();
   // Hovering in place over flat ground: p_N = [0 0 -H], v_N = 0.
   const Eigen::Vector3d p_N(0.0, 0.0, -a.altitude_m);
   const Eigen::Vector3d v_N = Eigen::Vector3d::Zero();
   Moments wind[3], turb[3];
   Moments airspeed;
   std::vector<double> row(cols.size());
+  try {
   for (std::size_t k = 0; k < n; ++k) {
+    if (k % 4096 == 0) {
+      report::ThrowIfInterrupted("sampling the air");
+      if (tty && std::chrono::steady_clock::now() - last_shown > std::chrono::milliseconds(100)) {
+        last_shown = std::chrono::steady_clock::now();
+        std::fprintf(stderr, "\rarclmi wind: %3.0f %%\033[K", 100.0 * k / n);
+      }
+    }
     const double t = static_cast<double>(k) * a.dt_s;
     const env::WindSample s = field->Step(t, p_N, v_N, a.dt_s);
     row[0] = t;
@@ -152,8 +202,14 @@ int RunWind(const WindArgs& a) {
     if (rates) {
       for (int i = 0; i < 3; ++i) row[11 + i] = s.w_turbulence_N(i);
     }
-    log.Append(row);
+    csv->Append(row);
   }
+  csv->Close();
+  } catch (const std::exception& e) {
+    if (tty) std::fprintf(stderr, "\r\033[K");
+    return fail(e);
+  }
+  if (tty) std::fprintf(stderr, "\r\033[K");
 
   nlohmann::json summary;
   summary["file"] = a.file;
@@ -203,20 +259,20 @@ int RunWind(const WindArgs& a) {
   }
 
   try {
-    report::StagedDirectory dir(a.out);
-    log.WriteCsv(dir.path() / "wind.csv");
-    report::WriteJsonFile(dir.path() / "summary.json", summary);
+    report::WriteJsonFile(dir->path() / "summary.json", summary);
     if (!a.no_plots) {
       if (report::GnuplotAvailable()) {
-        report::RunGnuplot(PlotScript(rates), dir.path());
+        report::RunGnuplot(PlotScript(rates), dir->path());
       } else {
         std::cerr << "arclmi wind: warning: gnuplot not found, no wind.png written\n";
       }
     }
-    dir.Commit();
+    dir->Commit();
+  } catch (const report::OutputRefused& e) {
+    std::cerr << "arclmi wind: " << e.what() << "\n";
+    return kExitUsage;
   } catch (const std::exception& e) {
-    std::cerr << "arclmi wind: cannot write " << a.out << ": " << e.what() << "\n";
-    return kExitIoError;
+    return fail(e);
   }
   std::cout << "arclmi wind: " << n << " samples written to " << a.out << "\n";
   return kExitOk;
@@ -237,16 +293,20 @@ void RegisterWindCommand(CLI::App& app) {
          "YAML file: a scenario with a top-level 'wind:' key, or a file that is just the "
          "wind section (keys constant, turbulence, gusts, airspeed_floor_mps; docs/wind.md)")
       ->required();
-  cmd->add_option("--out", args->out, "output directory (replaced as a whole when complete)")
+  cmd->add_option("--out", args->out,
+                  "output directory [path]: new, empty, or earlier results of arclmi (replaced as "
+                  "a whole when complete); anything else is refused (README \"Output "
+                  "directories\")")
       ->required();
-  cmd->add_option("--duration-s", args->duration_s, "sampled duration [s]")
-      ->check(CLI::PositiveNumber)
+  cmd->add_option("--duration-s", args->duration_s, "sampled duration [s], > 0")
+      ->check(PositiveNumber("s"))
       ->capture_default_str();
-  cmd->add_option("--dt-s", args->dt_s, "sample step [s]; the air is held over each step")
-      ->check(CLI::PositiveNumber)
+  cmd->add_option("--dt-s", args->dt_s,
+                  "sample step [s], > 0; the air is held over each step; at most 1e7 samples")
+      ->check(PositiveNumber("s"))
       ->capture_default_str();
   cmd->add_option("--altitude-m", args->altitude_m, "height above flat ground [m]")
-      ->check(CLI::Range(0.0, 30000.0))
+      ->check(NumberIn(0.0, 30000.0, "m"))
       ->capture_default_str();
   cmd->add_flag("--no-plots", args->no_plots, "do not run gnuplot (no wind.png)");
   cmd->callback([args] {

@@ -12,39 +12,14 @@
 #include <memory>
 #include <stdexcept>
 
+#include "arclmi/report/interrupt.hpp"
+#include "arclmi/report/output_directory.hpp"
 #include "commands.hpp"
 
 namespace arclmi::app {
 namespace {
 
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void OnStopSignal(int sig) { g_signal = sig; }
-
-}  // namespace
-
-StopSignals::StopSignals() {
-  g_signal = 0;
-  struct sigaction sa {};
-  sa.sa_handler = OnStopSignal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;
-  sigaction(SIGINT, &sa, &old_int_);
-  sigaction(SIGTERM, &sa, &old_term_);
-}
-
-StopSignals::~StopSignals() {
-  sigaction(SIGINT, &old_int_, nullptr);
-  sigaction(SIGTERM, &old_term_, nullptr);
-}
-
-const volatile std::sig_atomic_t& StopSignal() { return g_signal; }
-
-namespace {
-
-// ------------------------------------------------------------------ interruption and progress
-
-const char* SignalName(int sig) { return sig == SIGTERM ? "SIGTERM" : "SIGINT"; }
+// ------------------------------------------------------------------ progress
 
 // A one-line `\r` percentage of simulated time on stderr, at most 10 updates per wall second,
 // only when stderr is a terminal. Returns false (abort) once a stop signal arrived.
@@ -52,7 +27,7 @@ class ProgressLine {
  public:
   explicit ProgressLine(std::string name) : name_(std::move(name)), tty_(isatty(STDERR_FILENO)) {}
   bool operator()(const scenario::RunProgress& p) {
-    if (g_signal != 0) return false;
+    if (report::StopSignal() != 0) return false;
     if (!tty_) return true;
     const auto now = std::chrono::steady_clock::now();
     if (shown_ && now - last_ < std::chrono::milliseconds(100)) return true;
@@ -76,19 +51,29 @@ class ProgressLine {
   std::chrono::steady_clock::time_point last_{};
 };
 
-// Runs a quadrotor mission with the progress line and the stop signals, prints its message and
-// sets the exit code (0 completed, 1 failed, 4 I/O, 5 internal, 128 + signal interrupted).
 }  // namespace
 
 void RunAndReport(
     const std::string& who, const std::string& name, scenario::MissionRunOptions options,
-    const std::function<scenario::MissionRunReport(const scenario::MissionRunOptions&)>& runner) {
-  StopSignals signals;
+    const std::function<scenario::MissionRunReport(const scenario::MissionRunOptions&)>& runner,
+    std::span<const std::filesystem::path> inputs) {
+  if (!CheckOutOrReport(who, options.out_dir, inputs)) return;
+  report::StopSignals signals;
   auto progress = std::make_shared<ProgressLine>(name);
   options.progress = [progress](const scenario::RunProgress& p) { return (*progress)(p); };
   scenario::MissionRunReport report;
   try {
     report = runner(options);
+  } catch (const report::OutputRefused& e) {
+    progress->Clear();
+    std::cerr << who << ": " << e.what() << "\n";
+    PendingExitCode() = kExitUsage;
+    return;
+  } catch (const report::OutputBusy& e) {
+    progress->Clear();
+    std::cerr << who << ": " << e.what() << "\n";
+    PendingExitCode() = kExitIoError;
+    return;
   } catch (const std::invalid_argument& e) {
     progress->Clear();
     std::cerr << who << ": " << e.what() << "\n";
@@ -96,10 +81,10 @@ void RunAndReport(
     return;
   } catch (const std::exception& e) {
     progress->Clear();
-    if (g_signal != 0) {  // e.g. gnuplot killed by the same Ctrl-C
-      std::cerr << who << ": interrupted by " << SignalName(g_signal) << " (" << e.what()
+    if (const int sig = report::StopSignal(); sig != 0) {  // e.g. gnuplot stopped by the signal
+      std::cerr << who << ": interrupted by " << report::SignalName(sig) << " (" << e.what()
                 << "); nothing committed to " << options.out_dir.string() << "\n";
-      PendingExitCode() = 128 + g_signal;
+      PendingExitCode() = 128 + sig;
       return;
     }
     std::cerr << who << ": cannot write " << options.out_dir.string() << ": " << e.what() << "\n";
@@ -109,13 +94,25 @@ void RunAndReport(
   progress->Clear();
   for (const auto& w : report.warnings) std::cerr << who << ": warning: " << w << "\n";
   if (!report.committed) {
-    const int sig = g_signal != 0 ? g_signal : SIGINT;
-    std::cerr << who << ": interrupted by " << SignalName(sig) << "\n" << report.message;
+    const int sig = report::StopSignal() != 0 ? report::StopSignal() : SIGINT;
+    std::cerr << who << ": interrupted by " << report::SignalName(sig) << "\n" << report.message;
     PendingExitCode() = 128 + sig;
     return;
   }
   (report.ok ? std::cout : std::cerr) << report.message;
   PendingExitCode() = report.ok ? kExitOk : kExitRunFailed;
+}
+
+bool CheckOutOrReport(const std::string& who, const std::filesystem::path& out,
+                      std::span<const std::filesystem::path> inputs) {
+  try {
+    (void)report::CheckOutputTarget(out, inputs);
+    return true;
+  } catch (const report::OutputRefused& e) {
+    std::cerr << who << ": " << e.what() << "\n";
+    PendingExitCode() = kExitUsage;
+    return false;
+  }
 }
 
 scenario::MissionRunOptions RunOutputFlags::Options() const {
@@ -130,7 +127,8 @@ scenario::MissionRunOptions RunOutputFlags::Options() const {
 
 std::optional<config::MissionFile> LoadMissionFileOrReport(const std::string& who,
                                                            const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {  // a stat, not an open: the file is opened once
     const std::string ext = std::filesystem::path(path).extension().string();
     if (ext != ".yaml" && ext != ".yml") {  // a mistyped mission name, not a file
       std::cerr << who << ": unknown mission '" << path
@@ -144,6 +142,10 @@ std::optional<config::MissionFile> LoadMissionFileOrReport(const std::string& wh
   }
   try {
     return config::LoadMissionFile(path);
+  } catch (const config::FileReadError& e) {
+    std::cerr << who << ": " << e.what() << "\n";
+    PendingExitCode() = e.too_large() ? kExitBadInput : kExitIoError;
+    return std::nullopt;
   } catch (const config::ConfigError& e) {
     std::cerr << who << ": " << e.what() << "\n";
     PendingExitCode() = kExitBadInput;

@@ -4,35 +4,29 @@
 /// quadrotor mission runner with both and turning its report into a message and an exit code,
 /// and reading a mission file with the documented exit codes.
 
-#include <signal.h>
-
 #include <csignal>
+#include <filesystem>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "arclmi/config/mission_file.hpp"
+#include "arclmi/report/interrupt.hpp"
 #include "arclmi/scenario/missions.hpp"
 
 namespace arclmi::app {
 
 /// While alive, SIGINT and SIGTERM set StopSignal() to the signal's number instead of killing
 /// the process (SA_RESETHAND: a second one kills at once); the old handlers come back after.
-class StopSignals {
- public:
-  StopSignals();
-  ~StopSignals();
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
-/// The signal that arrived under StopSignals (0: none).
-[[nodiscard]] const volatile std::sig_atomic_t& StopSignal();
+/// The one of report/interrupt.hpp, so that gnuplot's wait, the writers and the commit see it.
+using report::StopSignals;
+/// The signal that arrived under StopSignals (0: none), as a flag a loop can poll.
+[[nodiscard]] inline const volatile std::sig_atomic_t& StopSignal() {
+  return report::StopSignalFlag();
+}
 
 /// The output flags of a quadrotor run from a file or of a comparison: --out, --no-plots,
 /// --no-report, --mat, --payload-kg (registered by each command with its own help text).
@@ -45,17 +39,26 @@ struct RunOutputFlags {
   [[nodiscard]] scenario::MissionRunOptions Options() const;
 };
 
-/// Runs `runner(options)` with a progress line on a terminal and SIGINT / SIGTERM turned into an
+/// Checks --out against the output contract (report/output_directory.hpp) with the command's
+/// input files; on refusal prints why and sets exit 2. Before any work.
+[[nodiscard]] bool CheckOutOrReport(const std::string& who, const std::filesystem::path& out,
+                                    std::span<const std::filesystem::path> inputs = {});
+
+/// Checks --out (CheckOutOrReport, `inputs` are the mission file if any), then runs
+/// `runner(options)` with a progress line on a terminal and SIGINT / SIGTERM turned into an
 /// abort (the run keeps its staging directory), prints its message to stdout (completed) or
-/// stderr, and sets the exit code: 0 completed, 1 failed (results committed), 4 I/O, 5 internal,
-/// 128 + signal when interrupted. `who` prefixes every message ("arclmi run NAME").
+/// stderr, and sets the exit code: 0 completed, 1 failed (results committed), 2 --out refused,
+/// 4 I/O or --out busy, 5 internal, 128 + signal when interrupted. `who` prefixes every message
+/// ("arclmi run NAME").
 void RunAndReport(
     const std::string& who, const std::string& name, scenario::MissionRunOptions options,
-    const std::function<scenario::MissionRunReport(const scenario::MissionRunOptions&)>& runner);
+    const std::function<scenario::MissionRunReport(const scenario::MissionRunOptions&)>& runner,
+    std::span<const std::filesystem::path> inputs = {});
 
 /// Reads a mission file for `who`; on failure prints why and sets the exit code: 2 when `path`
 /// is neither a file nor named like one (a mistyped mission name), 4 for a missing or unreadable
-/// file, 3 for a malformed or inconsistent one (ConfigError with file:line:column).
+/// file, 3 for a malformed or inconsistent one (ConfigError with file:line:column) or one beyond
+/// the size limit. The file is opened once (a FIFO works).
 [[nodiscard]] std::optional<config::MissionFile> LoadMissionFileOrReport(const std::string& who,
                                                                          const std::string& path);
 

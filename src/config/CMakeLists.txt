@@ -10,3 +10,5 @@ target_link_libraries(arclmi_config PUBLIC arclmi_vehicle)
 target_link_libraries(arclmi_config PUBLIC arclmi_lmi)
 target_link_libraries(arclmi_config PUBLIC arclmi_env)
 target_link_libraries(arclmi_config PUBLIC arclmi_estimation)
+# One open per input file, with a size limit (report/input_file.hpp, the I/O edge).
+target_link_libraries(arclmi_config PRIVATE arclmi_report)

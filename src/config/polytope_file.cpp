@@ -1,6 +1,8 @@
 #include "arclmi/config/polytope_file.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +42,10 @@ PolytopeFile ReadPolytope(const YamlView& node) {
     throw a0.Error("is " + Dims(n, out.system.A0.cols()) +
                    ", expected a square n x n matrix (n = number of states)");
   }
+  if (n > lmi::kMaxStates) {
+    throw a0.Error("has " + std::to_string(n) + " states; the limit is " +
+                   std::to_string(lmi::kMaxStates) + " (README \"Limits\")");
+  }
   const YamlView b0 = node.Child("B0");
   out.system.B0 = b0.AsMatrix();
   if (out.system.B0.rows() != n) {
@@ -47,10 +53,36 @@ PolytopeFile ReadPolytope(const YamlView& node) {
                    std::to_string(n) + " (B0 is n x m, n = " + std::to_string(n) + " from A0)");
   }
   const Eigen::Index m = out.system.B0.cols();
+  if (m > lmi::kMaxInputs) {
+    throw b0.Error("has " + std::to_string(m) + " inputs (columns); the limit is " +
+                   std::to_string(lmi::kMaxInputs) + " (README \"Limits\")");
+  }
+  // The SDP's size (vertices x decision variables^2), where it is exceeded.
+  auto check_size = [&](const YamlView& at, std::size_t l) {
+    const double size = lmi::SdpSize(static_cast<int>(n), static_cast<int>(m), static_cast<int>(l));
+    if (size <= lmi::kMaxSdpSize) return;
+    std::ostringstream msg;
+    msg << "n = " << n << " states, m = " << m << " inputs and l = " << l
+        << " uncertain parameters make 2^" << l << " vertices x "
+        << static_cast<long long>(lmi::DecisionVariables(static_cast<int>(n), static_cast<int>(m)))
+        << "^2 decision variables = " << std::setprecision(3) << size
+        << ", beyond the limit " << lmi::kMaxSdpSize
+        << " of the SDP's size (README \"Limits\"); use fewer uncertain parameters or states";
+    throw at.Error(msg.str());
+  };
 
   if (const auto uncertain = node.OptionalChild("uncertain")) {
     const bool empty = !uncertain->node() || uncertain->node().IsNull();
     if (!empty) {
+      if (!uncertain->node().IsSequence()) (void)uncertain->Elements();  // the "expected a list" error
+      const std::size_t l = uncertain->node().size();
+      if (l > static_cast<std::size_t>(lmi::kMaxUncertain)) {
+        throw uncertain->Error("has " + std::to_string(l) + " uncertain parameters; the limit is " +
+                               std::to_string(lmi::kMaxUncertain) + " (2^" +
+                               std::to_string(lmi::kMaxUncertain) +
+                               " vertices; README \"Limits\")");
+      }
+      check_size(*uncertain, l);
       const std::string dims_a = "n x n with n = " + std::to_string(n) + " from A0";
       const std::string dims_b =
           "n x m with n = " + std::to_string(n) + ", m = " + std::to_string(m) + " from B0";
@@ -74,6 +106,7 @@ PolytopeFile ReadPolytope(const YamlView& node) {
       }
     }
   }
+  if (out.system.uncertain.empty()) check_size(b0, 0);
   try {
     out.system.Validate();  // everything is checked above; this guards the invariants
   } catch (const std::invalid_argument& err) {

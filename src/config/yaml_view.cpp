@@ -6,6 +6,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+
+#include "arclmi/report/input_file.hpp"
+
 namespace arclmi::config {
 
 namespace {
@@ -118,10 +122,85 @@ std::string Range::Describe() const {
 YamlView::YamlView(YAML::Node node, std::shared_ptr<const std::string> source, std::string key_path)
     : node_(std::move(node)), source_(std::move(source)), key_path_(std::move(key_path)) {}
 
+namespace {
+
+// Walks the parser's events (linear in the text: an alias is one event, never expanded) and
+// rejects what YAML::Load would silently drop: a repeated key in a mapping (Load keeps the first)
+// and a second document (Load reads only the first).
+class StrictnessCheck : public YAML::EventHandler {
+ public:
+  explicit StrictnessCheck(const std::string& source) : source_(source) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) {
+      throw ConfigError(source_, mark.line + 1, mark.column + 1, "",
+                        "a second YAML document ('---'); a file holds one document, put "
+                        "everything in the first");
+    }
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark, "~"); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark, std::nullopt); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string& value) override {
+    Node(mark, value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Node(mark, std::nullopt);
+    frames_.push_back({false, true, {}});
+  }
+  void OnSequenceEnd() override { frames_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Node(mark, std::nullopt);
+    frames_.push_back({true, true, {}});
+  }
+  void OnMapEnd() override { frames_.pop_back(); }
+
+ private:
+  struct Frame {
+    bool is_map;
+    bool expecting_key;
+    std::vector<std::pair<std::string, YAML::Mark>> keys;
+  };
+
+  // A node begins: in a mapping every other node is a key; scalar keys must be distinct.
+  void Node(const YAML::Mark& mark, const std::optional<std::string>& scalar) {
+    if (frames_.empty() || !frames_.back().is_map) return;
+    Frame& f = frames_.back();
+    const bool is_key = f.expecting_key;
+    f.expecting_key = !f.expecting_key;
+    if (!is_key || !scalar) return;
+    for (const auto& [key, first] : f.keys) {
+      if (key != *scalar) continue;
+      throw ConfigError(source_, mark.line + 1, mark.column + 1, "",
+                        "duplicate key " + Quoted(key) + " (first at line " +
+                            std::to_string(first.line + 1) + ", column " +
+                            std::to_string(first.column + 1) +
+                            "); a mapping holds each key once");
+    }
+    f.keys.emplace_back(*scalar, mark);
+  }
+
+  const std::string& source_;
+  int documents_ = 0;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
 YamlView YamlView::LoadString(const std::string& text, std::string source_name) {
   auto source = std::make_shared<const std::string>(std::move(source_name));
   YAML::Node root;
   try {
+    {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      StrictnessCheck check(*source);
+      while (parser.HandleNextDocument(check)) {
+      }
+    }
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(*source, e.mark.is_null() ? 0 : e.mark.line + 1,
@@ -136,12 +215,19 @@ YamlView YamlView::FromNode(YAML::Node node, std::string source_name) {
 }
 
 YamlView YamlView::LoadFile(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path.string(), 0, 0, "", "cannot open the file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return LoadString(buf.str(), path.string());
+  std::string text;
+  try {
+    text = report::ReadInputFile(path, kMaxYamlFileBytes);
+  } catch (const report::InputFileError& e) {
+    const bool too_large = e.kind() == report::InputFileError::Kind::kTooLarge;
+    throw FileReadError(path.string(), too_large,
+                        too_large ? e.reason() : "cannot read the file: " + e.reason());
+  }
+  return LoadString(text, path.string());
 }
+
+FileReadError::FileReadError(std::string file, bool too_large, std::string message)
+    : ConfigError(std::move(file), 0, 0, "", std::move(message)), too_large_(too_large) {}
 
 ConfigError YamlView::Error(const std::string& message) const {
   const YAML::Mark mark = node_.Mark();

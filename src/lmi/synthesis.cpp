@@ -19,8 +19,6 @@
 namespace arclmi::lmi {
 namespace {
 
-constexpr int kMaxUncertain = 16;  // 2^16 vertices is far beyond what an SDP this size solves.
-
 std::string Dims(const Eigen::MatrixXd& m) {
   return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
 }
@@ -176,10 +174,28 @@ void PolytopicSystem::Validate() const {
   const Eigen::Index m = B0.cols();
   RequireShape(A0, n, n, "A0");
   RequireShape(B0, n, m, "B0");
+  if (n > kMaxStates) {
+    throw std::invalid_argument("PolytopicSystem: A0 has " + std::to_string(n) +
+                                " states; at most " + std::to_string(kMaxStates) +
+                                " are allowed");
+  }
+  if (m > kMaxInputs) {
+    throw std::invalid_argument("PolytopicSystem: B0 has " + std::to_string(m) +
+                                " inputs; at most " + std::to_string(kMaxInputs) +
+                                " are allowed");
+  }
   if (static_cast<int>(uncertain.size()) > kMaxUncertain) {
     throw std::invalid_argument("PolytopicSystem: uncertain has " +
                                 std::to_string(uncertain.size()) + " directions; at most " +
                                 std::to_string(kMaxUncertain) + " are allowed");
+  }
+  if (const double size = SdpSize(static_cast<int>(n), static_cast<int>(m),
+                                  static_cast<int>(uncertain.size()));
+      size > kMaxSdpSize) {
+    throw std::invalid_argument("PolytopicSystem: 2^" + std::to_string(uncertain.size()) +
+                                " vertices x " + Num(DecisionVariables(n, m)) +
+                                "^2 decision variables = " + Num(size) +
+                                " exceeds the limit " + Num(kMaxSdpSize));
   }
   for (std::size_t i = 0; i < uncertain.size(); ++i) {
     const UncertainDirection& d = uncertain[i];
@@ -195,6 +211,15 @@ void PolytopicSystem::Validate() const {
                                   " exceeds " + name + ".max = " + Num(d.max));
     }
   }
+}
+
+double DecisionVariables(int n, int m) {
+  return 0.5 * n * (n + 1.0) + static_cast<double>(m) * n + 1.0;
+}
+
+double SdpSize(int n, int m, int l) {
+  const double k = DecisionVariables(n, m);
+  return std::ldexp(k * k, l);
 }
 
 std::vector<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> PolytopicSystem::Vertices() const {
@@ -251,6 +276,11 @@ Verification VerifySynthesis(const PolytopicSystem& system, double alpha, const 
   const Eigen::MatrixXd Ss = Sym(S);
   const double eps = std::numeric_limits<double>::epsilon();
 
+  // beta bounds lambda_max(K S K^T) >= 0: a negative one is no bound, whatever the tolerance.
+  if (beta < 0.0) {
+    fail("beta = " + Num(beta) + " < 0, but it bounds lambda_max(K S K^T) >= 0");
+  }
+
   // S - I >= 0 (absolute: S >= (1 - tol) I keeps K K^T <= beta / (1 - tol)).
   v.min_s_minus_identity_eigenvalue = MinEigenvalue(Ss - Eigen::MatrixXd::Identity(n, n));
   if (v.min_s_minus_identity_eigenvalue < -tolerance) {
@@ -276,7 +306,7 @@ Verification VerifySynthesis(const PolytopicSystem& system, double alpha, const 
   const Eigen::MatrixXd K = s_llt.solve(L.transpose()).transpose();  // K = L S^-1
   const Eigen::MatrixXd P = Sym(s_llt.solve(Eigen::MatrixXd::Identity(n, n)));
   // beta is 0 when K = 0 is optimal (the open loop already decays at alpha): divide by a
-  // floor of tol so that 0 / 0 reads as satisfied.
+  // floor of tol so that 0 / 0 reads as satisfied (beta < 0 failed above).
   v.k_s_kt_over_beta = MaxEigenvalue(Sym(K * Ss * K.transpose())) / std::max(beta, tolerance);
   if (!(v.k_s_kt_over_beta <= 1.0 + tolerance)) {
     fail("lambda_max(K S K^T) / beta = " + Num(v.k_s_kt_over_beta) + " > 1 + " + Num(tolerance));
@@ -378,6 +408,23 @@ SynthesisResult FromOutcome(const PolytopicSystem& system, const SynthesisOption
   }
   r.verification =
       VerifySynthesis(system, options.alpha, r.S, r.L, r.beta, options.verify_tolerance);
+  if (!r.verification.passed && r.beta < 0.0 && s_llt.info() == Eigen::Success) {
+    // The optimum beta = 0 (K = 0) reached from below by rounding: check K = 0 itself.
+    const Eigen::MatrixXd L0 = Eigen::MatrixXd::Zero(m, n);
+    Verification v0 = VerifySynthesis(system, options.alpha, r.S, L0, 0.0, options.verify_tolerance);
+    if (v0.passed) {
+      std::ostringstream why;
+      why << "beta = 0, K = 0: the open loop already decays at alpha (CSDP's beta "
+          << std::setprecision(3) << r.beta << " < 0 is rounding of 0; K = 0 verified)";
+      r.L = L0;
+      r.K = Eigen::MatrixXd::Zero(m, n);
+      r.beta = 0.0;
+      r.verification = std::move(v0);
+      r.status = SynthesisStatus::kOptimal;
+      r.reason = why.str();
+      return r;
+    }
+  }
   if (r.verification.passed) {
     r.status = SynthesisStatus::kOptimal;
     if (out.return_code == 3) {
@@ -446,6 +493,7 @@ SynthesisResult SynthesizeStateFeedback(const PolytopicSystem& system,
   };
   std::vector<Attempt> attempts;
   auto solve = [&](double c) -> const Attempt& {
+    if (options.progress) options.progress(static_cast<int>(attempts.size()) + 1, c);
     attempts.push_back({c, internal::SolveWithCsdp(BuildProblem(vertices, n, m, alpha_solve, c))});
     return attempts.back();
   };

@@ -1,6 +1,8 @@
 add_library(arclmi_report
   time_series_log.cpp
   output_directory.cpp
+  input_file.cpp
+  interrupt.cpp
   gnuplot.cpp
   mat_file.cpp
   html_page.cpp

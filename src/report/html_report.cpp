@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arclmi/report/input_file.hpp"
 #include "arclmi/report/output_directory.hpp"
 #include "html_page.hpp"
 
@@ -1398,12 +1399,14 @@ fs::path WriteHtmlReport(const fs::path& run_dir, const HtmlReportOptions& optio
   std::sort(subs.begin(), subs.end());
   TimeSeriesLog log({"t_s"});
   if (fs::is_regular_file(log_path, ec)) {
-    std::ifstream probe(log_path);
-    if (!probe) throw ReportIoError("cannot read " + log_path.string());
     try {
       log = TimeSeriesLog::ReadCsv(log_path);
     } catch (const std::exception& e) {
       throw ReportInputError(e.what());
+    }
+    if (log.rows() == 0 && options.empty_log_is_error) {
+      throw ReportInputError(log_path.string() +
+                             ": a header and no rows; there is nothing to report");
     }
   } else if (subs.empty()) {
     throw ReportIoError("no log.csv in " + run_dir.string() + " (looked for " + log_path.string() +
@@ -1411,16 +1414,26 @@ fs::path WriteHtmlReport(const fs::path& run_dir, const HtmlReportOptions& optio
   }  // else: an index page of the sub-runs
   auto read_json = [](const fs::path& p) -> json {
     std::error_code e2;
-    if (!fs::is_regular_file(p, e2)) return nullptr;
-    std::ifstream in(p);
-    if (!in) throw ReportIoError("cannot read " + p.string());
+    if (!fs::exists(p, e2)) return nullptr;
+    std::string text;
     try {
-      return json::parse(in);
+      text = ReadInputFile(p, kMaxReportJsonBytes);
+    } catch (const InputFileError& e) {
+      if (e.kind() == InputFileError::Kind::kTooLarge) throw ReportInputError(e.what());
+      throw ReportIoError(e.what());
+    }
+    try {
+      return json::parse(text);
     } catch (const json::parse_error& e) {
       throw ReportInputError(p.string() + ": not valid JSON: " + e.what());
     }
   };
   const json summary = read_json(run_dir / "summary.json");
+  if (!summary.is_null() && !summary.is_object()) {
+    throw ReportInputError((run_dir / "summary.json").string() +
+                           ": expected a JSON object of the run's results, found " +
+                           std::string(summary.type_name()));
+  }
   json scene = summary.is_object() ? summary : json::object();
   if (const json table = read_json(run_dir / "comparison.json"); table.is_object())
     scene["comparison"] = table;
@@ -1453,21 +1466,15 @@ fs::path WriteHtmlReport(const fs::path& run_dir, const HtmlReportOptions& optio
   if (!subs.empty()) scene["sub_runs"] = subs;
   HtmlReportOptions opts = options;
   if (opts.title.empty()) {
-    // A staged run directory is ".<name>.partial": title it by <name>.
-    std::string name = fs::absolute(run_dir).lexically_normal().filename().string();
-    if (name.empty())
-      name = fs::absolute(run_dir).lexically_normal().parent_path().filename().string();
-    const std::string partial = ".partial";
-    if (name.size() > partial.size() + 1 && name.front() == '.' &&
-        name.compare(name.size() - partial.size(), partial.size(), partial) == 0) {
-      name = name.substr(1, name.size() - 1 - partial.size());
-    }
+    // A staged run directory is ".<name>.partial-...": title it by <name>.
+    const std::string name = ResultName(run_dir);
     opts.title = TitleFor(summary, name);
   }
   const std::string html = RenderHtmlReport(log, summary, scene, opts);
   const fs::path out = run_dir / "report.html";
   try {
     WriteTextFile(out, html);
+    AddToManifest(run_dir, "report.html");  // a committed run directory stays replaceable
   } catch (const std::exception& e) {
     throw ReportIoError(e.what());
   }

@@ -7,6 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "arclmi/report/input_file.hpp"
+#include "arclmi/report/output_directory.hpp"
+
 namespace arclmi::report {
 
 TimeSeriesLog::TimeSeriesLog(std::vector<std::string> columns) : columns_(std::move(columns)) {
@@ -41,25 +44,59 @@ std::vector<double> TimeSeriesLog::Column(std::string_view name) const {
   return out;
 }
 
-void TimeSeriesLog::WriteCsv(const std::filesystem::path& path) const {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) throw std::runtime_error("cannot write " + path.string());
-  for (std::size_t j = 0; j < columns_.size(); ++j) {
-    std::fputs(columns_[j].c_str(), f);
-    std::fputc(j + 1 < columns_.size() ? ',' : '\n', f);
+struct CsvWriter::Impl {
+  FileWriter out;
+  std::size_t columns;
+  std::string line;
+  Impl(const std::filesystem::path& path, std::size_t n) : out(path), columns(n) {}
+};
+
+CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns)
+    : impl_(std::make_unique<Impl>(path, columns.size())) {
+  std::string& line = impl_->line;
+  for (std::size_t j = 0; j < columns.size(); ++j) {
+    line += columns[j];
+    line += j + 1 < columns.size() ? ',' : '\n';
   }
-  const std::size_t n = columns_.size();
-  for (std::size_t i = 0; i < rows(); ++i) {
-    for (std::size_t j = 0; j < n; ++j) {
-      std::fprintf(f, "%.17g", data_[i * n + j]);
-      std::fputc(j + 1 < n ? ',' : '\n', f);
-    }
-  }
-  const bool failed = std::ferror(f) != 0;
-  if (std::fclose(f) != 0 || failed) throw std::runtime_error("error writing " + path.string());
+  impl_->out.Write(line);
 }
 
-TimeSeriesLog TimeSeriesLog::ReadCsv(const std::filesystem::path& path) {
+CsvWriter::~CsvWriter() = default;
+
+void CsvWriter::Append(std::span<const double> row) {
+  if (row.size() != impl_->columns) {
+    throw std::invalid_argument("CsvWriter::Append: row has " + std::to_string(row.size()) +
+                                " values, the log has " + std::to_string(impl_->columns) +
+                                " columns");
+  }
+  std::string& line = impl_->line;
+  line.clear();
+  char cell[40];
+  for (std::size_t j = 0; j < row.size(); ++j) {
+    const int len = std::snprintf(cell, sizeof cell, "%.17g", row[j]);
+    line.append(cell, static_cast<std::size_t>(len));
+    line += j + 1 < row.size() ? ',' : '\n';
+  }
+  impl_->out.Write(line);
+}
+
+void CsvWriter::Close() { impl_->out.Close(); }
+
+void TimeSeriesLog::WriteCsv(const std::filesystem::path& path) const {
+  CsvWriter out(path, columns_);
+  for (std::size_t i = 0; i < rows(); ++i) out.Append(Row(i));
+  out.Close();
+}
+
+TimeSeriesLog TimeSeriesLog::ReadCsv(const std::filesystem::path& path, const LogLimits& limits) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > limits.max_file_bytes) {
+      throw LogLimitError(path.string() + ": the file is " + std::to_string(size) +
+                          " bytes; the limit of a log is " + DescribeBytes(limits.max_file_bytes));
+    }
+  }
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path.string());
   std::string line;
@@ -70,12 +107,21 @@ TimeSeriesLog TimeSeriesLog::ReadCsv(const std::filesystem::path& path) {
     std::string c;
     while (std::getline(ss, c, ',')) cols.push_back(c);
   }
+  if (cols.size() > limits.max_columns) {
+    throw LogLimitError(path.string() + ":1: " + std::to_string(cols.size()) +
+                        " columns; the limit of a log is " + std::to_string(limits.max_columns));
+  }
   TimeSeriesLog log(cols);
   std::vector<double> row;
   std::size_t lineno = 1;
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty()) continue;
+    if (log.rows() == limits.max_rows) {
+      throw LogLimitError(path.string() + ":" + std::to_string(lineno) + ": more than " +
+                          std::to_string(limits.max_rows) + " rows; the limit of a log is " +
+                          std::to_string(limits.max_rows));
+    }
     row.clear();
     const char* p = line.data();
     const char* end = p + line.size();
@@ -102,6 +148,7 @@ TimeSeriesLog TimeSeriesLog::ReadCsv(const std::filesystem::path& path) {
     }
     log.Append(row);
   }
+  if (in.bad()) throw std::runtime_error("cannot read " + path.string() + ": I/O error");
   return log;
 }
 

@@ -424,7 +424,9 @@ std::vector<std::string> WriteManipulatorRun(const ManipulatorResult& result,
   if (write_options.mat) report::WriteMatFile(staged.path() / "log.mat", result.log);
   if (write_options.html_report) {
     try {
-      report::WriteHtmlReport(staged.path());
+      report::HtmlReportOptions o;
+      o.empty_log_is_error = false;  // an infeasible design logs nothing: the report says why
+      report::WriteHtmlReport(staged.path(), o);
     } catch (const std::exception& e) {
       warnings.push_back(std::string("report.html not written: ") + e.what());
     }

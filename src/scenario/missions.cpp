@@ -268,7 +268,9 @@ void WriteMat(const std::filesystem::path& dir, const report::TimeSeriesLog& log
 void TryHtmlReport(const std::filesystem::path& dir, const std::string& shown,
                    std::vector<std::string>& warnings) {
   try {
-    report::WriteHtmlReport(dir);
+    report::HtmlReportOptions o;
+    o.empty_log_is_error = false;  // a flight whose design failed logs nothing: say why
+    report::WriteHtmlReport(dir, o);
   } catch (const std::exception& e) {
     warnings.push_back("report.html not written for " + shown + ": " + e.what());
   }

@@ -109,3 +109,55 @@ TEST(YamlView, IntegersAndBooleans) {
   EXPECT_TRUE(root.Bool("flag", false));
   EXPECT_FALSE(root.Bool("absent", false));
 }
+
+// Finding 12: yaml-cpp keeps the first of two equal keys and reads only the first document, so
+// `payload: {mass_kg: 0.5, mass_kg: 10}` flew 0.5 kg and a second document was ignored.
+TEST(YamlView, ADuplicateKeyIsAnErrorAtTheSecondOne) {
+  const ConfigError e = CatchConfigError(
+      [] { (void)YamlView::LoadString("name: x\npayload: {mass_kg: 0.5, mass_kg: 10}\n", "m.yaml"); });
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.column(), 25);
+  EXPECT_NE(std::string(e.what()).find("duplicate key 'mass_kg'"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("first at line 2, column 11"), std::string::npos)
+      << e.what();
+  // Block style, at the top level and in a list item; equal keys in different mappings are fine.
+  const ConfigError top = CatchConfigError(
+      [] { (void)YamlView::LoadString("a: 1\nb: 2\na: 3\n", "m.yaml"); });
+  EXPECT_EQ(top.line(), 3);
+  const ConfigError item = CatchConfigError([] {
+    (void)YamlView::LoadString("w:\n  - {n_m: 1, e_m: 2}\n  - {n_m: 1, n_m: 2}\n", "m.yaml");
+  });
+  EXPECT_EQ(item.line(), 3);
+  EXPECT_NO_THROW((void)YamlView::LoadString("a: {x: 1}\nb: {x: 1}\nc: [x, x]\n", "m.yaml"));
+}
+
+TEST(YamlView, ASecondDocumentIsAnError) {
+  const ConfigError e =
+      CatchConfigError([] { (void)YamlView::LoadString("a: 1\n---\na: 2\n", "m.yaml"); });
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_GE(e.column(), 1);
+  EXPECT_NE(std::string(e.what()).find("second YAML document"), std::string::npos) << e.what();
+  EXPECT_NO_THROW((void)YamlView::LoadString("---\na: 1\n...\n", "m.yaml"));  // one document
+}
+
+// The check walks the parser's events: an alias is one event, never expanded, so a "billion
+// laughs" file costs what its text costs.
+TEST(YamlView, TheDuplicateCheckDoesNotExpandAliases) {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 30; ++i) {
+    std::string name = "a", prev = "*a";
+    name += std::to_string(i);
+    prev += std::to_string(i - 1);
+    text += name;
+    text += ": &";
+    text += name;
+    text += " [";
+    for (int k = 0; k < 10; ++k) {
+      if (k > 0) text += ", ";
+      text += prev;
+    }
+    text += "]\n";
+  }
+  EXPECT_NO_THROW((void)YamlView::LoadString(text, "bomb.yaml"));  // 10^30 leaves if expanded
+}
+

@@ -172,4 +172,68 @@ TEST_F(DesignCli, UnreadableFileExitsFour) {
 
 TEST_F(DesignCli, MissingArgumentIsAUsageError) { EXPECT_EQ(Design("").exit_code, 2); }
 
+// Finding 11: an open-loop-stable system at alpha = 1e-300 was "optimal (verified)" with
+// beta = -1.1e-9 (beta bounds lambda_max(K S K^T) >= 0). Now a design is verified only with
+// beta >= 0; here the optimum is K = 0, beta = 0, and that is what is reported.
+TEST_F(DesignCli, AVerifiedDesignNeverHasANegativeBeta) {
+  for (const char* alpha : {"1e-300", "1e-10", "0.5"}) {
+    const fs::path f = Write("stable.yaml", std::string("alpha: ") + alpha +
+                                                "\nA0: [[-1, 0], [0, -2]]\nB0: [[1], [1]]\n");
+    const CliRun r = Design("--json '" + f.string() + "'");
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(r.exit_code, 0) << alpha << ": " << r.out << r.err;
+    EXPECT_EQ(j["status"], "optimal");
+    EXPECT_GE(j["beta"].get<double>(), 0.0) << alpha;
+    EXPECT_EQ(j["beta"].get<double>(), 0.0) << alpha << ": K = 0 is optimal";
+    EXPECT_EQ(j["K"], nlohmann::json::parse("[[0.0, 0.0]]")) << alpha;
+  }
+}
+
+// Finding 8 and 13: sizes are checked when the file is read, at the offending key, exit 3; the
+// 17th uncertain parameter was reported at 1:1.
+TEST_F(DesignCli, SizeLimitsAreReportedAtTheirKey) {
+  auto matrix = [](int rows, int cols) {
+    std::string m = "[";
+    for (int i = 0; i < rows; ++i) {
+      m += i ? ", [" : "[";
+      for (int j = 0; j < cols; ++j) m += j ? ", 0" : "0";
+      m += "]";
+    }
+    return m + "]";
+  };
+  const fs::path states = Write("states.yaml", "alpha: 1\nA0: " + matrix(41, 41) +
+                                                   "\nB0: " + matrix(41, 1) + "\n");
+  CliRun r = Design("'" + states.string() + "'");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("states.yaml:2:5: A0: has 41 states; the limit is 40"), std::string::npos)
+      << r.err;
+  const fs::path inputs = Write("inputs.yaml", "alpha: 1\nA0: [[0]]\nB0: " + matrix(1, 41) + "\n");
+  r = Design("'" + inputs.string() + "'");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("inputs.yaml:3:5: B0: has 41 inputs"), std::string::npos) << r.err;
+  std::string many = "alpha: 1\nA0: [[0, 1], [0, 0]]\nB0: [[0], [1]]\nuncertain:\n";
+  for (int k = 0; k < 17; ++k) many += "  - {dA: [[0, 0], [1, 0]], min: -0.1, max: 0.1}\n";
+  const fs::path l17 = Write("l17.yaml", many);
+  r = Design("'" + l17.string() + "'");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("l17.yaml:5:3: uncertain: has 17 uncertain parameters; the limit is 16"),
+            std::string::npos)
+      << r.err;
+  // 2^15 vertices x 6^2 variables: beyond the SDP size limit, at the same key.
+  many = "alpha: 1\nA0: [[0, 1], [0, 0]]\nB0: [[0], [1]]\nuncertain:\n";
+  for (int k = 0; k < 15; ++k) many += "  - {dA: [[0, 0], [1, 0]], min: -0.1, max: 0.1}\n";
+  const fs::path l15 = Write("l15.yaml", many);
+  r = Design("'" + l15.string() + "'");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("l15.yaml:5:3: uncertain:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("2^15 vertices x 6^2"), std::string::npos) << r.err;
+}
+
+TEST_F(DesignCli, AFileBeyondTheSizeLimitIsExitThree) {
+  const fs::path big = Write("big.yaml", "alpha: 1\n# " + std::string(5u << 20, 'x') + "\n");
+  const CliRun r = Design("'" + big.string() + "'");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("the limit is 4 MiB"), std::string::npos) << r.err;
+}
+
 }  // namespace

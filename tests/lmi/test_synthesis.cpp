@@ -706,5 +706,54 @@ TEST(Threads, TwoThreadsSolvingAtOnceGetCorrectResults) {
   }
 }
 
+// Finding 11: beta bounds lambda_max(K S K^T) >= 0; a negative beta is no bound at any
+// tolerance. The old check divided by max(beta, tol) and accepted beta = -1e-9.
+TEST(Verify, ANegativeBetaIsRejected) {
+  PolytopicSystem sys;
+  sys.A0 = M(2, 2, {-1, 0, 0, -2});
+  sys.B0 = M(2, 1, {1, 1});
+  const MatrixXd S = 2.0 * MatrixXd::Identity(2, 2);
+  const MatrixXd L = MatrixXd::Zero(1, 2);
+  EXPECT_TRUE(VerifySynthesis(sys, 0.5, S, L, 0.0, kSdpRelTol).passed);
+  const Verification v = VerifySynthesis(sys, 0.5, S, L, -1e-9, kSdpRelTol);
+  EXPECT_FALSE(v.passed);
+  EXPECT_NE(v.failure.find("beta = -1e-09 < 0"), std::string::npos) << v.failure;
+}
+
+// The open loop already decays at alpha: the optimum is K = 0, beta = 0 (CSDP lands a rounding
+// error below it); the result is that K = 0, verified, never a negative beta.
+TEST(Synthesis, AnOpenLoopThatDecaysAtAlphaGivesKZero) {
+  PolytopicSystem sys;
+  sys.A0 = M(2, 2, {-1, 0, 0, -2});
+  sys.B0 = M(2, 1, {1, 1});
+  for (const double alpha : {1e-300, 1e-6, 0.5}) {
+    const SynthesisResult r = Solve(sys, alpha);
+    ASSERT_TRUE(r.ok()) << alpha << ": " << r.reason;
+    EXPECT_EQ(r.beta, 0.0) << alpha;
+    EXPECT_EQ(r.K, MatrixXd::Zero(1, 2)) << alpha;
+    EXPECT_TRUE(r.verification.passed);
+  }
+  // Past the open loop's rate (1 1/s) feedback is needed, and beta > 0.
+  const SynthesisResult fast = Solve(sys, 2.0);
+  ASSERT_TRUE(fast.ok()) << fast.reason;
+  EXPECT_GT(fast.beta, 0.0);
+}
+
+TEST(Validate, SizesBeyondTheLimitsAreRejected) {
+  PolytopicSystem sys;
+  sys.A0 = MatrixXd::Zero(kMaxStates + 1, kMaxStates + 1);
+  sys.B0 = MatrixXd::Ones(kMaxStates + 1, 1);
+  EXPECT_THROW(sys.Validate(), std::invalid_argument);
+  sys.A0 = MatrixXd::Zero(2, 2);
+  sys.B0 = MatrixXd::Ones(2, 1);
+  EXPECT_NO_THROW(sys.Validate());
+  for (int k = 0; k < 15; ++k) sys.uncertain.push_back({M(2, 2, {0, 0, 1, 0}), MatrixXd::Zero(2, 1), -1, 1});
+  EXPECT_GT(SdpSize(2, 1, 15), kMaxSdpSize);
+  EXPECT_THROW(sys.Validate(), std::invalid_argument);
+  sys.uncertain.pop_back();
+  EXPECT_LE(SdpSize(2, 1, 14), kMaxSdpSize);
+  EXPECT_NO_THROW(sys.Validate());
+}
+
 }  // namespace
 }  // namespace arclmi::lmi

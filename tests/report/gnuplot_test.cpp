@@ -87,6 +87,40 @@ TEST(Gnuplot, AFailingScriptInABatchIsAnError) {
   EXPECT_NO_THROW(arclmi::report::RunGnuplot(std::vector<std::string>{}, dir));  // nothing to do
 }
 
+// Finding 13: "gnuplot failed (exit 1): " carried no detail. gnuplot's own message is kept, with
+// the script line it names.
+TEST(Gnuplot, AFailureCarriesGnuplotsMessageAndTheScriptLine) {
+  ARCLMI_REQUIRE_GNUPLOT();
+  const fs::path dir = FreshDir("message");
+  WriteData(dir);
+  try {
+    arclmi::report::RunGnuplot(PlainFigure("a.png") + "plot undefined_function_xyz(x)\n", dir);
+    FAIL() << "a failing script was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("undefined function"), std::string::npos) << what;
+    EXPECT_NE(what.find("plot undefined_function_xyz(x)"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
+  }
+}
+
+// Finding 3: gnuplot's cairo terminal ignores a failed write and exits 0 with a truncated PNG.
+// Each figure a script names is checked to be a complete PNG.
+TEST(Gnuplot, AnIncompleteFigureIsAnError) {
+  ARCLMI_REQUIRE_GNUPLOT();
+  const fs::path dir = FreshDir("incomplete");
+  WriteData(dir);
+  // The script draws a.png, then replaces it with a truncated copy (as a full disk leaves it).
+  const std::string script = PlainFigure("a.png") +
+                             "unset output\nsystem('head -c 100 a.png > b && mv b a.png')\n";
+  try {
+    arclmi::report::RunGnuplot(script, dir);
+    FAIL() << "a truncated PNG was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("a.png is truncated"), std::string::npos) << e.what();
+  }
+}
+
 // The guard of the tests above: a missing tool is a failure when CI is set, never a silent skip.
 void NeedsAMissingTool() { ARCLMI_REQUIRE_TOOL(false, "no-such-tool"); }
 

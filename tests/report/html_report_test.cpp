@@ -549,6 +549,60 @@ TEST(ReportCommand, RegeneratesTheReportAndUsesTheDocumentedExitCodes) {
   EXPECT_EQ(run(""), 2) << "DIR is required";
 }
 
+// Finding 14: a log with a header and no rows gave exit 0 and an empty report; a summary.json
+// that is not an object was silently ignored. Both are malformed input (exit 3).
+TEST(ReportCommand, AnEmptyLogOrASummaryThatIsNotAnObjectIsExitThree) {
+  const std::string cli = ARCLMI_CLI_PATH;
+  const fs::path dir = FreshDir("cli_header_only");
+  const fs::path err = dir.parent_path() / "arclmi_html_report_test_header_only.err";
+  auto run = [&](const fs::path& d) {
+    const int status =
+        std::system((cli + " report '" + d.string() + "' >/dev/null 2>" + err.string()).c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  { std::ofstream(dir / "log.csv") << "t_s,x_m\n"; }
+  EXPECT_EQ(run(dir), 3);
+  EXPECT_NE(ReadFile(err).find("no rows"), std::string::npos) << ReadFile(err);
+  EXPECT_FALSE(fs::exists(dir / "report.html"));
+  { std::ofstream(dir / "log.csv") << "t_s,x_m\n0,1\n0.1,2\n"; }
+  for (const char* summary : {"[1, 2]", "\"completed\"", "3"}) {
+    { std::ofstream(dir / "summary.json") << summary; }
+    EXPECT_EQ(run(dir), 3) << summary;
+    EXPECT_NE(ReadFile(err).find("expected a JSON object"), std::string::npos) << ReadFile(err);
+  }
+  { std::ofstream(dir / "summary.json") << "{\"status\": \"completed\"}"; }
+  EXPECT_EQ(run(dir), 0) << ReadFile(err);
+}
+
+// Finding 8: `arclmi report` on a 10-million-row log used 6.1 GB. A log is read up to
+// kMaxLogRows rows (what a run writes at most); one more is exit 3 at its line.
+TEST(ReportCommand, ALogBeyondTheRowLimitIsExitThreeAtItsLine) {
+  const std::string cli = ARCLMI_CLI_PATH;
+  const fs::path dir = FreshDir("cli_rows");
+  {
+    std::ofstream log(dir / "log.csv");
+    log << "t_s,x_m\n";
+    for (std::size_t i = 0; i <= arclmi::report::kMaxLogRows; ++i) log << i << ",0\n";
+  }
+  const fs::path err = dir.parent_path() / "arclmi_html_report_test_rows.err";
+  const int status =
+      std::system((cli + " report '" + dir.string() + "' >/dev/null 2>" + err.string()).c_str());
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 3);
+  EXPECT_NE(ReadFile(err).find("log.csv:1000002: more than 1000000 rows"), std::string::npos)
+      << ReadFile(err);
+  arclmi::report::LogLimits small;
+  small.max_rows = 10;
+  EXPECT_THROW((void)TimeSeriesLog::ReadCsv(dir / "log.csv", small), arclmi::report::LogLimitError);
+  small.max_columns = 1;
+  try {
+    (void)TimeSeriesLog::ReadCsv(dir / "log.csv", small);
+    FAIL() << "two columns passed a limit of one";
+  } catch (const arclmi::report::LogLimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("log.csv:1: 2 columns"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 namespace {
 
 // A comparison directory as `arclmi compare --seeds 1,7` writes it: no log.csv of its own,

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <matio.h>
 
 #include <cmath>
@@ -95,15 +96,75 @@ TEST(StagedDirectory, TargetAppearsOnlyOnCommit) {
 TEST(StagedDirectory, CommitReplacesAPreviousResult) {
   const fs::path root = FreshTempDir("replace");
   const fs::path target = root / "run";
-  fs::create_directories(target);
-  std::ofstream(target / "old.csv") << "stale";
+  {
+    StagedDirectory earlier(target);
+    arclmi::report::WriteTextFile(earlier.path() / "old.csv", "stale");
+    earlier.Commit();
+  }
+  ASSERT_TRUE(fs::exists(target / "old.csv"));
+  ASSERT_TRUE(arclmi::report::IsOwnResultDirectory(target));
   StagedDirectory staged(target);
   arclmi::report::WriteTextFile(staged.path() / "new.csv", "fresh");
   staged.Commit();
   EXPECT_TRUE(fs::exists(target / "new.csv"));
   EXPECT_FALSE(fs::exists(target / "old.csv"));
   EXPECT_EQ(std::distance(fs::directory_iterator(root), fs::directory_iterator()), 1)
-      << "no staging or backup directory is left behind";
+      << "no staging, lock or backup directory is left behind";
+}
+
+// A directory this tool did not write is never replaced (the old Commit renamed it aside and
+// removed it): refused at construction, and at the commit if it appeared meanwhile.
+TEST(StagedDirectory, ADirectoryItDidNotWriteIsRefused) {
+  const fs::path root = FreshTempDir("foreign");
+  const fs::path target = root / "run";
+  fs::create_directories(target);
+  std::ofstream(target / "mine.txt") << "user data";
+  EXPECT_THROW(StagedDirectory{target}, arclmi::report::OutputRefused);
+  fs::remove(target / "mine.txt");
+  StagedDirectory staged(target);  // empty now: accepted
+  arclmi::report::WriteTextFile(staged.path() / "new.csv", "fresh");
+  std::ofstream(target / "mine.txt") << "user data again";
+  EXPECT_THROW(staged.Commit(), arclmi::report::OutputRefused);
+  std::string kept;
+  std::getline(std::ifstream(target / "mine.txt"), kept);
+  EXPECT_EQ(kept, "user data again");
+  EXPECT_FALSE(fs::exists(target / "new.csv"));
+}
+
+// One writer per target: a second claim (here in the same process, a second lock on its own
+// open file) is refused while the first holds it, and succeeds once the first is gone.
+TEST(StagedDirectory, OneWriterAtATime) {
+  const fs::path root = FreshTempDir("busy");
+  const fs::path target = root / "run";
+  {
+    StagedDirectory first(target);
+    try {
+      StagedDirectory second(target);
+      FAIL() << "a second writer was let in";
+    } catch (const arclmi::report::OutputBusy& e) {
+      EXPECT_NE(std::string(e.what()).find("pid " + std::to_string(::getpid())), std::string::npos)
+          << e.what();
+    }
+    EXPECT_NE(first.path(), fs::path());
+  }
+  StagedDirectory again(target);
+  arclmi::report::WriteTextFile(again.path() / "a.csv", "1");
+  EXPECT_EQ(again.Commit(), fs::canonical(root) / "run");
+}
+
+// A failed write says why (errno's text) and leaves no temporary file: /dev/full fails every
+// write with ENOSPC, as a full disk does.
+TEST(Writers, AFailedWriteNamesTheReasonAndLeavesNoTemporary) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  try {
+    arclmi::report::FileWriter out("/dev/full");
+    out.Write(std::string(1 << 17, 'x'));
+    out.Close();
+    FAIL() << "writing to /dev/full succeeded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(MatFile, ColumnsReadBackWithMatio) {

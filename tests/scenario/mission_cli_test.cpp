@@ -160,8 +160,15 @@ TEST(MissionCli, NegativePayloadIsAUsageError) {
 // exists (the handler is installed before it is created), so the run is mid-flight.
 TEST(MissionCli, SigintLeavesOnlyTheStagingDirectory) {
   const fs::path out = FreshDir("interrupted");
-  const fs::path staging = out.parent_path() / ".interrupted.partial";
-  fs::remove_all(staging);
+  // The staging directory is .interrupted.partial-<pid>-<random>, unique per process.
+  auto find_staging = [&]() -> fs::path {
+    for (const auto& e : fs::directory_iterator(out.parent_path())) {
+      if (e.path().filename().string().rfind(".interrupted.partial-", 0) == 0) return e.path();
+    }
+    return {};
+  };
+  for (fs::path old = find_staging(); !old.empty(); old = find_staging()) fs::remove_all(old);
+  fs::path staging;
   const fs::path text = out.parent_path() / "interrupted.txt";
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
@@ -173,7 +180,7 @@ TEST(MissionCli, SigintLeavesOnlyTheStagingDirectory) {
             out.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  for (int i = 0; i < 2000 && !fs::exists(staging); ++i)
+  for (int i = 0; i < 2000 && (staging = find_staging()).empty(); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_TRUE(fs::exists(staging));
   ::kill(pid, SIGINT);

@@ -3,6 +3,7 @@
 /// Reading user YAML files with messages a person can act on: every error names
 /// `file:line:column`, the key path, what was found and what is allowed.
 
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <limits>
@@ -36,6 +37,21 @@ class ConfigError : public std::runtime_error {
   std::string message_;
 };
 
+/// An input file cannot be read (missing, a directory, no permission, I/O error: exit 4) or is
+/// larger than kMaxYamlFileBytes (exit 3, too_large()). A ConfigError without line and column.
+class FileReadError : public ConfigError {
+ public:
+  FileReadError(std::string file, bool too_large, std::string message);
+  [[nodiscard]] bool too_large() const { return too_large_; }
+
+ private:
+  bool too_large_;
+};
+
+/// Largest YAML file read (README "Limits"): yaml-cpp needs about 60 bytes of memory per byte of
+/// a file of numbers, so 4 MiB parse in about 250 MB and 5 s.
+inline constexpr std::uintmax_t kMaxYamlFileBytes = std::uintmax_t{4} << 20;
+
 /// Closed range with a unit, for messages like "allowed: 0 < value <= 100 [m/s]".
 struct Range {
   double min = -std::numeric_limits<double>::infinity();
@@ -54,9 +70,12 @@ struct Range {
 /// A node of a loaded YAML document together with where it came from.
 class YamlView {
  public:
-  /// Parses a file; malformed YAML and an empty file become ConfigError with the position.
+  /// Reads a file (one open; FileReadError if it cannot be read or passes kMaxYamlFileBytes) and
+  /// parses it as LoadString.
   static YamlView LoadFile(const std::filesystem::path& path);
-  /// Parses text; `source_name` stands for the file name in messages.
+  /// Parses text; `source_name` stands for the file name in messages. Malformed YAML, an empty
+  /// document, a key repeated in a mapping and a second document are ConfigError with
+  /// file:line:column.
   static YamlView LoadString(const std::string& text, std::string source_name);
   /// A view of a tree built in memory (e.g. a mission with a campaign's values written in);
   /// `source_name` stands for the file name in messages.

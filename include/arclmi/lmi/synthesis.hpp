@@ -6,12 +6,27 @@
 ///   0,
 /// then K = L S^-1 and P = S^-1, so that u = K x gives V = x^T P x decay rate alpha.
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 namespace arclmi::lmi {
+
+/// Size limits of a synthesis (README "Limits", measurements in docs/lmi.md): the largest
+/// accepted problem solves in about 3 minutes on one core and in under 100 MB. The time of a
+/// CSDP solve grows with the number of vertex blocks and the square of the decision variables,
+/// so the last limit bounds their product; the others bound each dimension on its own.
+inline constexpr int kMaxStates = 40;      ///< n, the rows of A0
+inline constexpr int kMaxInputs = 40;      ///< m, the columns of B0
+inline constexpr int kMaxUncertain = 16;   ///< l, uncertain parameters (2^l vertices)
+inline constexpr double kMaxSdpSize = 1e6; ///< 2^l (n (n + 1) / 2 + m n + 1)^2
+
+/// Decision variables of the SDP of Lemma 2.1.1: n (n + 1) / 2 (S) + m n (L) + 1 (beta).
+[[nodiscard]] double DecisionVariables(int n, int m);
+/// 2^l DecisionVariables(n, m)^2, the measure limited by kMaxSdpSize.
+[[nodiscard]] double SdpSize(int n, int m, int l);
 
 /// One uncertain direction psi_i of A = A0 + sum psi_i dA_i, B = B0 + sum psi_i dB_i.
 struct UncertainDirection {
@@ -28,7 +43,7 @@ struct PolytopicSystem {
   std::vector<UncertainDirection> uncertain;
 
   /// Throws std::invalid_argument naming the field (dimension mismatch, min > max,
-  /// non-finite entry, empty matrices).
+  /// non-finite entry, empty matrices, a size beyond the limits above).
   void Validate() const;
   /// The 2^l vertex pairs (A_j, B_j); vertex j takes psi_i = max if bit i of j is set.
   [[nodiscard]] std::vector<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> Vertices() const;
@@ -48,6 +63,9 @@ struct SynthesisOptions {
   /// the solution divided by solver_scale (errata item 5: keeps CSDP's numbers near 1 when
   /// beta is large). 0 chooses it automatically; otherwise > 0.
   double solver_scale = 0.0;
+  /// Called before each CSDP solve with its number (1-based) and its scale c (S >= c I), for a
+  /// progress line; the synthesis itself never prints. Empty: none.
+  std::function<void(int solve, double scale)> progress;
 };
 
 enum class SynthesisStatus {
@@ -72,7 +90,8 @@ struct Verification {
   double max_closed_loop_real_part = 0.0;
   /// of P Acl_j + Acl_j^T P + 2 alpha P; must be <= 2 alpha tol lambda_max(P)
   double max_lyapunov_decay_eigenvalue = 0.0;
-  /// lambda_max(K S K^T) / max(beta, tol); must be <= 1 + tol (beta = 0 when K = 0 is optimal)
+  /// lambda_max(K S K^T) / max(beta, tol); must be <= 1 + tol (beta = 0 when K = 0 is optimal).
+  /// beta itself must be >= 0 (it bounds lambda_max(K S K^T) >= 0): a negative beta fails.
   double k_s_kt_over_beta = 0.0;
   /// [1/s] the largest a with P Acl_j + Acl_j^T P <= -2 a P at every vertex (generalised
   /// eigenvalues of (P Acl_j + Acl_j^T P, P)); must be >= alpha (1 - tol). This is the
@@ -108,6 +127,9 @@ struct SynthesisResult {
 /// but they do not run in parallel. With solver_scale = 0 it may call CSDP up to 6 times
 /// (scale search); the result always carries the Verification of the answer it kept.
 /// kInfeasible comes with CSDP's certificate checked by Eigen (infeasibility_radius).
+/// When CSDP's beta is below 0 (the optimum is beta = 0: the open loop already decays at alpha,
+/// and the interior point lands a rounding error below it), K = 0, L = 0, beta = 0 with CSDP's S
+/// is verified instead, and kept if it passes (reason says so).
 /// Throws std::invalid_argument for a malformed problem (see PolytopicSystem::Validate,
 /// alpha <= 0 or not finite, options out of range); an infeasible problem is a result, not
 /// an exception.

@@ -47,6 +47,7 @@
 /// gets an index page (summary, comparison, links).
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <stdexcept>
@@ -76,7 +77,13 @@ struct HtmlReportOptions {
   std::size_t max_points_per_trace = 5000;
   /// Page heading; empty: taken from summary.json (`mission`, `scenario`, `name`) or the directory.
   std::string title;
+  /// A log.csv with a header and no rows is an error (ReportInputError). A run writing its own
+  /// report sets false: a flight whose design failed logs nothing, and its report shows why.
+  bool empty_log_is_error = true;
 };
+
+/// Largest summary.json, comparison.json, mission.json or events.json the report reads [bytes].
+inline constexpr std::uintmax_t kMaxReportJsonBytes = std::uintmax_t{64} << 20;
 
 /// Indices (ascending, unique) of the samples of `y` to draw so that at most `max_points` remain:
 /// the first and last samples and, in each of (max_points - 2) / 2 equal buckets between them, the
@@ -93,8 +100,10 @@ struct HtmlReportOptions {
 
 /// Reads `run_dir/log.csv` and, when present, `run_dir/summary.json` (+ comparison.json,
 /// mission.json, events.json), and writes `run_dir/report.html` (via a temporary file and a
-/// rename). Returns its path. Throws ReportIoError (neither log.csv nor a sub-directory with one,
-/// cannot write) or ReportInputError (malformed file), both naming the path.
+/// rename; added to the directory's manifest if it has one). Returns its path. Throws
+/// ReportIoError (neither log.csv nor a sub-directory with one, unreadable, cannot write) or
+/// ReportInputError (malformed file, a log beyond LogLimits, an empty log, a summary.json that is
+/// not an object), both naming the path.
 std::filesystem::path WriteHtmlReport(const std::filesystem::path& run_dir,
                                       const HtmlReportOptions& options = {});
 
