@@ -50,8 +50,7 @@ CLI::Validator PositiveNumber(std::string unit) {
 }
 
 CLI::Validator IntegerIn(std::uint64_t min, std::uint64_t max, std::string unit) {
-  std::string allowed =
-      "an integer " + std::to_string(min) + " <= value <= " + std::to_string(max);
+  std::string allowed = "an integer " + std::to_string(min) + " <= value <= " + std::to_string(max);
   if (!unit.empty()) allowed += " [" + unit + "]";
   return CLI::Validator(
       [min, max, allowed](std::string& text) -> std::string {
@@ -62,8 +61,6 @@ CLI::Validator IntegerIn(std::uint64_t min, std::uint64_t max, std::string unit)
       allowed);
 }
 
-CLI::Validator Seed() {
-  return IntegerIn(0, std::numeric_limits<std::uint64_t>::max(), "-");
-}
+CLI::Validator Seed() { return IntegerIn(0, std::numeric_limits<std::uint64_t>::max(), "-"); }
 
 }  // namespace arclmi::app

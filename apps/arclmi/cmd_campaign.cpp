@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +20,7 @@
 #include "arclmi/campaign/campaign_run.hpp"
 #include "arclmi/campaign/run_row.hpp"
 #include "arclmi/config/yaml_view.hpp"
+#include "arclmi/report/output_directory.hpp"
 #include "commands.hpp"
 #include "run_support.hpp"
 
@@ -145,7 +147,16 @@ void Guarded(const std::string& who, Body body) {
   } catch (const std::invalid_argument& e) {
     std::cerr << who << ": " << e.what() << "\n";
     PendingExitCode() = kExitUsage;
+  } catch (const report::OutputRefused& e) {  // the output contract (README "Output directories")
+    std::cerr << who << ": " << e.what() << "\n";
+    PendingExitCode() = kExitUsage;
   } catch (const std::exception& e) {
+    if (const int sig = StopSignal(); sig != 0) {
+      std::cerr << who << ": interrupted by " << report::SignalName(sig) << " (" << e.what()
+                << ")\n";
+      PendingExitCode() = 128 + sig;
+      return;
+    }
     std::cerr << who << ": " << e.what() << "\n";
     PendingExitCode() = kExitIoError;
   }
@@ -282,7 +293,9 @@ void AddReplay(CLI::App& campaign) {
       ->required();
   cmd->add_option("--run", f->run, "The run's id (the run column of runs.csv) [-]")->required();
   cmd->add_option("--out", f->output.out,
-                  "Output directory of the flight (replaced atomically) [path]")
+                  "Output directory of the flight [path]: new, empty, or earlier results of "
+                  "arclmi (replaced as a whole when complete); anything else is refused (README "
+                  "\"Output directories\")")
       ->required();
   cmd->add_flag("--no-plots", f->output.no_plots, "Skip the PNG figures (default: write them)");
   cmd->add_flag("--no-report", f->output.no_report, "Skip report.html (default: write it)");
@@ -292,9 +305,19 @@ void AddReplay(CLI::App& campaign) {
       "columns), 1 it differs, 2 no such run or not a campaign directory, 4 I/O error.");
   cmd->callback([f] {
     const std::string who = "arclmi campaign replay " + f->dir;
+    const fs::path inputs[] = {f->dir};  // the campaign directory is protected like an input
+    if (!CheckOutOrReport(who, f->output.out, inputs)) return;
+    StopSignals signals;
     Guarded(who, [&] {
       const campaign::ReplayResult r = campaign::ReplayRun(f->dir, f->run, f->output.Options());
       for (const auto& w : r.report.warnings) std::cerr << who << ": warning: " << w << "\n";
+      if (!r.report.committed) {
+        const int sig = StopSignal() != 0 ? StopSignal() : SIGINT;
+        std::cerr << who << ": interrupted by " << report::SignalName(sig) << "\n"
+                  << r.report.message;
+        PendingExitCode() = 128 + sig;
+        return;
+      }
       std::cout << r.report.message
                 << "mission file: " << (fs::path(f->output.out) / "mission.yaml").string() << "\n";
       if (r.matches) {

@@ -175,8 +175,7 @@ int RunDesign(const DesignArgs& args) {
     const auto t0 = std::chrono::steady_clock::now();
     const double vertices = std::ldexp(1.0, static_cast<int>(file.system.uncertain.size()));
     file.options.progress = [t0, vertices, &file](int solve, double scale) {
-      const double s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::fprintf(stderr,
                    "arclmi design: CSDP solve %d (S >= %.3g I; %d states, %.0f vertices), %.0f s "
                    "so far\n",

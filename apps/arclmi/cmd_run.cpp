@@ -16,10 +16,10 @@
 #include <string>
 
 #include "arclmi/config/mission_file.hpp"
-#include "arclmi/scenario/manipulator.hpp"
-#include "arclmi/scenario/missions.hpp"
 #include "arclmi/report/interrupt.hpp"
 #include "arclmi/report/output_directory.hpp"
+#include "arclmi/scenario/manipulator.hpp"
+#include "arclmi/scenario/missions.hpp"
 #include "cli_numbers.hpp"
 #include "commands.hpp"
 #include "run_support.hpp"
@@ -123,12 +123,13 @@ void AddManipulatorMission(CLI::App& run) {
     } catch (const std::exception& e) {
       if (const int sig = report::StopSignal(); sig != 0) {
         std::cerr << who << ": interrupted by " << report::SignalName(sig) << " (" << e.what()
-                  << "); nothing committed to " << flags->out_dir << "\n";
+                  << "); nothing committed to " << flags->out_dir << LeftoverNote(flags->out_dir)
+                  << "\n";
         PendingExitCode() = 128 + sig;
         return;
       }
       std::cerr << "arclmi run manipulator: cannot write " << flags->out_dir << ": " << e.what()
-                << "\n";
+                << "; nothing committed" << LeftoverNote(flags->out_dir) << "\n";
       PendingExitCode() = kExitIoError;
       return;
     }
@@ -220,7 +221,7 @@ void AddMissionFileMode(CLI::App& run) {
   auto* seed = run.add_option("--seed", f->seed,
                               "With MISSION_FILE: Dryden seed [-], replacing the file's (needs "
                               "turbulence in its wind:)")
-                  ->check(Seed());
+                   ->check(Seed());
   CLI::App* self = &run;
   run.callback([f, seed, self] {
     if (!self->get_subcommands().empty()) return;  // a built-in mission ran

@@ -8,13 +8,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <iomanip>
-#include <optional>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,9 +24,9 @@
 #include "arclmi/config/wind_file.hpp"
 #include "arclmi/env/wind_field.hpp"
 #include "arclmi/report/gnuplot.hpp"
+#include "arclmi/report/interrupt.hpp"
 #include "arclmi/report/output_directory.hpp"
 #include "arclmi/report/time_series_log.hpp"
-#include "arclmi/report/interrupt.hpp"
 #include "cli_numbers.hpp"
 #include "commands.hpp"
 #include "run_support.hpp"
@@ -179,32 +179,32 @@ int RunWind(const WindArgs& a) {
   Moments airspeed;
   std::vector<double> row(cols.size());
   try {
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k % 4096 == 0) {
-      report::ThrowIfInterrupted("sampling the air");
-      if (tty && std::chrono::steady_clock::now() - last_shown > std::chrono::milliseconds(100)) {
-        last_shown = std::chrono::steady_clock::now();
-        std::fprintf(stderr, "\rarclmi wind: %3.0f %%\033[K", 100.0 * k / n);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (k % 4096 == 0) {
+        report::ThrowIfInterrupted("sampling the air");
+        if (tty && std::chrono::steady_clock::now() - last_shown > std::chrono::milliseconds(100)) {
+          last_shown = std::chrono::steady_clock::now();
+          std::fprintf(stderr, "\rarclmi wind: %3.0f %%\033[K", 100.0 * k / n);
+        }
       }
+      const double t = static_cast<double>(k) * a.dt_s;
+      const env::WindSample s = field->Step(t, p_N, v_N, a.dt_s);
+      row[0] = t;
+      for (int i = 0; i < 3; ++i) {
+        row[1 + i] = s.v_wind_N(i);
+        row[4 + i] = s.v_turbulence_N(i);
+        row[7 + i] = s.v_gust_N(i);
+        wind[i].Add(s.v_wind_N(i));
+        turb[i].Add(s.v_turbulence_N(i));
+      }
+      row[10] = s.airspeed_mps;
+      airspeed.Add(s.airspeed_mps);
+      if (rates) {
+        for (int i = 0; i < 3; ++i) row[11 + i] = s.w_turbulence_N(i);
+      }
+      csv->Append(row);
     }
-    const double t = static_cast<double>(k) * a.dt_s;
-    const env::WindSample s = field->Step(t, p_N, v_N, a.dt_s);
-    row[0] = t;
-    for (int i = 0; i < 3; ++i) {
-      row[1 + i] = s.v_wind_N(i);
-      row[4 + i] = s.v_turbulence_N(i);
-      row[7 + i] = s.v_gust_N(i);
-      wind[i].Add(s.v_wind_N(i));
-      turb[i].Add(s.v_turbulence_N(i));
-    }
-    row[10] = s.airspeed_mps;
-    airspeed.Add(s.airspeed_mps);
-    if (rates) {
-      for (int i = 0; i < 3; ++i) row[11 + i] = s.w_turbulence_N(i);
-    }
-    csv->Append(row);
-  }
-  csv->Close();
+    csv->Close();
   } catch (const std::exception& e) {
     if (tty) std::fprintf(stderr, "\r\033[K");
     return fail(e);

@@ -83,11 +83,13 @@ void RunAndReport(
     progress->Clear();
     if (const int sig = report::StopSignal(); sig != 0) {  // e.g. gnuplot stopped by the signal
       std::cerr << who << ": interrupted by " << report::SignalName(sig) << " (" << e.what()
-                << "); nothing committed to " << options.out_dir.string() << "\n";
+                << "); nothing committed to " << options.out_dir.string()
+                << LeftoverNote(options.out_dir) << "\n";
       PendingExitCode() = 128 + sig;
       return;
     }
-    std::cerr << who << ": cannot write " << options.out_dir.string() << ": " << e.what() << "\n";
+    std::cerr << who << ": cannot write " << options.out_dir.string() << ": " << e.what()
+              << "; nothing committed" << LeftoverNote(options.out_dir) << "\n";
     PendingExitCode() = kExitIoError;
     return;
   }
@@ -101,6 +103,13 @@ void RunAndReport(
   }
   (report.ok ? std::cout : std::cerr) << report.message;
   PendingExitCode() = report.ok ? kExitOk : kExitRunFailed;
+}
+
+std::string LeftoverNote(const std::filesystem::path& out) {
+  std::string note;
+  for (const std::filesystem::path& p : report::StagingOfThisProcess(out))
+    note += (note.empty() ? "; partial results (not committed) in " : ", ") + p.string();
+  return note;
 }
 
 bool CheckOutOrReport(const std::string& who, const std::filesystem::path& out,

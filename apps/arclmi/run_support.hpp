@@ -44,6 +44,10 @@ struct RunOutputFlags {
 [[nodiscard]] bool CheckOutOrReport(const std::string& who, const std::filesystem::path& out,
                                     std::span<const std::filesystem::path> inputs = {});
 
+/// "; partial results (not committed) in DIR" naming what this process left beside `out` when a
+/// run failed or was interrupted before its commit, or "" if it left nothing.
+[[nodiscard]] std::string LeftoverNote(const std::filesystem::path& out);
+
 /// Checks --out (CheckOutOrReport, `inputs` are the mission file if any), then runs
 /// `runner(options)` with a progress line on a terminal and SIGINT / SIGTERM turned into an
 /// abort (the run keeps its staging directory), prints its message to stdout (completed) or

@@ -213,7 +213,16 @@ bool CheckDir(const fs::path& dir, const json& manifest, bool restart) {
 }
 
 // Makes DIR this campaign's directory (CheckDir first) and locks it for the call.
-std::unique_ptr<DirLock> OpenDir(const fs::path& dir, const json& manifest, bool restart) {
+// Where DIR may be is the output contract's (report/output_directory.hpp): never `/`, the home or
+// working directory, the campaign file's directory, or above them.
+std::unique_ptr<DirLock> OpenDir(const fs::path& dir, const json& manifest, bool restart,
+                                 const CampaignSource& source) {
+  try {
+    const fs::path inputs[] = {source.campaign_source};
+    report::CheckNotAProtectedPlace(dir, inputs);
+  } catch (const report::OutputRefused& e) {
+    throw CampaignDirError(e.what());
+  }
   const bool remove = CheckDir(dir, manifest, restart);
   fs::create_directories(dir);
   auto lock = std::make_unique<DirLock>(dir);
@@ -294,31 +303,34 @@ Journals ReadJournals(const fs::path& dir, const std::string& header, std::size_
   return j;
 }
 
-// Writes `path` from the journal rows (header first) via a temporary file and a rename.
+// Writes `path` from the journal rows (header first) via a temporary file and a rename; every
+// write and the close checked (a full disk names its reason and leaves no temporary).
 void WriteRows(const fs::path& path, const std::string& header, const Journals& j) {
   const fs::path tmp = path.parent_path() / (path.filename().string() + ".tmp");
   {
     std::vector<std::ifstream> in;
     for (const fs::path& f : j.files) in.emplace_back(f, std::ios::binary);
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out)
-      throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
-    out << header << '\n';
+    report::FileWriter out(tmp);
+    out.Write(header);
+    out.Write("\n");
     std::string line;
     for (const JournalRow& r : j.rows) {
       line.resize(r.length);
       in[r.file].seekg(static_cast<std::streamoff>(r.offset));
       in[r.file].read(line.data(), r.length);
       if (!in[r.file]) throw std::runtime_error("cannot read " + j.files[r.file].string());
-      out << line << '\n';
+      line += '\n';
+      out.Write(line);
     }
-    out.flush();
-    if (!out)
-      throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+    out.Close();
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
+  }
 }
 
 std::size_t StatusColumn(const std::vector<std::string>& columns) {
@@ -361,11 +373,12 @@ FlownWithOutputs FlyWithOutputs(const CampaignPlan& plan, std::uint64_t run,
   try {
     (void)plan.Flight(values);
   } catch (const config::ConfigError& e) {
-    fs::create_directories(options.out_dir);
-    report::WriteTextFile(options.out_dir / "mission.yaml", text);
+    // Its directory under the output contract as any other: staged, committed, replaceable.
+    report::StagedDirectory staged(options.out_dir);
+    report::WriteTextFile(staged.path() / "mission.yaml", text);
     out.report.status = "invalid";
     out.report.message = "run " + std::to_string(run) + " cannot fly: " + e.message() + "\n";
-    out.report.out_dir = options.out_dir;
+    out.report.out_dir = staged.Commit();
     out.report.committed = true;
     out.row = FormatRow(plan, values, RunFailure{"invalid", e.message()});
     return out;
@@ -373,8 +386,9 @@ FlownWithOutputs FlyWithOutputs(const CampaignPlan& plan, std::uint64_t run,
   // The flight is read back from the text written, so the file alone reproduces it.
   const config::MissionFile mission = config::ReadMissionFile(
       config::YamlView::LoadString(text, (options.out_dir / "mission.yaml").string()));
-  out.report = scenario::RunFlights(mission.name, mission.flights, options);
-  if (out.report.committed) report::WriteTextFile(out.report.out_dir / "mission.yaml", text);
+  scenario::MissionRunOptions with_file = options;
+  with_file.extra_files.emplace_back("mission.yaml", text);  // committed with the results
+  out.report = scenario::RunFlights(mission.name, mission.flights, with_file);
   out.row = FormatRow(plan, values, out.report.summary);
   return out;
 }
@@ -508,7 +522,7 @@ CampaignRunResult RunCampaign(const CampaignSource& source, const CampaignRunOpt
   const CampaignPlan plan = PlanOf(source);
   const fs::path dir = options.out_dir;
   const json manifest = ManifestOf(source, plan, options.shard);
-  const auto lock = OpenDir(dir, manifest, options.restart);
+  const auto lock = OpenDir(dir, manifest, options.restart, source);
 
   CampaignRunResult result;
   result.out_dir = dir;
@@ -612,7 +626,7 @@ CampaignRunResult MergeCampaign(const std::vector<fs::path>& shard_dirs,
   const fs::path dir = options.out_dir;
   const Shard whole;
   const json manifest = ManifestOf(source, plan, whole);
-  const auto lock = OpenDir(dir, manifest, options.restart);
+  const auto lock = OpenDir(dir, manifest, options.restart, source);
   CampaignRunResult result;
   result.out_dir = dir;
   result.runs = plan.run_count();

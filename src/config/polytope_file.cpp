@@ -1,7 +1,6 @@
 #include "arclmi/config/polytope_file.hpp"
 
 #include <cmath>
-#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -65,8 +64,8 @@ PolytopeFile ReadPolytope(const YamlView& node) {
     msg << "n = " << n << " states, m = " << m << " inputs and l = " << l
         << " uncertain parameters make 2^" << l << " vertices x "
         << static_cast<long long>(lmi::DecisionVariables(static_cast<int>(n), static_cast<int>(m)))
-        << "^2 decision variables = " << std::setprecision(3) << size
-        << ", beyond the limit " << lmi::kMaxSdpSize
+        << "^2 decision variables = " << static_cast<long long>(size) << ", beyond the limit "
+        << static_cast<long long>(lmi::kMaxSdpSize)
         << " of the SDP's size (README \"Limits\"); use fewer uncertain parameters or states";
     throw at.Error(msg.str());
   };
@@ -74,7 +73,8 @@ PolytopeFile ReadPolytope(const YamlView& node) {
   if (const auto uncertain = node.OptionalChild("uncertain")) {
     const bool empty = !uncertain->node() || uncertain->node().IsNull();
     if (!empty) {
-      if (!uncertain->node().IsSequence()) (void)uncertain->Elements();  // the "expected a list" error
+      if (!uncertain->node().IsSequence())
+        (void)uncertain->Elements();  // the "expected a list" error
       const std::size_t l = uncertain->node().size();
       if (l > static_cast<std::size_t>(lmi::kMaxUncertain)) {
         throw uncertain->Error("has " + std::to_string(l) + " uncertain parameters; the limit is " +

@@ -177,8 +177,7 @@ class StrictnessCheck : public YAML::EventHandler {
       throw ConfigError(source_, mark.line + 1, mark.column + 1, "",
                         "duplicate key " + Quoted(key) + " (first at line " +
                             std::to_string(first.line + 1) + ", column " +
-                            std::to_string(first.column + 1) +
-                            "); a mapping holds each key once");
+                            std::to_string(first.column + 1) + "); a mapping holds each key once");
     }
     f.keys.emplace_back(*scalar, mark);
   }

@@ -176,26 +176,24 @@ void PolytopicSystem::Validate() const {
   RequireShape(B0, n, m, "B0");
   if (n > kMaxStates) {
     throw std::invalid_argument("PolytopicSystem: A0 has " + std::to_string(n) +
-                                " states; at most " + std::to_string(kMaxStates) +
-                                " are allowed");
+                                " states; at most " + std::to_string(kMaxStates) + " are allowed");
   }
   if (m > kMaxInputs) {
     throw std::invalid_argument("PolytopicSystem: B0 has " + std::to_string(m) +
-                                " inputs; at most " + std::to_string(kMaxInputs) +
-                                " are allowed");
+                                " inputs; at most " + std::to_string(kMaxInputs) + " are allowed");
   }
   if (static_cast<int>(uncertain.size()) > kMaxUncertain) {
     throw std::invalid_argument("PolytopicSystem: uncertain has " +
                                 std::to_string(uncertain.size()) + " directions; at most " +
                                 std::to_string(kMaxUncertain) + " are allowed");
   }
-  if (const double size = SdpSize(static_cast<int>(n), static_cast<int>(m),
-                                  static_cast<int>(uncertain.size()));
+  if (const double size =
+          SdpSize(static_cast<int>(n), static_cast<int>(m), static_cast<int>(uncertain.size()));
       size > kMaxSdpSize) {
     throw std::invalid_argument("PolytopicSystem: 2^" + std::to_string(uncertain.size()) +
                                 " vertices x " + Num(DecisionVariables(n, m)) +
-                                "^2 decision variables = " + Num(size) +
-                                " exceeds the limit " + Num(kMaxSdpSize));
+                                "^2 decision variables = " + Num(size) + " exceeds the limit " +
+                                Num(kMaxSdpSize));
   }
   for (std::size_t i = 0; i < uncertain.size(); ++i) {
     const UncertainDirection& d = uncertain[i];
@@ -411,7 +409,8 @@ SynthesisResult FromOutcome(const PolytopicSystem& system, const SynthesisOption
   if (!r.verification.passed && r.beta < 0.0 && s_llt.info() == Eigen::Success) {
     // The optimum beta = 0 (K = 0) reached from below by rounding: check K = 0 itself.
     const Eigen::MatrixXd L0 = Eigen::MatrixXd::Zero(m, n);
-    Verification v0 = VerifySynthesis(system, options.alpha, r.S, L0, 0.0, options.verify_tolerance);
+    Verification v0 =
+        VerifySynthesis(system, options.alpha, r.S, L0, 0.0, options.verify_tolerance);
     if (v0.passed) {
       std::ostringstream why;
       why << "beta = 0, K = 0: the open loop already decays at alpha (CSDP's beta "

@@ -59,8 +59,8 @@ std::vector<std::string> OutputFiles(const std::string& script) {
 
 // Why `png` is not a complete PNG file (signature, an IHDR, and an IEND chunk at the end), or "".
 std::string PngProblem(const fs::path& png) {
-  static constexpr std::array<unsigned char, 8> kSignature = {0x89, 'P', 'N', 'G',
-                                                               '\r', '\n', 0x1a, '\n'};
+  static constexpr std::array<unsigned char, 8> kSignature = {0x89, 'P',  'N',  'G',
+                                                              '\r', '\n', 0x1a, '\n'};
   static constexpr std::array<unsigned char, 12> kIend = {0,   0,   0,    0,    'I',  'E',
                                                           'N', 'D', 0xae, 0x42, 0x60, 0x82};
   std::error_code ec;
@@ -156,10 +156,12 @@ void RunGnuplot(const std::string& script, const fs::path& workdir) {
   Fd in_read, in_write, err_read, err_write;
   {
     int p[2];
-    if (::pipe2(p, O_CLOEXEC) != 0) throw std::runtime_error("cannot start gnuplot: " + Errno(errno));
+    if (::pipe2(p, O_CLOEXEC) != 0)
+      throw std::runtime_error("cannot start gnuplot: " + Errno(errno));
     in_read.fd = p[0];
     in_write.fd = p[1];
-    if (::pipe2(p, O_CLOEXEC) != 0) throw std::runtime_error("cannot start gnuplot: " + Errno(errno));
+    if (::pipe2(p, O_CLOEXEC) != 0)
+      throw std::runtime_error("cannot start gnuplot: " + Errno(errno));
     err_read.fd = p[0];
     err_write.fd = p[1];
   }

@@ -140,8 +140,9 @@ void CheckTargetContent(const fs::path& target, const fs::path& shown) {
   }
   struct stat parent {};
   if (::stat(target.parent_path().c_str(), &parent) == 0 && parent.st_dev != st.st_dev) {
-    throw OutputRefused(Refusal(shown, "is a mount point (a rename cannot replace it); use a "
-                                       "directory inside it as --out"));
+    throw OutputRefused(Refusal(shown,
+                                "is a mount point (a rename cannot replace it); use a "
+                                "directory inside it as --out"));
   }
   std::error_code ec;
   const bool empty = fs::is_empty(target, ec);
@@ -190,6 +191,26 @@ bool RenameExchange(const fs::path& a, const fs::path& b, int& err) {
   return false;
 }
 
+// Protected places: the working directory, the home directory, the inputs, and above them.
+void CheckNotProtected(const fs::path& resolved, const fs::path& target,
+                       std::span<const fs::path> inputs) {
+  std::error_code ec;
+  std::vector<std::pair<fs::path, std::string>> protected_paths;
+  if (const auto cwd = CanonicalIfExists(fs::current_path(ec)))
+    protected_paths.emplace_back(*cwd, "the working directory");
+  if (const auto home = HomeDirectory()) protected_paths.emplace_back(*home, "the home directory");
+  for (const fs::path& in : inputs) {
+    if (const auto c = CanonicalIfExists(in))
+      protected_paths.emplace_back(*c, "the input file " + in.string());
+  }
+  for (const auto& [p, what] : protected_paths) {
+    if (!IsSelfOrAncestor(resolved, p)) continue;
+    const std::string where =
+        resolved == p ? "is " + what : "contains " + what + " (" + p.string() + ")";
+    throw OutputRefused(Refusal(target, where + "; choose a new directory for the results"));
+  }
+}
+
 }  // namespace
 
 fs::path CheckOutputTarget(const fs::path& target, std::span<const fs::path> inputs) {
@@ -218,23 +239,25 @@ fs::path CheckOutputTarget(const fs::path& target, std::span<const fs::path> inp
   if (resolved == resolved.root_path()) {
     throw OutputRefused(Refusal(target, "resolves to the root directory"));
   }
-  // Protected places: the working directory, the home directory, the inputs, and above them.
-  std::vector<std::pair<fs::path, std::string>> protected_paths;
-  if (const auto cwd = CanonicalIfExists(fs::current_path(ec)))
-    protected_paths.emplace_back(*cwd, "the working directory");
-  if (const auto home = HomeDirectory()) protected_paths.emplace_back(*home, "the home directory");
-  for (const fs::path& in : inputs) {
-    if (const auto c = CanonicalIfExists(in))
-      protected_paths.emplace_back(*c, "the input file " + in.string());
-  }
-  for (const auto& [p, what] : protected_paths) {
-    if (!IsSelfOrAncestor(resolved, p)) continue;
-    const std::string where = resolved == p ? "is " + what
-                                            : "contains " + what + " (" + p.string() + ")";
-    throw OutputRefused(Refusal(target, where + "; choose a new directory for the results"));
-  }
+  CheckNotProtected(resolved, target, inputs);
   CheckTargetContent(resolved, target);
   return resolved;
+}
+
+std::vector<fs::path> StagingOfThisProcess(const fs::path& target) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  fs::path resolved = fs::weakly_canonical(fs::absolute(target, ec), ec);
+  if (ec) return out;
+  resolved = Normal(resolved);
+  const std::string prefix =
+      StagingPrefix(resolved).filename().string() + std::to_string(::getpid()) + "-";
+  for (auto it = fs::directory_iterator(resolved.parent_path(), ec);
+       !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    if (it->path().filename().string().rfind(prefix, 0) == 0) out.push_back(it->path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 bool IsOwnResultDirectory(const fs::path& dir) {
@@ -250,6 +273,17 @@ std::string ResultName(const fs::path& dir) {
   if (name.size() > 1 && name.front() == '.' && partial != std::string::npos && partial > 1)
     name = name.substr(1, partial - 1);
   return name;
+}
+
+void CheckNotAProtectedPlace(const fs::path& target, std::span<const fs::path> inputs) {
+  if (target.empty()) throw OutputRefused("--out: empty path");
+  std::error_code ec;
+  fs::path resolved = fs::weakly_canonical(Normal(target), ec);
+  resolved = Normal(ec ? fs::path(Normal(target)) : resolved);
+  if (resolved == resolved.root_path()) {
+    throw OutputRefused(Refusal(target, "is the root directory; choose a new directory"));
+  }
+  CheckNotProtected(resolved, target, inputs);
 }
 
 void AddToManifest(const fs::path& dir, const std::string& relative_path) {
@@ -293,7 +327,8 @@ StagedDirectory::StagedDirectory(fs::path target, std::span<const fs::path> inpu
       }
       ThrowErrno("cannot lock", lock_path_, err);
     }
-    struct stat held {}, now {};
+    struct stat held {
+    }, now{};
     if (::fstat(fd, &held) == 0 && ::stat(lock_path_.c_str(), &now) == 0 &&
         held.st_ino == now.st_ino && held.st_dev == now.st_dev) {
       lock_fd_ = fd;
@@ -328,7 +363,20 @@ StagedDirectory::~StagedDirectory() {
     for (auto it = fs::directory_iterator(staging_, ec); !ec && it != fs::directory_iterator();
          it.increment(ec))
       ++entries;
-    if (!ec && entries == 1) fs::remove_all(staging_, ec);
+    if (!ec && entries == 1) {
+      fs::remove_all(staging_, ec);
+    } else if (const int sig = StopSignal(); sig != 0 && !ec) {
+      // Interrupted while the run wrote (figures, report): what is there must not look like
+      // results. A summary already marked by the run keeps its more precise reason.
+      bool marked = false;
+      try {
+        const nlohmann::json s =
+            nlohmann::json::parse(ReadInputFile(staging_ / "summary.json", kMaxManifestBytes));
+        marked = s.is_object() && s.value("status", "") == "aborted";
+      } catch (const std::exception&) {
+      }
+      if (!marked) (void)Abort(std::string("interrupted by ") + SignalName(sig));
+    }
   }
   ReleaseLock();
 }
@@ -349,8 +397,8 @@ fs::path StagedDirectory::Commit() {
   // Everything the run wrote reaches the disk before the manifest that vouches for it.
   nlohmann::json files = nlohmann::json::array();
   nlohmann::json dirs = nlohmann::json::array();
-  for (auto it = fs::recursive_directory_iterator(staging_); it != fs::recursive_directory_iterator();
-       ++it) {
+  for (auto it = fs::recursive_directory_iterator(staging_);
+       it != fs::recursive_directory_iterator(); ++it) {
     const std::string rel = it->path().lexically_relative(staging_).generic_string();
     if (it->is_directory()) {
       SyncPath(it->path(), true);
@@ -383,8 +431,9 @@ fs::path StagedDirectory::Commit() {
     int err = 0;
     if (RenameExchange(staging_, target_, err)) {
       fs::remove_all(staging_, ec);  // now the previous results
-      if (ec) throw std::runtime_error("cannot remove the previous results " + staging_.string() +
-                                       ": " + ec.message());
+      if (ec)
+        throw std::runtime_error("cannot remove the previous results " + staging_.string() + ": " +
+                                 ec.message());
     } else if (err == EINVAL || err == ENOSYS || err == ENOTSUP) {
       // No RENAME_EXCHANGE on this file system: rename aside, and back if the second fails.
       std::string old_tmpl =
@@ -407,10 +456,10 @@ fs::path StagedDirectory::Commit() {
     }
   } else {
 #ifdef RENAME_NOREPLACE
-    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_NOREPLACE) !=
-        0) {
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_NOREPLACE) != 0) {
       const int e = errno;
-      if (e != EINVAL && e != ENOSYS && e != ENOTSUP) ThrowErrno("cannot move the results to", target_, e);
+      if (e != EINVAL && e != ENOSYS && e != ENOTSUP)
+        ThrowErrno("cannot move the results to", target_, e);
       if (::rename(staging_.c_str(), target_.c_str()) != 0)
         ThrowErrno("cannot move the results to", target_, errno);
     }

@@ -346,6 +346,10 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   std::size_t n_control = 0, n_saturated = 0;
   double sum_late = 0.0;
   std::size_t n_late = 0;
+  // When the tracking error first was not a finite number (a reference or state beyond double):
+  // the error metrics are then NaN (null in summary.json, with the reason), never a max over the
+  // finite steps only.
+  std::optional<double> non_finite_error_t_s;
   double next_log_s = 0.0;
   bool after_release_recorded = false;
   Eigen::Vector3d last_wind_N = Eigen::Vector3d::Zero();
@@ -398,11 +402,15 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
     if (std::isfinite(path_deviation)) {
       m.max_path_deviation_m = std::max(m.max_path_deviation_m, path_deviation);
       sum_sq_path += path_deviation * path_deviation;
+    } else if (!non_finite_error_t_s) {
+      non_finite_error_t_s = t_s;
     }
     if (std::isfinite(position_error)) {
       m.max_position_error_m = std::max(m.max_position_error_m, position_error);
       m.max_altitude_error_m = std::max(m.max_altitude_error_m, altitude_error);
       sum_sq_error += position_error * position_error;
+    } else if (!non_finite_error_t_s) {
+      non_finite_error_t_s = t_s;
     }
     for (const Building& b : config.buildings) {
       m.min_building_clearance_m =
@@ -553,6 +561,16 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   m.mass_estimate_final_kg = mass_estimate();
   m.true_mass_final_kg = params.mass_kg;
   m.max_position_error_m = std::max(m.max_position_error_m, m.max_pre_restart_error_m);
+  if (non_finite_error_t_s) {
+    std::ostringstream why;
+    why << "the tracking error was not a finite number from t = " << *non_finite_error_t_s
+        << " s (a reference or state beyond the range of double)";
+    m.non_finite_error_reason = why.str();
+    for (double* x : {&m.max_position_error_m, &m.rms_position_error_m, &m.max_altitude_error_m,
+                      &m.max_path_deviation_m, &m.rms_path_deviation_m,
+                      &m.max_altitude_error_gust_m, &m.mean_altitude_error_after_m})
+      *x = kNaN;
+  }
   if (waypoints) result.events = waypoints->events();
   if (nav) {
     using estimation::Aid;

@@ -427,6 +427,8 @@ std::vector<std::string> WriteManipulatorRun(const ManipulatorResult& result,
       report::HtmlReportOptions o;
       o.empty_log_is_error = false;  // an infeasible design logs nothing: the report says why
       report::WriteHtmlReport(staged.path(), o);
+    } catch (const report::ReportIoError&) {
+      throw;  // a file of the run could not be written (a full disk): the run is not committed
     } catch (const std::exception& e) {
       warnings.push_back(std::string("report.html not written: ") + e.what());
     }

@@ -298,21 +298,35 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
 nlohmann::json SummaryJson(const FlightResult& f) {
   const FlightMetrics& m = f.metrics;
   nlohmann::json j;
+  // Every metric is a finite number or null, and a null says why (in "null_metrics"): a
+  // non-finite value is never summarised as a number.
+  nlohmann::json null_metrics = nlohmann::json::object();
+  auto metric = [&](const std::string& key, double v) {
+    j[key] = NumberOrNull(v);
+    if (std::isfinite(v)) return;
+    if (!m.non_finite_error_reason.empty() && (key.find("_error_") != std::string::npos ||
+                                               key.find("path_deviation") != std::string::npos ||
+                                               key.rfind("mean_altitude_error", 0) == 0)) {
+      null_metrics[key] = m.non_finite_error_reason;
+    } else {
+      null_metrics[key] = std::isnan(v) ? "not a number (no value)" : "infinite";
+    }
+  };
   j["mission"] = f.config.name;
   j["controller"] = f.config.controller;
-  j["max_position_error_m"] = m.max_position_error_m;
-  j["rms_position_error_m"] = m.rms_position_error_m;
-  j["max_altitude_error_m"] = m.max_altitude_error_m;
-  j["max_pre_restart_error_m"] = m.max_pre_restart_error_m;
-  j["max_path_deviation_m"] = m.max_path_deviation_m;
-  j["rms_path_deviation_m"] = m.rms_path_deviation_m;
-  j["completion_time_s"] = NumberOrNull(m.completion_time_s);
-  j["max_rotor_speed_ratio"] = m.max_rotor_speed_ratio;
-  j["rotor_saturation_fraction"] = m.rotor_saturation_fraction;
-  j["max_roll_pitch_torque_shortfall_nm"] = m.max_roll_pitch_torque_shortfall_nm;
-  j["max_tilt_deg"] = m.max_tilt_deg;
+  metric("max_position_error_m", m.max_position_error_m);
+  metric("rms_position_error_m", m.rms_position_error_m);
+  metric("max_altitude_error_m", m.max_altitude_error_m);
+  metric("max_pre_restart_error_m", m.max_pre_restart_error_m);
+  metric("max_path_deviation_m", m.max_path_deviation_m);
+  metric("rms_path_deviation_m", m.rms_path_deviation_m);
+  j["completion_time_s"] = NumberOrNull(m.completion_time_s);  // null: not completed
+  metric("max_rotor_speed_ratio", m.max_rotor_speed_ratio);
+  metric("rotor_saturation_fraction", m.rotor_saturation_fraction);
+  metric("max_roll_pitch_torque_shortfall_nm", m.max_roll_pitch_torque_shortfall_nm);
+  metric("max_tilt_deg", m.max_tilt_deg);
   if (!f.config.buildings.empty()) {
-    j["min_building_clearance_m"] = m.min_building_clearance_m;
+    metric("min_building_clearance_m", m.min_building_clearance_m);
     // For the report's 3-D scene: the box as [N, E, h] corners.
     auto box = [](const Building& b) {
       return nlohmann::json{{"min_m", {b.north_min_m, b.east_min_m, 0.0}},
@@ -325,8 +339,8 @@ nlohmann::json SummaryJson(const FlightResult& f) {
     }
   }
   if (f.config.payload) j["payload_mass_kg"] = f.config.payload->mass_kg;
-  j["mass_estimate_final_kg"] = m.mass_estimate_final_kg;
-  j["true_mass_final_kg"] = m.true_mass_final_kg;
+  metric("mass_estimate_final_kg", m.mass_estimate_final_kg);
+  metric("true_mass_final_kg", m.true_mass_final_kg);
   j["release_time_s"] =
       m.release_time_s ? nlohmann::json(*m.release_time_s) : nlohmann::json(nullptr);
   j["mass_estimate_error_before_release"] = NumberOrNull(m.mass_error_before_release);
@@ -353,11 +367,11 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   if (f.config.claimed_max_position_error_m > 0)
     j["thesis_max_position_error_m"] = f.config.claimed_max_position_error_m;
   if (f.config.gust_window_s) {
-    j["max_altitude_error_gust_m"] = m.max_altitude_error_gust_m;
+    metric("max_altitude_error_gust_m", m.max_altitude_error_gust_m);
     j["gust_window_s"] = {f.config.gust_window_s->first, f.config.gust_window_s->second};
   }
   if (f.config.late_window_start_s) {
-    j[LateKey(*f.config.late_window_start_s)] = m.mean_altitude_error_after_m;
+    metric(LateKey(*f.config.late_window_start_s), m.mean_altitude_error_after_m);
   }
   // What the flight measured with; with sensors, the estimate's errors against the truth (the
   // tracking errors above are the truth's, whatever the controller was told).
@@ -379,6 +393,7 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   design["ok"] = f.design.ok;
   if (!f.design.ok) design["reason"] = f.design.reason;
   j["design"] = design;
+  if (!null_metrics.empty()) j["null_metrics"] = null_metrics;
   return j;
 }
 

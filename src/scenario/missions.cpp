@@ -264,15 +264,27 @@ void WriteMat(const std::filesystem::path& dir, const report::TimeSeriesLog& log
   report::WriteMatFile(dir / "log.mat", log);
 }
 
-// report.html in `dir`; a failure is a warning (the run's results and exit code stand).
+// report.html in `dir`; a failure to render is a warning (the run's results and exit code
+// stand), a failure to write is the run's failure.
 void TryHtmlReport(const std::filesystem::path& dir, const std::string& shown,
                    std::vector<std::string>& warnings) {
   try {
     report::HtmlReportOptions o;
     o.empty_log_is_error = false;  // a flight whose design failed logs nothing: say why
     report::WriteHtmlReport(dir, o);
+  } catch (const report::ReportIoError&) {
+    throw;  // a file of the run could not be written (a full disk): the run is not committed
   } catch (const std::exception& e) {
     warnings.push_back("report.html not written for " + shown + ": " + e.what());
+  }
+}
+
+// The caller's files (MissionRunOptions::extra_files) into the staging directory.
+void WriteExtraFiles(const report::StagedDirectory& staged, const MissionRunOptions& options) {
+  for (const auto& [name, text] : options.extra_files) {
+    const std::filesystem::path path = staged.path() / name;
+    std::filesystem::create_directories(path.parent_path());
+    report::WriteTextFile(path, text);
   }
 }
 
@@ -326,6 +338,7 @@ MissionRunReport RunSingleFlight(const std::string& name, FlightConfig config,
                                  const nlohmann::json& extra_summary) {
   ApplyOptions(options, config);
   report::StagedDirectory staged(options.out_dir);
+  WriteExtraFiles(staged, options);
   const std::vector<FlightJob> jobs = {{name, std::move(config)}};
   bool aborted = false;
   const std::vector<FlightResult> flights = FlyAll(jobs, options, aborted);
@@ -401,6 +414,7 @@ MissionRunReport RunComparison(const std::string& name, const FlightConfig& base
     jobs.push_back({label, std::move(configs[i])});
   }
   report::StagedDirectory staged(options.out_dir);
+  WriteExtraFiles(staged, options);
   bool aborted = false;
   const std::vector<FlightResult> flights = FlyAll(jobs, options, aborted);
   const bool plots = options.plots && !aborted;

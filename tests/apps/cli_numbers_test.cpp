@@ -54,8 +54,8 @@ TEST(CliNumbers, NanInfinityAndOutOfRangeAreUsageErrors) {
 TEST(CliNumbers, TheWindSampleLimitIsStatedInIntegers) {
   const std::string out = FreshDir("cli_numbers", "wind").string();
   const std::string wind = std::string("'") + ARCLMI_SOURCE_DIR + "/examples/wind-example1.yaml'";
-  const auto r = RunCli("wind " + wind + " --no-plots --duration-s 200000 --dt-s 0.01 --out '" +
-                        out + "'");
+  const auto r =
+      RunCli("wind " + wind + " --no-plots --duration-s 200000 --dt-s 0.01 --out '" + out + "'");
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("20000001 samples; the limit is 10000000"), std::string::npos) << r.out;
 }
@@ -63,8 +63,10 @@ TEST(CliNumbers, TheWindSampleLimitIsStatedInIntegers) {
 // A seed at the top of its range is that seed, not a clamped neighbour.
 TEST(CliNumbers, TheLargestSeedIsTakenAsGiven) {
   const auto dir = FreshDir("cli_numbers", "seed");
-  const auto r = RunCli("run building-inspection --no-plots --no-report --seed 18446744073709551615"
-                        " --out '" + dir.string() + "'");
+  const auto r = RunCli(
+      "run building-inspection --no-plots --no-report --seed 18446744073709551615"
+      " --out '" +
+      dir.string() + "'");
   EXPECT_LE(r.exit_code, 1) << r.out;
   std::ifstream in(dir / "summary.json");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -2,14 +2,15 @@
 // the failures of a run, tried through the `arclmi` executable as a user would: the findings of
 // issue "Results never destroy what was there, and every failure says so".
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -38,8 +39,8 @@ nlohmann::json ReadJson(const fs::path& p) { return nlohmann::json::parse(Slurp(
 
 // A scratch directory of its own for each test (tests of this binary run in parallel).
 fs::path Scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("arclmi_contract_" + std::to_string(::getpid())) / name;
+  const fs::path d =
+      fs::temp_directory_path() / ("arclmi_contract_" + std::to_string(::getpid())) / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -54,8 +55,8 @@ struct Child {
 Child Start(const std::vector<std::string>& args, const fs::path& cwd, bool group = false,
             const std::vector<std::string>& env = {}) {
   Child c;
-  c.output = cwd.parent_path() / (cwd.filename().string() + "-" + std::to_string(std::rand()) +
-                                  ".out");
+  c.output =
+      cwd.parent_path() / (cwd.filename().string() + "-" + std::to_string(std::rand()) + ".out");
   c.pid = ::fork();
   if (c.pid == 0) {
     if (group) ::setpgid(0, 0);
@@ -88,7 +89,7 @@ Done Wait(const Child& c) {
 }
 
 Done RunArclmi(const std::vector<std::string>& args, const fs::path& cwd,
-         const std::vector<std::string>& env = {}) {
+               const std::vector<std::string>& env = {}) {
   return Wait(Start(args, cwd, false, env));
 }
 
@@ -151,9 +152,9 @@ TEST(OutputContract, ANonEmptyDirectoryItDidNotWriteIsRefusedAndLeftByteIdentica
   std::ofstream(user / "thesis.tex") << "\\chapter{Results}\n";
   std::ofstream(user / "figures" / "plot.csv") << "1,2\n";
   const auto before = Snapshot(user);
-  const Done d = RunArclmi({"run", "manipulator", "--no-plots", "--no-report", "--duration-s", "0.1",
-                      "--out", "thesis"},
-                     root);
+  const Done d = RunArclmi(
+      {"run", "manipulator", "--no-plots", "--no-report", "--duration-s", "0.1", "--out", "thesis"},
+      root);
   EXPECT_EQ(d.exit_code, 2) << d.out;
   EXPECT_TRUE(Contains(d.out, "thesis")) << d.out;
   EXPECT_TRUE(Contains(d.out, "arclmi-manifest.json")) << d.out;
@@ -164,9 +165,9 @@ TEST(OutputContract, ANonEmptyDirectoryItDidNotWriteIsRefusedAndLeftByteIdentica
 TEST(OutputContract, AFileIsRefused) {
   const fs::path root = Scratch("file");
   std::ofstream(root / "notes.txt") << "keep me\n";
-  const Done d = RunArclmi({"run", "manipulator", "--no-plots", "--no-report", "--duration-s", "0.1",
-                      "--out", "notes.txt"},
-                     root);
+  const Done d = RunArclmi({"run", "manipulator", "--no-plots", "--no-report", "--duration-s",
+                            "0.1", "--out", "notes.txt"},
+                           root);
   EXPECT_EQ(d.exit_code, 2) << d.out;
   EXPECT_TRUE(Contains(d.out, "notes.txt") && Contains(d.out, "is a file")) << d.out;
   EXPECT_EQ(Slurp(root / "notes.txt"), "keep me\n");
@@ -196,9 +197,9 @@ TEST(OutputContract, TheDirectoryOfTheInputFileIsRefused) {
   fs::create_directories(missions);
   const fs::path mission = ShortMission(missions, 1.0);
   const auto before = Snapshot(missions);
-  const Done d = RunArclmi({"run", mission.string(), "--no-plots", "--no-report", "--out",
-                      missions.string()},
-                     fs::temp_directory_path());
+  const Done d =
+      RunArclmi({"run", mission.string(), "--no-plots", "--no-report", "--out", missions.string()},
+                fs::temp_directory_path());
   EXPECT_EQ(d.exit_code, 2) << d.out;
   EXPECT_TRUE(Contains(d.out, "input file")) << d.out;
   EXPECT_EQ(Snapshot(missions), before);
@@ -215,7 +216,8 @@ TEST(OutputContract, TheRootAndTheHomeDirectoryAreRefusedBeforeAnyWork) {
   const fs::path home = root / "home";
   fs::create_directories(home);
   const fs::path mission = ShortMission(root, 30.0);
-  const Done r = RunArclmi({"run", mission.string(), "--no-plots", "--no-report", "--out", "/"}, root);
+  const Done r =
+      RunArclmi({"run", mission.string(), "--no-plots", "--no-report", "--out", "/"}, root);
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_TRUE(Contains(r.out, "root directory")) << r.out;
   EXPECT_FALSE(Contains(r.out, "completed")) << r.out;
@@ -224,9 +226,9 @@ TEST(OutputContract, TheRootAndTheHomeDirectoryAreRefusedBeforeAnyWork) {
     EXPECT_EQ(e.path().filename().string().rfind("..partial", 0), std::string::npos) << e.path();
   // HOME (empty here, so only the home rule can refuse it), and an ancestor of it.
   for (const fs::path& out : {home, root}) {
-    const Done h = RunArclmi({"run", "manipulator", "--no-plots", "--no-report", "--duration-s", "0.1",
-                        "--out", out.string()},
-                       fs::temp_directory_path(), {"HOME=" + home.string()});
+    const Done h = RunArclmi({"run", "manipulator", "--no-plots", "--no-report", "--duration-s",
+                              "0.1", "--out", out.string()},
+                             fs::temp_directory_path(), {"HOME=" + home.string()});
     EXPECT_EQ(h.exit_code, 2) << out << ": " << h.out;
     EXPECT_TRUE(Contains(h.out, "home directory")) << h.out;
   }
@@ -235,9 +237,8 @@ TEST(OutputContract, TheRootAndTheHomeDirectoryAreRefusedBeforeAnyWork) {
 
 TEST(OutputContract, ReRunningIntoItsOwnResultsReplacesThem) {
   const fs::path root = Scratch("rerun");
-  const std::vector<std::string> args = {"run",          "manipulator", "--no-plots",
-                                         "--duration-s", "0.5",         "--out",
-                                         "results/manipulator"};
+  const std::vector<std::string> args = {"run", "manipulator", "--no-plots",         "--duration-s",
+                                         "0.5", "--out",       "results/manipulator"};
   const Done first = RunArclmi(args, root);
   ASSERT_EQ(first.exit_code, 0) << first.out;
   const fs::path out = root / "results" / "manipulator";
@@ -262,8 +263,8 @@ TEST(OutputContract, ReRunningIntoItsOwnResultsReplacesThem) {
 
 TEST(OutputContract, ItsOwnResultsWithAUserFileAddedAreRefused) {
   const fs::path root = Scratch("own-plus-user");
-  const std::vector<std::string> args = {"run", "manipulator", "--no-plots", "--no-report",
-                                         "--duration-s", "0.2", "--out", "r"};
+  const std::vector<std::string> args = {"run",          "manipulator", "--no-plots", "--no-report",
+                                         "--duration-s", "0.2",         "--out",      "r"};
   ASSERT_EQ(RunArclmi(args, root).exit_code, 0);
   std::ofstream(root / "r" / "my-notes.md") << "important\n";
   const auto before = Snapshot(root / "r");
@@ -276,9 +277,9 @@ TEST(OutputContract, ItsOwnResultsWithAUserFileAddedAreRefused) {
 TEST(OutputContract, AnEmptyDirectoryIsUsed) {
   const fs::path root = Scratch("empty");
   fs::create_directories(root / "r");
-  const Done d = RunArclmi({"run", "manipulator", "--no-plots", "--no-report", "--duration-s", "0.2",
-                      "--out", "r"},
-                     root);
+  const Done d = RunArclmi(
+      {"run", "manipulator", "--no-plots", "--no-report", "--duration-s", "0.2", "--out", "r"},
+      root);
   EXPECT_EQ(d.exit_code, 0) << d.out;
   EXPECT_TRUE(fs::exists(root / "r" / "summary.json"));
 }
@@ -289,23 +290,23 @@ TEST(OutputContract, ASymlinkToADirectoryReceivesTheResultsAndStaysALink) {
   const fs::path root = Scratch("symlink");
   fs::create_directories(root / "disk" / "results");
   fs::create_directory_symlink(root / "disk" / "results", root / "link");
-  const Done d = RunArclmi({"run", "manipulator", "--no-plots", "--no-report", "--duration-s", "0.2",
-                      "--out", "link"},
-                     root);
+  const Done d = RunArclmi(
+      {"run", "manipulator", "--no-plots", "--no-report", "--duration-s", "0.2", "--out", "link"},
+      root);
   EXPECT_EQ(d.exit_code, 0) << d.out;
   EXPECT_TRUE(fs::is_symlink(root / "link"));
   EXPECT_TRUE(fs::exists(root / "disk" / "results" / "summary.json"));
   // Again, into the same link: its earlier results are replaced.
   EXPECT_EQ(RunArclmi({"run", "manipulator", "--no-plots", "--no-report", "--duration-s", "0.2",
-                 "--out", "link"},
-                root)
+                       "--out", "link"},
+                      root)
                 .exit_code,
             0);
   EXPECT_TRUE(fs::is_symlink(root / "link"));
   fs::create_directory_symlink(root / "nowhere", root / "dangling");
-  const Done g = RunArclmi({"run", "manipulator", "--no-plots", "--no-report", "--duration-s", "0.2",
-                      "--out", "dangling"},
-                     root);
+  const Done g = RunArclmi({"run", "manipulator", "--no-plots", "--no-report", "--duration-s",
+                            "0.2", "--out", "dangling"},
+                           root);
   EXPECT_EQ(g.exit_code, 2) << g.out;
   EXPECT_TRUE(Contains(g.out, "does not exist")) << g.out;
   EXPECT_FALSE(fs::exists(root / "nowhere"));
@@ -343,13 +344,13 @@ std::optional<Done> RunOnSmallTmpfs(const fs::path& dir, const std::string& size
   const std::string mount = "mount -t tmpfs -o size=" + size + " tmpfs '" + dir.string() + "'";
   // As root: a mount namespace of our own; otherwise a user namespace mapping us to root in it.
   for (const char* unshare : {"unshare -m", "unshare -rm"}) {
-    const std::string test = std::string(unshare) + " sh -c \"" + mount + "\" > '" +
-                             probe.string() + "' 2>&1";
+    const std::string test =
+        std::string(unshare) + " sh -c \"" + mount + "\" > '" + probe.string() + "' 2>&1";
     if (std::system(test.c_str()) != 0) continue;
     const fs::path out = dir.parent_path() / "tmpfs-run.out";
-    const std::string cmd = std::string(unshare) + " sh -c \"" + mount + " && cd '" +
-                            dir.string() + "' && '" + ARCLMI_CLI_PATH + "' " + args +
-                            "; echo exit=\\$?; ls -a '" + dir.string() + "'; ls -a '" +
+    const std::string cmd = std::string(unshare) + " sh -c \"" + mount + " && cd '" + dir.string() +
+                            "' && '" + ARCLMI_CLI_PATH + "' " + args +
+                            "; echo exit=\\$?; ls -aR '" + dir.string() + "'; ls -a '" +
                             dir.string() + "'/r 2>&1\" > '" + out.string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());
     Done d{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, Slurp(out)};
@@ -366,7 +367,8 @@ TEST(OutputContract, ADiskFullWhileFiguresAreDrawnFailsAndCommitsNothing) {
   const fs::path disk = root / "disk";
   fs::create_directories(disk);
   // 880 KiB: the log (~760 KB) and two figures fit, the third PNG does not (gnuplot exits 0).
-  const auto d = RunOnSmallTmpfs(disk, "880k", "run manipulator --duration-s 2 --no-report --out r");
+  const auto d =
+      RunOnSmallTmpfs(disk, "880k", "run manipulator --duration-s 2 --no-report --out r");
   if (!d) GTEST_SKIP() << "cannot mount a tmpfs here (needs root or user namespaces)";
   EXPECT_EQ(d->exit_code, 4) << d->out;
   EXPECT_TRUE(Contains(d->out, "No space left on device") || Contains(d->out, "truncated") ||
@@ -374,6 +376,56 @@ TEST(OutputContract, ADiskFullWhileFiguresAreDrawnFailsAndCommitsNothing) {
       << d->out;
   EXPECT_TRUE(Contains(d->out, "partial")) << "the leftovers are named: " << d->out;
   EXPECT_TRUE(Contains(d->out, "cannot access")) << "r must not exist: " << d->out;
+}
+
+// The report on a full disk: it was a warning, the run committed without report.html (and with
+// report.html.tmp) and exited 0. Now a file of the run that cannot be written fails the run.
+TEST(OutputContract, ADiskFullWhileTheReportIsWrittenFailsAndCommitsNothing) {
+  const fs::path root = Scratch("full-report");
+  const fs::path disk = root / "disk";
+  fs::create_directories(disk);
+  // 2 MiB: the log (~760 KB) and the summary fit, report.html (Plotly alone ~3.5 MB) does not.
+  const auto d = RunOnSmallTmpfs(disk, "2m", "run manipulator --duration-s 2 --no-plots --out r");
+  if (!d) GTEST_SKIP() << "cannot mount a tmpfs here (needs root or user namespaces)";
+  EXPECT_EQ(d->exit_code, 4) << d->out;
+  EXPECT_TRUE(Contains(d->out, "No space left on device")) << d->out;
+  EXPECT_TRUE(Contains(d->out, "partial")) << "the leftovers are named: " << d->out;
+  const std::string listing = d->out.substr(d->out.find("exit="));  // after the run's message
+  EXPECT_FALSE(Contains(listing, "report.html")) << "no temporary left: " << listing;
+  EXPECT_TRUE(Contains(listing, "log.csv")) << "the staging directory keeps the log: " << listing;
+  EXPECT_TRUE(Contains(d->out, "cannot access")) << "r must not exist: " << d->out;
+}
+
+// ------------------------------------------------------------------ finding 9: non-finite metrics
+
+// A waypoint at n_m: 1e300 was accepted and the log held `inf` errors while summary.json said
+// max and rms errors of 0.0 (the maximum skipped the steps whose error was not finite). Every
+// error metric is now null, with the reason, never a number over the finite steps only.
+TEST(Metrics, ANonFiniteErrorIsNeverSummarisedAsANumber) {
+  const fs::path root = Scratch("non-finite");
+  const fs::path mission = root / "far.yaml";
+  std::ofstream(mission) << "name: far\nvehicle: iris\ncontroller: {type: arc-lmi}\n"
+                            "waypoints:\n  - {n_m: 1e300, e_m: 0, h_m: 10}\n"
+                            "start: {n_m: 0, e_m: 0, h_m: 10, psi_deg: 0}\n"
+                            "simulation: {duration_s: 0.5}\n";
+  const Done d =
+      RunArclmi({"run", mission.string(), "--no-plots", "--no-report", "--out", "r"}, root);
+  ASSERT_TRUE(fs::exists(root / "r" / "summary.json")) << d.out;
+  const nlohmann::json s = ReadJson(root / "r" / "summary.json");
+  for (const char* key : {"max_position_error_m", "rms_position_error_m", "max_altitude_error_m",
+                          "max_path_deviation_m", "rms_path_deviation_m"}) {
+    ASSERT_TRUE(s.contains(key)) << key;
+    EXPECT_TRUE(s[key].is_null()) << key << " = " << s[key];
+    ASSERT_TRUE(s.contains("null_metrics")) << s.dump(2);
+    EXPECT_TRUE(Contains(s["null_metrics"].value(key, ""), "not a finite number"))
+        << s["null_metrics"].dump();
+  }
+  // Every number in the summary is finite (JSON has no inf; nlohmann writes NaN as null).
+  for (const auto& [key, v] : s.items()) {
+    if (v.is_number_float()) {
+      EXPECT_TRUE(std::isfinite(v.get<double>())) << key;
+    }
+  }
 }
 
 // ------------------------------------------------------------------ finding 6: a FIFO
@@ -432,5 +484,66 @@ TEST(Signals, SigtermWhileTheReportIsWritten) {
   ASSERT_EQ(staging.size(), 1u) << d.out;
   EXPECT_EQ(ReadJson(staging.front() / "summary.json")["status"], "aborted");
 }
+
+// During the flight: SIGINT and SIGTERM stop it at the next monitor step.
+void StopDuringTheFlight(int sig, int expected_exit, const std::string& name) {
+  const fs::path root = Scratch(name);
+  const fs::path mission = ShortMission(root, 600.0);  // minutes of flight: stopped long before
+  const fs::path out = root / "r";
+  const Child c = Start({"run", mission.string(), "--no-plots", "--out", out.string()}, root);
+  ASSERT_TRUE(WaitFor([&] { return !StagingDirs(out).empty(); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // flying now
+  ::kill(c.pid, sig);
+  const Done d = Wait(c);
+  EXPECT_EQ(d.exit_code, expected_exit) << d.out;
+  EXPECT_FALSE(fs::exists(out)) << "nothing committed: " << d.out;
+  const auto staging = StagingDirs(out);
+  ASSERT_EQ(staging.size(), 1u) << d.out;
+  EXPECT_TRUE(Contains(d.out, staging.front().filename().string())) << "named: " << d.out;
+  EXPECT_FALSE(fs::exists(staging.front() / "arclmi-manifest.json"));
+  EXPECT_EQ(ReadJson(staging.front() / "summary.json")["status"], "aborted");
+}
+
+TEST(Signals, SigintDuringTheFlight) { StopDuringTheFlight(SIGINT, 130, "flight-int"); }
+TEST(Signals, SigtermDuringTheFlight) { StopDuringTheFlight(SIGTERM, 143, "flight-term"); }
+
+// While gnuplot draws: system() ignored SIGINT in the caller while the child ran, so a SIGINT to
+// the process was lost (exit 0, --out replaced), and one to the process group gave exit 4
+// "gnuplot failed (exit 0): ". Now the signal is ours: 130, an aborted summary, nothing committed.
+void StopDuringTheFigures(bool whole_group, const std::string& name) {
+  ARCLMI_REQUIRE_GNUPLOT();
+  const fs::path root = Scratch(name);
+  const fs::path mission = ShortMission(root, 60.0);
+  const fs::path out = root / "r";
+  // Earlier results of its own in --out: an interrupted run must leave them as they were.
+  ASSERT_EQ(RunArclmi({"run", "manipulator", "--no-plots", "--no-report", "--duration-s", "0.2",
+                       "--out", "r"},
+                      root)
+                .exit_code,
+            0);
+  const auto before = Snapshot(out);
+  const Child c =
+      Start({"run", mission.string(), "--no-report", "--out", out.string()}, root, whole_group);
+  // The figures are drawn after the log is written; the first PNG shows gnuplot at work.
+  ASSERT_TRUE(WaitFor([&] {
+    const auto s = StagingDirs(out);
+    if (s.empty()) return false;
+    for (const auto& e : fs::directory_iterator(s.front()))
+      if (e.path().extension() == ".png") return true;
+    return false;
+  }));
+  ::kill(whole_group ? -c.pid : c.pid, SIGINT);
+  const Done d = Wait(c);
+  EXPECT_EQ(d.exit_code, 130) << d.out;
+  EXPECT_TRUE(Contains(d.out, "SIGINT")) << d.out;
+  EXPECT_FALSE(Contains(d.out, "gnuplot failed")) << d.out;
+  EXPECT_EQ(Snapshot(out), before) << "the earlier results were replaced: " << d.out;
+  const auto staging = StagingDirs(out);
+  ASSERT_EQ(staging.size(), 1u) << d.out;
+  EXPECT_EQ(ReadJson(staging.front() / "summary.json")["status"], "aborted");
+}
+
+TEST(Signals, SigintToTheProcessWhileGnuplotDraws) { StopDuringTheFigures(false, "fig-pid"); }
+TEST(Signals, SigintToTheProcessGroupWhileGnuplotDraws) { StopDuringTheFigures(true, "fig-pgrp"); }
 
 }  // namespace

@@ -335,6 +335,64 @@ TEST_F(CampaignCli, ADirectoryThatIsNotThisCampaignsIsRefused) {
   EXPECT_NE(r.out.find("both shard 1/2"), std::string::npos) << r.out;
 }
 
+// The output contract (README "Output directories") for campaigns: a campaign directory is never
+// `/`, the home directory, the campaign file's directory or an ancestor of these; `replay --out`
+// is a run directory like `arclmi run --out`: a user's directory is refused and left
+// byte-identical, the campaign directory too, and a replay into its own earlier results
+// replaces them (mission.yaml is committed with the results and listed in the manifest).
+TEST_F(CampaignCli, TheOutputContractHoldsForCampaignsAndReplays) {
+  auto r = Run("..");  // root_/..: the campaign file's directory's parent
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("input file"), std::string::npos) << r.out;
+  r = RunCli("campaign run " + Q(file_) + " --out " + Q(root_));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  r = RunCli("campaign run " + Q(file_) + " --out /");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("root directory"), std::string::npos) << r.out;
+  {
+    const fs::path home = root_ / "home";
+    fs::create_directories(home);  // empty: only the home rule refuses it
+    const char* old = std::getenv("HOME");
+    const std::string saved = old ? old : "";
+    ::setenv("HOME", home.c_str(), 1);
+    r = RunCli("campaign run " + Q(file_) + " --out " + Q(home));
+    if (old)
+      ::setenv("HOME", saved.c_str(), 1);
+    else
+      ::unsetenv("HOME");
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    EXPECT_NE(r.out.find("home directory"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::is_empty(home));
+  }
+
+  std::string text = kCampaign;
+  text.replace(text.find("runs: 2"), 7, "runs: 1");
+  text.replace(text.find("[12]"), 4, "[1]");
+  std::ofstream(file_) << text;
+  ASSERT_EQ(Run("c", "--jobs 1 --keep-worst 0 --keep-failures 0").exit_code, 0);
+  const fs::path user = root_ / "user";
+  fs::create_directories(user);
+  std::ofstream(user / "mission.yaml") << "mine\n";
+  r = RunCli("campaign replay " + Q(root_ / "c") + " --run 0 --no-plots --out " + Q(user));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_EQ(ReadText(user / "mission.yaml"), "mine\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(user), fs::directory_iterator()), 1);
+  const std::string runs_before = ReadText(root_ / "c" / "runs.csv");
+  r = RunCli("campaign replay " + Q(root_ / "c") + " --run 0 --no-plots --out " + Q(root_));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_EQ(ReadText(root_ / "c" / "runs.csv"), runs_before);
+  const fs::path again = root_ / "replay";
+  for (int i = 0; i < 2; ++i) {
+    r = RunCli("campaign replay " + Q(root_ / "c") + " --run 0 --no-plots --no-report --out " +
+               Q(again));
+    EXPECT_EQ(r.exit_code, 0) << i << ": " << r.out;
+  }
+  const json manifest = json::parse(ReadText(again / "arclmi-manifest.json"));
+  bool listed = false;
+  for (const auto& f : manifest["files"]) listed = listed || f["path"] == "mission.yaml";
+  EXPECT_TRUE(listed) << manifest.dump();
+}
+
 TEST_F(CampaignCli, SlurmArrayVariablesChooseTheShard) {
   ::setenv("SLURM_ARRAY_TASK_ID", "7", 1);
   ::setenv("SLURM_ARRAY_TASK_MIN", "5", 1);

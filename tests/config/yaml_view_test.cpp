@@ -113,16 +113,17 @@ TEST(YamlView, IntegersAndBooleans) {
 // Finding 12: yaml-cpp keeps the first of two equal keys and reads only the first document, so
 // `payload: {mass_kg: 0.5, mass_kg: 10}` flew 0.5 kg and a second document was ignored.
 TEST(YamlView, ADuplicateKeyIsAnErrorAtTheSecondOne) {
-  const ConfigError e = CatchConfigError(
-      [] { (void)YamlView::LoadString("name: x\npayload: {mass_kg: 0.5, mass_kg: 10}\n", "m.yaml"); });
+  const ConfigError e = CatchConfigError([] {
+    (void)YamlView::LoadString("name: x\npayload: {mass_kg: 0.5, mass_kg: 10}\n", "m.yaml");
+  });
   EXPECT_EQ(e.line(), 2);
   EXPECT_EQ(e.column(), 25);
   EXPECT_NE(std::string(e.what()).find("duplicate key 'mass_kg'"), std::string::npos) << e.what();
   EXPECT_NE(std::string(e.what()).find("first at line 2, column 11"), std::string::npos)
       << e.what();
   // Block style, at the top level and in a list item; equal keys in different mappings are fine.
-  const ConfigError top = CatchConfigError(
-      [] { (void)YamlView::LoadString("a: 1\nb: 2\na: 3\n", "m.yaml"); });
+  const ConfigError top =
+      CatchConfigError([] { (void)YamlView::LoadString("a: 1\nb: 2\na: 3\n", "m.yaml"); });
   EXPECT_EQ(top.line(), 3);
   const ConfigError item = CatchConfigError([] {
     (void)YamlView::LoadString("w:\n  - {n_m: 1, e_m: 2}\n  - {n_m: 1, n_m: 2}\n", "m.yaml");
@@ -160,4 +161,3 @@ TEST(YamlView, TheDuplicateCheckDoesNotExpandAliases) {
   }
   EXPECT_NO_THROW((void)YamlView::LoadString(text, "bomb.yaml"));  // 10^30 leaves if expanded
 }
-

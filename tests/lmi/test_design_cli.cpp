@@ -201,8 +201,8 @@ TEST_F(DesignCli, SizeLimitsAreReportedAtTheirKey) {
     }
     return m + "]";
   };
-  const fs::path states = Write("states.yaml", "alpha: 1\nA0: " + matrix(41, 41) +
-                                                   "\nB0: " + matrix(41, 1) + "\n");
+  const fs::path states =
+      Write("states.yaml", "alpha: 1\nA0: " + matrix(41, 41) + "\nB0: " + matrix(41, 1) + "\n");
   CliRun r = Design("'" + states.string() + "'");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("states.yaml:2:5: A0: has 41 states; the limit is 40"), std::string::npos)
@@ -227,6 +227,8 @@ TEST_F(DesignCli, SizeLimitsAreReportedAtTheirKey) {
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("l15.yaml:5:3: uncertain:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("2^15 vertices x 6^2"), std::string::npos) << r.err;
+  // Exact integers (2^15 x 36 = 1179648 and 10^6), not "1.18e+06" or "1e+06".
+  EXPECT_NE(r.err.find("= 1179648, beyond the limit 1000000"), std::string::npos) << r.err;
 }
 
 TEST_F(DesignCli, AFileBeyondTheSizeLimitIsExitThree) {

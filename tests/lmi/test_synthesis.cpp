@@ -747,7 +747,8 @@ TEST(Validate, SizesBeyondTheLimitsAreRejected) {
   sys.A0 = MatrixXd::Zero(2, 2);
   sys.B0 = MatrixXd::Ones(2, 1);
   EXPECT_NO_THROW(sys.Validate());
-  for (int k = 0; k < 15; ++k) sys.uncertain.push_back({M(2, 2, {0, 0, 1, 0}), MatrixXd::Zero(2, 1), -1, 1});
+  for (int k = 0; k < 15; ++k)
+    sys.uncertain.push_back({M(2, 2, {0, 0, 1, 0}), MatrixXd::Zero(2, 1), -1, 1});
   EXPECT_GT(SdpSize(2, 1, 15), kMaxSdpSize);
   EXPECT_THROW(sys.Validate(), std::invalid_argument);
   sys.uncertain.pop_back();

@@ -111,8 +111,8 @@ TEST(Gnuplot, AnIncompleteFigureIsAnError) {
   const fs::path dir = FreshDir("incomplete");
   WriteData(dir);
   // The script draws a.png, then replaces it with a truncated copy (as a full disk leaves it).
-  const std::string script = PlainFigure("a.png") +
-                             "unset output\nsystem('head -c 100 a.png > b && mv b a.png')\n";
+  const std::string script =
+      PlainFigure("a.png") + "unset output\nsystem('head -c 100 a.png > b && mv b a.png')\n";
   try {
     arclmi::report::RunGnuplot(script, dir);
     FAIL() << "a truncated PNG was accepted";

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 #include <matio.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -162,8 +162,7 @@ TEST(Writers, AFailedWriteNamesTheReasonAndLeavesNoTemporary) {
     out.Close();
     FAIL() << "writing to /dev/full succeeded";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos) << e.what();
   }
 }
 

@@ -18,10 +18,10 @@ namespace arclmi::lmi {
 /// accepted problem solves in about 3 minutes on one core and in under 100 MB. The time of a
 /// CSDP solve grows with the number of vertex blocks and the square of the decision variables,
 /// so the last limit bounds their product; the others bound each dimension on its own.
-inline constexpr int kMaxStates = 40;      ///< n, the rows of A0
-inline constexpr int kMaxInputs = 40;      ///< m, the columns of B0
-inline constexpr int kMaxUncertain = 16;   ///< l, uncertain parameters (2^l vertices)
-inline constexpr double kMaxSdpSize = 1e6; ///< 2^l (n (n + 1) / 2 + m n + 1)^2
+inline constexpr int kMaxStates = 40;       ///< n, the rows of A0
+inline constexpr int kMaxInputs = 40;       ///< m, the columns of B0
+inline constexpr int kMaxUncertain = 16;    ///< l, uncertain parameters (2^l vertices)
+inline constexpr double kMaxSdpSize = 1e6;  ///< 2^l (n (n + 1) / 2 + m n + 1)^2
 
 /// Decision variables of the SDP of Lemma 2.1.1: n (n + 1) / 2 (S) + m n (L) + 1 (beta).
 [[nodiscard]] double DecisionVariables(int n, int m);

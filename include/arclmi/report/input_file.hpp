@@ -19,7 +19,8 @@ class InputFileError : public std::runtime_error {
   /// what() is "cannot read PATH: REASON" or "PATH: REASON" (too large).
   InputFileError(Kind kind, const std::filesystem::path& path, std::string reason);
   [[nodiscard]] Kind kind() const { return kind_; }
-  /// Without the path: "No such file or directory", "the file is 5000000 bytes; the limit is 4 MiB".
+  /// Without the path: "No such file or directory", "the file is 5000000 bytes; the limit is 4
+  /// MiB".
   [[nodiscard]] const std::string& reason() const { return reason_; }
 
  private:
@@ -29,7 +30,8 @@ class InputFileError : public std::runtime_error {
 
 /// The whole content of `path`, read through one open(2), at most `max_bytes` bytes (a larger
 /// file, or a stream that goes on, is an error of kind kTooLarge before more is read).
-[[nodiscard]] std::string ReadInputFile(const std::filesystem::path& path, std::uintmax_t max_bytes);
+[[nodiscard]] std::string ReadInputFile(const std::filesystem::path& path,
+                                        std::uintmax_t max_bytes);
 
 /// "16 MiB", "1 GiB", "512 bytes": a size limit for messages.
 [[nodiscard]] std::string DescribeBytes(std::uintmax_t bytes);

@@ -66,6 +66,18 @@ inline constexpr const char* kManifestFileName = "arclmi-manifest.json";
 [[nodiscard]] std::filesystem::path CheckOutputTarget(
     const std::filesystem::path& target, std::span<const std::filesystem::path> inputs = {});
 
+/// Only the rules of where DIR may be (not `/`, the home directory, the working directory, an
+/// input's directory or an ancestor of these; symlinks resolved), for a command that writes into
+/// DIR in place rather than replacing it (a campaign directory, which is resumed). Throws
+/// OutputRefused.
+void CheckNotAProtectedPlace(const std::filesystem::path& target,
+                             std::span<const std::filesystem::path> inputs = {});
+
+/// The staging directories this process left beside `target` (a run that failed or was
+/// interrupted before its commit), to name them in the command's message.
+[[nodiscard]] std::vector<std::filesystem::path> StagingOfThisProcess(
+    const std::filesystem::path& target);
+
 /// True if `dir` holds a manifest of this tool and nothing the manifest does not list.
 [[nodiscard]] bool IsOwnResultDirectory(const std::filesystem::path& dir);
 
@@ -89,7 +101,8 @@ class StagedDirectory {
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;
   /// Releases the lock (if Commit did not). An uncommitted staging directory stays (it is named
-  /// in the messages), unless nothing was written into it.
+  /// in the messages), unless nothing was written into it; after a stop signal it is marked as
+  /// aborted (Abort) unless the run marked it already.
   ~StagedDirectory();
 
   /// Where to write the files now.

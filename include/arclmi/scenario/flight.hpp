@@ -171,6 +171,9 @@ struct FlightMetrics {
   std::int64_t gps_rejected = 0;   ///< GPS position and velocity fixes the gates rejected
   std::int64_t baro_rejected = 0;  ///< barometer observations rejected
   std::int64_t mag_rejected = 0;   ///< magnetometer observations rejected
+  /// Why the error metrics are NaN (the tracking error was not finite at some step); empty if
+  /// they are not.
+  std::string non_finite_error_reason;
 };
 
 /// The column names of FlightResult::log (units in the names).

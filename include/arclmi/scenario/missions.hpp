@@ -14,6 +14,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -63,6 +64,10 @@ struct MissionRunOptions {
   /// [kg] replaces the mission's payload mass (>= 0; an impossible payload makes a crash).
   std::optional<double> payload_mass_kg;
   ProgressCallback progress;  ///< none: no progress, never aborted
+  /// Files (name relative to the result directory, content) written into the staging directory
+  /// with the run's own, so that they are committed (and listed in the manifest) with it: e.g. a
+  /// campaign run's mission.yaml.
+  std::vector<std::pair<std::string, std::string>> extra_files;
 };
 
 /// What a mission run reports to the CLI.
