@@ -312,7 +312,7 @@ TEST(CampaignPlan, BrokenCampaignsAreRefusedAndLocated) {
        "payload.mass_kg", "gridded or drawn"},
       {head + "  grid:\n    waypoints[9].hold_s: [1]\n", "waypoints[9]", "4 elements"},
       {head + "  cells: 3\n", "campaign", "unknown key 'cells'"},
-      {head + "  grid:\n    a.b: [1]\n    a.b: [2]\n", "c.yaml:7:5", "listed twice"},
+      {head + "  grid:\n    a.b: [1]\n    a.b: [2]\n", "c.yaml:7:5", "duplicate key 'a.b'"},
       {head + "  grid:\n    wind.constant.speed_mps: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n"
               "    wind.constant.from_deg: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n"
               "    payload.mass_kg: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]\n"
