@@ -420,6 +420,9 @@ TEST(ShippedCampaigns, EveryFileChecksAndHasItsDocumentedSize) {
       {"delivery-wind-envelope", "432 runs = 144 grid cells x 3 draws x 1 controllers"},
       {"inspection-200-seeds", "200 runs = 200 grid cells x 1 draws x 1 controllers"},
       {"controllers-over-seeds", "150 runs = 1 grid cells x 50 draws x 3 controllers"},
+      {"comparison-gust-9", "6 runs = 2 grid cells x 1 draws x 3 controllers"},
+      {"delivery-payloads", "5 runs = 5 grid cells x 1 draws x 1 controllers"},
+      {"inspection-100hz", "100 runs = 100 grid cells x 1 draws x 1 controllers"},
   };
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(fs::path(ARCLMI_SOURCE_DIR) / "campaigns"))
