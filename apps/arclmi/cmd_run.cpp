@@ -96,17 +96,17 @@ void AddManipulatorMission(CLI::App& run) {
     report::StopSignals signals;
     scenario::ManipulatorResult result;
     try {
-      result = scenario::RunManipulator(o);
+      result = scenario::RunManipulator(o, [](double) { return report::StopSignal() == 0; });
     } catch (const std::invalid_argument& e) {
       std::cerr << "arclmi run manipulator: " << e.what() << "\n";
       PendingExitCode() = kExitUsage;
       return;
     }
-    if (const int sig = report::StopSignal(); sig != 0) {
-      std::cerr << who << ": interrupted by " << report::SignalName(sig)
-                << " during the simulation; nothing written\n";
-      PendingExitCode() = 128 + sig;
-      return;
+    // Stopped: what was simulated goes to the staging directory as an aborted summary (the
+    // commit refuses once a signal arrived), never to --out.
+    if (const int sig = report::StopSignal(); sig != 0 && result.status == "aborted") {
+      result.reason = std::string("interrupted by ") + report::SignalName(sig) + ", " +
+                      result.reason;
     }
     std::vector<std::string> warnings;
     try {

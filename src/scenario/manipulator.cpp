@@ -65,6 +65,10 @@ void ManipulatorOptions::Validate() const {
   RequirePositive("duration_s", duration_s, "s");
   if (duration_s / dt_s > 1e8) Fail("duration_s / dt_s", duration_s / dt_s, "<= 1e8 steps");
   if (log_every_steps < 1) Fail("log_every_steps", log_every_steps, ">= 1");
+  if (duration_s / dt_s / log_every_steps > kMaxManipulatorLogRows) {
+    Fail("duration_s / (dt_s log_every_steps)", duration_s / dt_s / log_every_steps,
+         "<= 1000000 log rows (log every more steps, or a shorter duration)");
+  }
   for (int i = 0; i < 2; ++i) {
     if (!(theta_min(i) <= theta_max(i))) Fail(Indexed("theta_min", i), theta_min(i), "<= theta_max");
     if (!(theta(i) >= theta_min(i) && theta(i) <= theta_max(i))) {
@@ -150,7 +154,8 @@ std::vector<std::string> ManipulatorLogColumns() {
 ManipulatorResult::ManipulatorResult() : log(ManipulatorLogColumns()) {}
 
 ManipulatorResult SimulateManipulator(const ManipulatorOptions& options,
-                                      const control::ArcChannelConfig& config) {
+                                      const control::ArcChannelConfig& config,
+                                      const ManipulatorMonitor& monitor) {
   options.Validate();
   config.Validate();
   ManipulatorResult result;
@@ -227,6 +232,11 @@ ManipulatorResult SimulateManipulator(const ManipulatorOptions& options,
       break;
     }
     if (k == n_steps) break;
+    if (monitor && k % kManipulatorMonitorSteps == 0 && !monitor(t)) {
+      result.status = "aborted";
+      result.reason = "stopped at t = " + std::to_string(t) + " s";
+      break;
+    }
 
     // Plant over [t, t + h] with u held (ZOH).
     const double t_next = std::min(static_cast<double>(k + 1) * dt, options.duration_s);
@@ -258,7 +268,8 @@ ManipulatorResult SimulateManipulator(const ManipulatorOptions& options,
   return result;
 }
 
-ManipulatorResult RunManipulator(const ManipulatorOptions& options) {
+ManipulatorResult RunManipulator(const ManipulatorOptions& options,
+                                 const ManipulatorMonitor& monitor) {
   options.Validate();
   lmi::SynthesisOptions synth;
   synth.alpha = options.alpha_per_s;
@@ -273,7 +284,7 @@ ManipulatorResult RunManipulator(const ManipulatorOptions& options) {
     failed.reason = design.reason;
     return failed;
   }
-  ManipulatorResult result = SimulateManipulator(options, design.config);
+  ManipulatorResult result = SimulateManipulator(options, design.config, monitor);
   result.synthesis = design.synthesis;
   return result;
 }

@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iterator>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -131,6 +132,22 @@ std::vector<fs::path> StagingDirs(const fs::path& target) {
     if (e.path().filename().string().rfind(prefix, 0) == 0) out.push_back(e.path());
   }
   return out;
+}
+
+// CPU seconds (user + system) the process `pid` has used so far, from /proc/PID/stat; a child
+// that has used some is past its start (the signal handlers are installed before the work).
+double CpuSeconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t end_of_name = stat.rfind(')');
+  if (end_of_name == std::string::npos) return 0.0;
+  std::istringstream fields(stat.substr(end_of_name + 2));
+  std::string f;
+  double ticks = 0.0;
+  for (int i = 3; i <= 15 && fields >> f; ++i) {
+    if (i == 14 || i == 15) ticks += std::stod(f);  // utime, stime
+  }
+  return ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
 // Waits (up to 60 s) until `ready()`; false if it never became true.
@@ -545,5 +562,51 @@ void StopDuringTheFigures(bool whole_group, const std::string& name) {
 
 TEST(Signals, SigintToTheProcessWhileGnuplotDraws) { StopDuringTheFigures(false, "fig-pid"); }
 TEST(Signals, SigintToTheProcessGroupWhileGnuplotDraws) { StopDuringTheFigures(true, "fig-pgrp"); }
+
+// The manipulator's simulation stops at the signal too (it used to run to its end and write
+// nothing): 130, its aborted summary in the staging directory, nothing committed.
+TEST(Signals, SigintDuringTheManipulatorSimulation) {
+  const fs::path root = Scratch("manip-int");
+  const fs::path out = root / "r";
+  // 2e7 control steps: many seconds of work, stopped long before.
+  const Child c = Start({"run", "manipulator", "--duration-s", "20000", "--log-every", "100",
+                         "--no-plots", "--no-report", "--out", out.string()},
+                        root);
+  ASSERT_TRUE(WaitFor([&] { return CpuSeconds(c.pid) >= 0.3; }));
+  ::kill(c.pid, SIGINT);
+  const Done d = Wait(c);
+  EXPECT_EQ(d.exit_code, 130) << d.out;
+  EXPECT_FALSE(fs::exists(out)) << "nothing committed: " << d.out;
+  const auto staging = StagingDirs(out);
+  ASSERT_EQ(staging.size(), 1u) << d.out;
+  EXPECT_TRUE(Contains(d.out, staging.front().filename().string())) << "named: " << d.out;
+  const nlohmann::json summary = ReadJson(staging.front() / "summary.json");
+  EXPECT_EQ(summary["status"], "aborted");
+  EXPECT_TRUE(Contains(summary["reason"].get<std::string>(), "SIGINT")) << summary["reason"];
+}
+
+// A comparison flies its flights one after the other: a signal during one stops it and the
+// later ones are not flown; nothing is committed, the staging directory says aborted.
+TEST(Signals, SigtermDuringAComparisonFliesNoFurtherFlight) {
+  const fs::path root = Scratch("compare-term");
+  const fs::path mission = ShortMission(root, 600.0);
+  const fs::path out = root / "r";
+  const std::vector<std::string> controllers = {"arc-lmi", "drc", "direct-adaptive", "px4"};
+  const Child c = Start({"compare", mission.string(), "--controllers",
+                         "arc-lmi,drc,direct-adaptive,px4", "--no-plots", "--no-report", "--out",
+                         out.string()},
+                        root);
+  ASSERT_TRUE(WaitFor([&] { return CpuSeconds(c.pid) >= 0.2; }));
+  ::kill(c.pid, SIGTERM);
+  const Done d = Wait(c);
+  EXPECT_EQ(d.exit_code, 143) << d.out;
+  EXPECT_FALSE(fs::exists(out)) << "nothing committed: " << d.out;
+  const auto staging = StagingDirs(out);
+  ASSERT_EQ(staging.size(), 1u) << d.out;
+  EXPECT_EQ(ReadJson(staging.front() / "summary.json")["status"], "aborted");
+  std::size_t flown = 0;
+  for (const std::string& name : controllers) flown += fs::exists(staging.front() / name) ? 1 : 0;
+  EXPECT_LT(flown, controllers.size()) << "every flight was flown after the signal: " << d.out;
+}
 
 }  // namespace

@@ -267,5 +267,38 @@ TEST(ManipulatorOptions, ValidateNamesFieldValueAndUnit) {
   EXPECT_THROW(RunManipulator(o), std::invalid_argument);
 }
 
+// The log is bounded (1e6 rows, 160 MB): 1e5 s at 1 ms logged every step would be 1e8 rows
+// (16 GB reserved before the first step); logged every 100th step it is 1e6 and accepted.
+TEST(ManipulatorOptions, TheLogIsBoundedToAMillionRows) {
+  ManipulatorOptions o;
+  o.duration_s = 1e5;
+  try {
+    o.Validate();
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("1000000 log rows"), std::string::npos) << e.what();
+  }
+  o.log_every_steps = 100;
+  EXPECT_NO_THROW(o.Validate());
+}
+
+// The monitor is called every kManipulatorMonitorSteps steps with the time reached; false
+// stops the run as "aborted" with the time, the log ending there.
+TEST(ManipulatorRun, TheMonitorStopsTheSimulation) {
+  ManipulatorOptions o;
+  o.duration_s = 10.0;
+  std::vector<double> seen;
+  const ManipulatorResult r = RunManipulator(o, [&](double t_s) {
+    seen.push_back(t_s);
+    return t_s < 2.0;
+  });
+  EXPECT_EQ(r.status, "aborted");
+  EXPECT_NE(r.reason.find("t = 2"), std::string::npos) << r.reason;
+  ASSERT_EQ(seen.size(), 3u);  // t = 0, 1, 2 s at dt 1 ms
+  EXPECT_DOUBLE_EQ(seen[1], kManipulatorMonitorSteps * o.dt_s);
+  EXPECT_NEAR(r.log.Column("t_s").back(), 2.0, 1e-12);
+  EXPECT_EQ(r.summary.steps, 2 * kManipulatorMonitorSteps);
+}
+
 }  // namespace
 }  // namespace arclmi::scenario

@@ -6,6 +6,7 @@
 /// options; WriteManipulatorRun() is the I/O edge (CSV log, summary.json, figures).
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -89,7 +90,8 @@ struct ManipulatorSummary {
 };
 
 struct ManipulatorResult {
-  /// "ok"; "design_failed" (LMI synthesis); "diverged" (non-finite state or control).
+  /// "ok"; "design_failed" (LMI synthesis); "diverged" (non-finite state or control);
+  /// "aborted" (the monitor stopped the simulation).
   std::string status = "ok";
   std::string reason;  ///< empty when ok
   ManipulatorOptions options;
@@ -105,15 +107,28 @@ struct ManipulatorResult {
 /// Column names of the log (units in the names).
 [[nodiscard]] std::vector<std::string> ManipulatorLogColumns();
 
+/// Called every kManipulatorMonitorSteps control steps with the simulated time reached [s];
+/// returning false stops the simulation (status "aborted"). For progress and interruption at
+/// the I/O edge; it must not throw.
+using ManipulatorMonitor = std::function<bool(double t_s)>;
+inline constexpr long kManipulatorMonitorSteps = 1000;
+
+/// The log of a run holds at most this many rows (a row is 160 bytes: 1e6 rows are 160 MB);
+/// Validate() refuses duration_s / (dt_s log_every_steps) above it.
+inline constexpr double kMaxManipulatorLogRows = 1e6;
+
 /// Synthesises K, P from ManipulatorPolytope() (Lemma 2.1.1) and simulates. Throws
-/// std::invalid_argument for invalid options; a failed design or a diverged run is a status.
-[[nodiscard]] ManipulatorResult RunManipulator(const ManipulatorOptions& options);
+/// std::invalid_argument for invalid options; a failed design, a diverged or stopped run is a
+/// status.
+[[nodiscard]] ManipulatorResult RunManipulator(const ManipulatorOptions& options,
+                                               const ManipulatorMonitor& monitor = {});
 
 /// Simulates with a given, already designed channel config (K, P, alpha, lambda_min_P set);
 /// RunManipulator() is the design followed by this. Throws std::invalid_argument for invalid
 /// options or config.
 [[nodiscard]] ManipulatorResult SimulateManipulator(const ManipulatorOptions& options,
-                                                    const control::ArcChannelConfig& config);
+                                                    const control::ArcChannelConfig& config,
+                                                    const ManipulatorMonitor& monitor = {});
 
 struct ManipulatorWriteOptions {
   bool plots = true;        ///< write the PNG figures (skipped with a warning without gnuplot)
