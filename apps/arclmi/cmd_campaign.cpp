@@ -173,6 +173,15 @@ void Report(const std::string& who, const campaign::CampaignRunResult& r, const 
     sep = ", ";
   }
   std::cout << "\n";
+  if (!r.bound_outside.empty()) {
+    std::cout << "certified bound (2.40):";
+    sep = " ";
+    for (const auto& [controller, n] : r.bound_outside) {
+      std::cout << sep << controller << " " << n.first << " of " << n.second << " runs outside";
+      sep = ", ";
+    }
+    std::cout << "\n";
+  }
   if (!r.statuses.empty()) {
     std::cout << "wrote " << (r.out_dir / "runs.csv").string() << ", "
               << (r.out_dir / "campaign.json").string() << " and " << r.kept << " kept runs under "

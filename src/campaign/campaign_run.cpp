@@ -425,6 +425,12 @@ void Finish(const CampaignPlan& plan, const fs::path& dir, const CampaignRunOpti
   }
   result.kept = kept.size();
   const json summary = CampaignSummaryJson(plan, table, kept);
+  for (const auto& [controller, group] : summary.at("overall").items()) {
+    if (!group.contains("certified_bound")) continue;
+    const json& b = group.at("certified_bound");
+    result.bound_outside[controller] = {b.at("runs_outside").get<std::uint64_t>(),
+                                        b.at("runs_checked").get<std::uint64_t>()};
+  }
   report::WriteJsonFile(dir / kSummary, summary);
   if (options.report) {
     report::WriteTextFile(dir / kReport, report::RenderCampaignReport(

@@ -28,8 +28,27 @@ std::string ValueText(const json& v) {
   return CsvField(v.dump());
 }
 
+// The certified bound (2.40) of the ARC-LMI cascade, from summary.json's flight_checks:
+// channels_outside_bound (how many channels left it) and CHANNEL_error_to_bound (the largest
+// ||z|| / bound). Empty for a controller that checks no bound.
+constexpr const char* kBoundOutsideColumn = "channels_outside_bound";
+constexpr std::string_view kBoundRatioSuffix = "_error_to_bound";
+
 const json& Lookup(const json& summary, const std::string& key) {
   static const json kNull;
+  const bool bound_ratio =
+      key.size() > kBoundRatioSuffix.size() && key.ends_with(kBoundRatioSuffix);
+  if (key == kBoundOutsideColumn || bound_ratio) {
+    const json::json_pointer at("/flight_checks/certified_bound");
+    if (!summary.contains(at)) return kNull;
+    const json& bound = summary.at(at);
+    if (key == kBoundOutsideColumn)
+      return bound.contains("channels_outside") ? bound.at("channels_outside") : kNull;
+    const std::string channel = key.substr(0, key.size() - kBoundRatioSuffix.size());
+    if (!bound.contains(channel)) return kNull;
+    const json& c = bound.at(channel);
+    return c.contains("max_error_to_bound") ? c.at("max_error_to_bound") : kNull;
+  }
   if (key == kLateColumn) {
     for (auto it = summary.begin(); it != summary.end(); ++it) {
       if (it.key().rfind(kLatePrefix, 0) == 0) return it.value();
@@ -66,8 +85,12 @@ const std::vector<std::string>& RowMetrics() {
       "rms_position_error_m",
       "max_altitude_error_m",
       "max_pre_restart_error_m",
+      "max_path_deviation_m",
+      "rms_path_deviation_m",
+      "completion_time_s",
       "max_rotor_speed_ratio",
       "rotor_saturation_fraction",
+      "max_roll_pitch_torque_shortfall_nm",
       "max_tilt_deg",
       "min_building_clearance_m",
       "mass_estimate_final_kg",
@@ -81,6 +104,11 @@ const std::vector<std::string>& RowMetrics() {
       "waypoints_total",
       "sim_time_s",
       "time_s",
+      kBoundOutsideColumn,
+      "roll_error_to_bound",
+      "pitch_error_to_bound",
+      "yaw_error_to_bound",
+      "altitude_error_to_bound",
   };
   return kMetrics;
 }

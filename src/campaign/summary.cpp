@@ -60,6 +60,42 @@ json OrderJson(std::vector<double>& values) {
   return {{"count", s.count}, {"min", s.min}, {"median", s.median}, {"p95", s.p95}, {"max", s.max}};
 }
 
+std::size_t MetricIndex(const std::string& metric);
+
+// The certified bound (2.40) over `rows`: of the runs that checked it (a controller with the
+// check; a crashed run counts too, its check ran to the crash), how many left it in some channel
+// (runs_outside, its fraction and Wilson interval), and per channel how many left it. Null when
+// no run checked it.
+json BoundJson(const RunTable& t, const std::vector<std::size_t>& rows) {
+  constexpr std::string_view kSuffix = "_error_to_bound";
+  const std::size_t outside_m = MetricIndex("channels_outside_bound");
+  std::vector<std::pair<std::string, std::size_t>> ratio_m;  // channel, metric index
+  for (std::size_t m = 0; m < RowMetrics().size(); ++m) {
+    const std::string& name = RowMetrics()[m];
+    if (name.ends_with(kSuffix))
+      ratio_m.emplace_back(name.substr(0, name.size() - kSuffix.size()), m);
+  }
+  std::uint64_t checked = 0, outside = 0;
+  std::vector<std::uint64_t> per(ratio_m.size(), 0);
+  for (std::size_t i : rows) {
+    const double n = t.metric(outside_m, i);
+    if (!std::isfinite(n)) continue;
+    ++checked;
+    outside += n > 0.0 ? 1 : 0;
+    for (std::size_t c = 0; c < ratio_m.size(); ++c)
+      per[c] += t.metric(ratio_m[c].second, i) > 1.0 ? 1 : 0;
+  }
+  if (checked == 0) return nullptr;
+  json channels = json::object();
+  for (std::size_t c = 0; c < ratio_m.size(); ++c) channels[ratio_m[c].first] = per[c];
+  const Interval w = WilsonInterval(outside, checked);
+  return {{"runs_checked", checked},
+          {"runs_outside", outside},
+          {"fraction", static_cast<double>(outside) / checked},
+          {"wilson95", {w.lo, w.hi}},
+          {"channels_outside", channels}};
+}
+
 // The statistics of the runs in `rows` (indices into the table).
 json GroupJson(const RunTable& t, const std::vector<std::size_t>& rows) {
   json g;
@@ -86,6 +122,7 @@ json GroupJson(const RunTable& t, const std::vector<std::size_t>& rows) {
     if (s["count"].get<std::uint64_t>() > 0) metrics[RowMetrics()[m]] = std::move(s);
   }
   g["metrics"] = metrics;
+  if (json bound = BoundJson(t, rows); !bound.is_null()) g["certified_bound"] = std::move(bound);
   return g;
 }
 

@@ -52,7 +52,7 @@ std::string OutcomeTable(const json& s) {
   o << "<table class=\"stats\"><tr><th>controller</th><th>runs</th>";
   for (const json& name : s.at("outcomes"))
     o << "<th>" << HtmlEscape(name.get<std::string>()) << "</th>";
-  o << "</tr>";
+  o << "<th>outside bound (2.40)</th></tr>";
   for (const auto& [controller, g] : s.at("overall").items()) {
     o << "<tr><td>" << HtmlEscape(controller) << "</td><td>" << g.at("runs").get<std::uint64_t>()
       << "</td>";
@@ -60,9 +60,17 @@ std::string OutcomeTable(const json& s) {
       const json& out = g.at("outcomes").at(name.get<std::string>());
       o << "<td>" << out.at("count").get<std::uint64_t>() << " · " << WithInterval(out) << "</td>";
     }
+    if (const auto b = g.find("certified_bound"); b != g.end()) {
+      o << "<td>" << b->at("runs_outside").get<std::uint64_t>() << " of "
+        << b->at("runs_checked").get<std::uint64_t>() << " · " << WithInterval(*b) << "</td>";
+    } else {
+      o << "<td>–</td>";
+    }
     o << "</tr>";
   }
-  o << "</table><p class=\"note\">count · fraction [Wilson 95 % interval]</p>";
+  o << "</table><p class=\"note\">count · fraction [Wilson 95 % interval]; outside bound (2.40): "
+       "runs whose tracking error ||z|| left the certified bound in some ARC-LMI channel (roll, "
+       "pitch, yaw, altitude), – for a controller that certifies none</p>";
   return o.str();
 }
 

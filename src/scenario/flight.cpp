@@ -581,6 +581,7 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
     m.baro_rejected = f.Statistics(Aid::kBaro).rejected;
     m.mag_rejected = f.Statistics(Aid::kMag).rejected;
   }
+  result.checks = ap.FlightChecks();
   m.completed = m.status == FlightStatus::kOk && (!waypoints || waypoints->completed());
   if (!waypoints && m.completed) m.completion_time_s = loop.t_s;
   if (!m.completed) m.completion_time_s = kNaN;

@@ -394,6 +394,8 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   if (!f.design.ok) design["reason"] = f.design.reason;
   j["design"] = design;
   if (!null_metrics.empty()) j["null_metrics"] = null_metrics;
+  // What the controller checked over the flight (the ARC-LMI: each channel against (2.40)).
+  if (!f.checks.empty()) j["flight_checks"] = f.checks;
   return j;
 }
 

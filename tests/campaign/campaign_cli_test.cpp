@@ -85,6 +85,8 @@ class CampaignCli : public ::testing::Test {
   fs::path root_, file_;
 };
 
+std::map<std::string, std::string> RowOf(const fs::path& runs_csv, int run);
+
 TEST_F(CampaignCli, JobsAndShardsGiveTheSameRunsAndSummary) {
   const auto one = Run("one", "--jobs 1");
   ASSERT_EQ(one.exit_code, 0) << one.out;
@@ -123,6 +125,24 @@ TEST_F(CampaignCli, JobsAndShardsGiveTheSameRunsAndSummary) {
       EXPECT_EQ(cell["controllers"][ctl]["outcomes"]["crashed"]["count"], tilt_limited ? 2 : 0);
     }
   }
+  // The certified bound (2.40): every run of both controllers checked it (the crashed ones up to
+  // the crash); campaign.json counts the rows that left it, and the command says so.
+  for (const char* ctl : {"arc-lmi", "drc"}) {
+    std::size_t outside = 0;
+    for (int run = 0; run < 16; ++run) {
+      const auto row = RowOf(root_ / "one" / "runs.csv", run);
+      if (row.at("controller") != ctl) continue;
+      ASSERT_FALSE(row.at("channels_outside_bound").empty()) << run;
+      outside += std::stoi(row.at("channels_outside_bound")) > 0 ? 1 : 0;
+    }
+    const json& b = c["overall"][ctl]["certified_bound"];
+    EXPECT_EQ(b["runs_checked"], 8) << ctl;
+    EXPECT_EQ(b["runs_outside"], outside) << ctl;
+    EXPECT_NE(one.out.find(std::string(ctl) + " " + std::to_string(outside) + " of 8 runs outside"),
+              std::string::npos)
+        << one.out;
+  }
+  EXPECT_NE(one.out.find("certified bound (2.40): "), std::string::npos) << one.out;
   // The failures and the worst are kept with their full outputs.
   ASSERT_FALSE(c["kept_runs"].empty());
   for (const json& k : c["kept_runs"]) {

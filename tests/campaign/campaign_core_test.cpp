@@ -21,6 +21,7 @@
 #include "arclmi/campaign/summary.hpp"
 #include "arclmi/config/mission_file.hpp"
 #include "arclmi/config/vehicle_file.hpp"
+#include "arclmi/controllers/registry.hpp"
 #include "arclmi/scenario/missions.hpp"
 
 namespace arclmi::campaign {
@@ -334,6 +335,24 @@ TEST(CampaignPlan, BrokenCampaignsAreRefusedAndLocated) {
   }
 }
 
+TEST(CampaignPlan, ArcLmiControllersFlyAndUnknownOnesAreRefusedWithTheRegistrysNames) {
+  // An unknown name is refused with the registry's list of names.
+  const std::string head = "campaign:\n  mission: package-delivery\n  seed: 1\n  runs: 1\n";
+  // The ARC-LMI cascade's three fly the shipped delivery; the baselines do not yet: its
+  // controller section holds the cascade's design values, which a campaign keeps.
+  const std::vector<std::string> kArcLmiNames = {"arc-lmi", "direct-adaptive", "drc"};
+  std::string all;
+  for (const std::string& name : kArcLmiNames)
+    all += (all.empty() ? "" : ", ") + name;
+  const CampaignPlan plan = Plan(head + "  controllers: [" + all + "]\n");
+  EXPECT_EQ(plan.controllers(), kArcLmiNames);
+  for (std::uint64_t r = 0; r < plan.run_count(); ++r)
+    EXPECT_EQ(plan.Flight(plan.Values(r)).controller, kArcLmiNames[r]);
+  const std::string e = ErrorOf(head + "  controllers: [" + all + ", not-registered]\n");
+  EXPECT_NE(e.find("not-registered"), std::string::npos) << e;
+  EXPECT_NE(e.find("(allowed: " + controllers::ControllerNameList() + ")"), std::string::npos) << e;
+}
+
 TEST(CampaignPlan, DefaultControllersAreTheMissions) {
   const std::string comparison =
       ReadFile(std::string(ARCLMI_SOURCE_DIR) + "/scenarios/controller-comparison.yaml");
@@ -454,6 +473,59 @@ TEST(CampaignStatistics, KeptRunsAreTheFirstFailuresAndTheWorst) {
   EXPECT_EQ(g["metrics"]["max_position_error_m"]["max"], 0.3);
   EXPECT_DOUBLE_EQ(g["metrics"]["max_position_error_m"]["median"].get<double>(), 0.25);
   EXPECT_THROW((void)ChooseKeptRuns(t, 1, 1, "speed"), std::invalid_argument);
+}
+
+TEST(CampaignStatistics, CertifiedBoundViolationsAreCountedPerControllerAndChannel) {
+  // Row fields from summary.json's flight_checks, then the counts of campaign.json.
+  const nlohmann::json outside = nlohmann::json::parse(R"({"flight_checks": {"certified_bound":
+      {"channels_outside": 2, "roll": {"inside": false, "max_error_to_bound": 1.5,
+       "first_outside_s": 3.2}, "pitch": {"inside": true, "max_error_to_bound": 0.4,
+       "first_outside_s": null}, "yaw": {"inside": true, "max_error_to_bound": 1.0,
+       "first_outside_s": null}, "altitude": {"inside": false, "max_error_to_bound": 7,
+       "first_outside_s": 0.5}}}, "status": "crashed", "completed": false})");
+  const nlohmann::json inside = nlohmann::json::parse(R"({"flight_checks": {"certified_bound":
+      {"channels_outside": 0, "roll": {"inside": true, "max_error_to_bound": 0.25,
+       "first_outside_s": null}}}, "status": "completed", "completed": true})");
+  const nlohmann::json unchecked = nlohmann::json::parse(R"({"status": "completed",
+      "completed": true})");
+  const CampaignPlan plan = Plan("campaign:\n  mission: package-delivery\n  seed: 1\n  runs: 5\n");
+  const nlohmann::json* summaries[] = {&outside, &inside, &unchecked, &outside, &inside};
+  RunTable t(plan);
+  for (std::uint64_t r = 0; r < 5; ++r)
+    t.Add(SplitCsvLine(FormatRow(plan, plan.Values(r), *summaries[r])));
+  const std::vector<std::string> cols = RowColumns(plan);
+  const std::string row0 = FormatRow(plan, plan.Values(0), outside);
+  const std::vector<std::string> f0 = SplitCsvLine(row0);
+  auto field = [&](const std::vector<std::string>& f, const char* name) {
+    return f.at(std::find(cols.begin(), cols.end(), name) - cols.begin());
+  };
+  EXPECT_EQ(field(f0, "channels_outside_bound"), "2");
+  EXPECT_EQ(field(f0, "roll_error_to_bound"), "1.5");
+  EXPECT_EQ(field(f0, "altitude_error_to_bound"), "7");
+  const std::vector<std::string> f2 = SplitCsvLine(FormatRow(plan, plan.Values(2), unchecked));
+  EXPECT_EQ(field(f2, "channels_outside_bound"), "");  // no check: an empty field
+  EXPECT_EQ(field(f2, "roll_error_to_bound"), "");
+  const std::vector<std::string> f1 = SplitCsvLine(FormatRow(plan, plan.Values(1), inside));
+  EXPECT_EQ(field(f1, "pitch_error_to_bound"), "");  // a channel the run did not check
+
+  const nlohmann::json j = CampaignSummaryJson(plan, t, {});
+  const nlohmann::json& b = j["overall"]["arc-lmi"]["certified_bound"];
+  EXPECT_EQ(b["runs_checked"], 4);  // the crashed runs count: their check ran to the crash
+  EXPECT_EQ(b["runs_outside"], 2);
+  EXPECT_EQ(b["fraction"], 0.5);
+  const Interval w = WilsonInterval(2, 4);
+  EXPECT_EQ(b["wilson95"][0].get<double>(), w.lo);
+  EXPECT_EQ(b["wilson95"][1].get<double>(), w.hi);
+  // Per channel: above 1 only (yaw at exactly 1 is on the bound, inside).
+  EXPECT_EQ(b["channels_outside"],
+            nlohmann::json({{"roll", 2}, {"pitch", 0}, {"yaw", 0}, {"altitude", 2}}));
+  EXPECT_EQ(j["cells"][0]["controllers"]["arc-lmi"]["certified_bound"], b);
+  // No run checked: no entry.
+  RunTable none(plan);
+  for (std::uint64_t r = 0; r < 5; ++r)
+    none.Add(SplitCsvLine(FormatRow(plan, plan.Values(r), unchecked)));
+  EXPECT_FALSE(
+      CampaignSummaryJson(plan, none, {})["overall"]["arc-lmi"].contains("certified_bound"));
 }
 
 }  // namespace

@@ -102,6 +102,9 @@ struct CampaignRunResult {
   bool complete = false;          ///< every row is in and runs.csv (and the summary) written
   std::map<std::string, std::uint64_t> statuses;  ///< rows per status (when complete)
   std::uint64_t kept = 0;                         ///< runs kept with full outputs
+  /// Per controller that checks the certified bound (2.40): {runs outside it in some channel,
+  /// runs checked} (when complete).
+  std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> bound_outside;
   std::vector<std::string> warnings;
 };
 

@@ -101,6 +101,11 @@ class FlightController {
   /// `values`, one per column of telemetry_columns(); `values.size()` must be that count.
   virtual void Telemetry(std::span<double> values) const = 0;
 
+  /// What the controller checked about the flight so far, for summary.json's "flight_checks"
+  /// (the ARC-LMI cascade: each channel's error against its certified bound (2.40)). Empty for a
+  /// controller that checks nothing.
+  [[nodiscard]] virtual nlohmann::json FlightChecks() const { return nlohmann::json::object(); }
+
  protected:
   /// Throws std::invalid_argument unless 0 < period_s < inf.
   explicit FlightController(double period_s);

@@ -191,6 +191,9 @@ struct FlightResult {
   report::TimeSeriesLog log{FlightLogColumns()};  ///< rows every log_period_s
   std::vector<guidance::GuidanceEvent> events;    ///< waypoint events (empty otherwise)
   controllers::DesignSummary design;
+  /// What the controller checked about the flight (FlightController::FlightChecks(); empty for
+  /// one that checks nothing, or when the design failed).
+  nlohmann::json checks = nlohmann::json::object();
 };
 
 /// Called by FlyMission every kFlightMonitorPeriodS of simulated time with the time reached [s];

@@ -1,6 +1,7 @@
 // The ARC-LMI cascade behind the controller seam: schema, factory, telemetry, design summary.
 #include "arclmi/controllers/arc_lmi/arc_lmi_controller.hpp"
 
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <stdexcept>
@@ -175,12 +176,79 @@ DesignSummary SummarizeDesign(const DesignReport& report) {
   return s;
 }
 
+CertifiedBoundCheck::CertifiedBoundCheck(const DesignReport& design) {
+  for (int ch = 0; ch < kChannels; ++ch) {
+    const ChannelDesignReport& r = design.channels[ch];
+    // Without its robust term (direct-adaptive) the channel certifies no bound.
+    channels_[ch].checked = r.uses_lmi && r.ok() && r.config.robust_term;
+    if (!channels_[ch].checked) continue;
+    const control::ArcChannelConfig& c = r.config;
+    constants_[ch].level = c.epsilon / (c.lambda_min_P * c.alpha);
+    constants_[ch].two_alpha = 2.0 * c.alpha;
+    // expm1(-x) rounds to -1 for x >= 40 (exp(-40) = 4e-18 < half an ulp of 1).
+    constants_[ch].settled_s = 40.0 / constants_[ch].two_alpha;
+  }
+}
+
+void CertifiedBoundCheck::Reset() {
+  for (Channel& c : channels_) {
+    c.max_error_to_bound = 0.0;
+    c.first_outside_s = std::numeric_limits<double>::quiet_NaN();
+  }
+  max_ratio_sq_.fill(0.0);
+  t0_s_ = std::numeric_limits<double>::quiet_NaN();
+}
+
+void CertifiedBoundCheck::Observe(double t_s,
+                                  const std::array<ChannelTelemetry, kChannelCount>& channels) {
+  if (std::isnan(t0_s_)) t0_s_ = t_s;
+  const double t = t_s - t0_s_;
+  // The first step is the bound's premise z(0) = 0 (the bound is 0 there): an error there shows
+  // at the next step, against a bound of sqrt(2 eps dt / lambda_min(P)).
+  if (!(t > 0.0)) return;
+  for (int ch = 0; ch < kChannels; ++ch) {
+    Channel& out = channels_[ch];
+    if (!out.checked) continue;
+    const Constants& k = constants_[ch];
+    const double e_sq = channels[ch].z1 * channels[ch].z1 + channels[ch].z2 * channels[ch].z2;
+    if (!std::isfinite(e_sq)) continue;
+    // The bound squared: ErrorBound(config, t)^2 (the same expression, no square root).
+    const double bound_sq = t >= k.settled_s ? k.level : k.level * -std::expm1(-k.two_alpha * t);
+    if (!(e_sq > max_ratio_sq_[ch] * bound_sq)) continue;
+    max_ratio_sq_[ch] = e_sq / bound_sq;
+    out.max_error_to_bound = std::sqrt(max_ratio_sq_[ch]);
+    if (std::isnan(out.first_outside_s) && e_sq > bound_sq) out.first_outside_s = t_s;
+  }
+}
+
+int CertifiedBoundCheck::ChannelsOutside() const {
+  int n = 0;
+  for (const Channel& c : channels_) n += c.checked && !std::isnan(c.first_outside_s) ? 1 : 0;
+  return n;
+}
+
+nlohmann::json CertifiedBoundCheck::Json() const {
+  nlohmann::json j;
+  j["channels_outside"] = ChannelsOutside();
+  for (int ch = 0; ch < kChannels; ++ch) {
+    const Channel& c = channels_[ch];
+    if (!c.checked) continue;
+    j[ChannelName(ch)] = {
+        {"inside", std::isnan(c.first_outside_s)},
+        {"max_error_to_bound", c.max_error_to_bound},
+        {"first_outside_s", std::isnan(c.first_outside_s) ? nlohmann::json(nullptr)
+                                                          : nlohmann::json(c.first_outside_s)}};
+  }
+  return j;
+}
+
 ArcLmiController::ArcLmiController(const AutopilotConfig& config,
                                    const vehicle::QuadrotorParams& model, double period_s)
     : FlightController(period_s),
       autopilot_(Autopilot::Build(config, model)),
       design_(SummarizeDesign(autopilot_.design())),
-      last_(autopilot_.state().last_command) {
+      last_(autopilot_.state().last_command),
+      bound_check_(autopilot_.design()) {
   const bool adapts = SwitchesFor(config.type).adaptation;
   design_.details["told"] = {
       {"mass_kg", model.mass_kg},
@@ -193,6 +261,7 @@ ArcLmiController::ArcLmiController(const AutopilotConfig& config,
 controllers::Command ArcLmiController::Update(const Measurement& measurement,
                                               const Reference& reference) {
   last_ = autopilot_.Update(measurement, reference, period_s());
+  if (last_.valid) bound_check_.Observe(measurement.t_s, last_.channels);
   controllers::Command c;
   c.thrust_newton = last_.thrust_newton;
   c.torque_B_Nm = last_.torque_B_Nm;
@@ -205,6 +274,19 @@ controllers::Command ArcLmiController::Update(const Measurement& measurement,
 void ArcLmiController::Reset() {
   autopilot_.Reset();
   last_ = autopilot_.state().last_command;
+  bound_check_.Reset();
+}
+
+bool CertifiedBoundCheck::AnyChecked() const {
+  for (const Channel& c : channels_) {
+    if (c.checked) return true;
+  }
+  return false;
+}
+
+nlohmann::json ArcLmiController::FlightChecks() const {
+  if (!bound_check_.AnyChecked()) return nlohmann::json::object();
+  return {{"certified_bound", bound_check_.Json()}};
 }
 
 const std::vector<TelemetryColumn>& ArcLmiController::telemetry_columns() const {

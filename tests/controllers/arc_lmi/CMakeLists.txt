@@ -6,3 +6,6 @@ arclmi_add_test(test_autopilot_update SOURCES test_autopilot_update.cpp
 # Replaces malloc with a counter: its own binary, so no other test runs under it.
 arclmi_add_test(test_no_allocation SOURCES test_no_allocation.cpp
   LIBS arclmi_arc_lmi arclmi_sim arclmi_vehicle)
+# The certified bound (2.40) checked over a flight.
+arclmi_add_test(test_certified_bound SOURCES test_certified_bound.cpp
+  LIBS arclmi_arc_lmi arclmi_sim arclmi_vehicle)
