@@ -383,9 +383,27 @@ TEST(OutputContract, ADiskFullWhileFiguresAreDrawnFailsAndCommitsNothing) {
   const fs::path root = Scratch("full-figures");
   const fs::path disk = root / "disk";
   fs::create_directories(disk);
-  // 880 KiB: the log (~760 KB) and two figures fit, the third PNG does not (gnuplot exits 0).
-  const auto d =
-      RunOnSmallTmpfs(disk, "880k", "run manipulator --duration-s 2 --no-report --out r");
+  // Sized from the same run on the real disk: room for every other file (in 4 KiB pages, with
+  // four to spare for the lock and the staging marker) and half of the figures, so the log and
+  // the summary fit and a PNG does not (gnuplot exits 0 with a truncated file).
+  const std::string args = "run manipulator --duration-s 2 --no-report --out r";
+  const fs::path sized = root / "sized";
+  fs::create_directories(sized);
+  ASSERT_EQ(RunArclmi({"run", "manipulator", "--duration-s", "2", "--no-report", "--out", "r"},
+                      sized)
+                .exit_code,
+            0);
+  std::uintmax_t other_pages = 4, figure_bytes = 0;
+  for (const auto& e : fs::directory_iterator(sized / "r")) {
+    if (e.path().extension() == ".png") {
+      figure_bytes += e.file_size();
+    } else {
+      other_pages += (e.file_size() + 4095) / 4096;
+    }
+  }
+  ASSERT_GT(figure_bytes, 3u * 4096u) << "three figures of several pages each";
+  const std::string size = std::to_string(other_pages * 4 + figure_bytes / 2 / 1024) + "k";
+  const auto d = RunOnSmallTmpfs(disk, size, args);
   if (!d) GTEST_SKIP() << "cannot mount a tmpfs here (needs root or user namespaces)";
   EXPECT_EQ(d->exit_code, 4) << d->out;
   EXPECT_TRUE(Contains(d->out, "No space left on device") || Contains(d->out, "truncated") ||
@@ -401,7 +419,7 @@ TEST(OutputContract, ADiskFullWhileTheReportIsWrittenFailsAndCommitsNothing) {
   const fs::path root = Scratch("full-report");
   const fs::path disk = root / "disk";
   fs::create_directories(disk);
-  // 2 MiB: the log (~760 KB) and the summary fit, report.html (Plotly alone ~3.5 MB) does not.
+  // 2 MiB: the log (~700 KB) and the summary fit, report.html (Plotly alone ~3.5 MB) does not.
   const auto d = RunOnSmallTmpfs(disk, "2m", "run manipulator --duration-s 2 --no-plots --out r");
   if (!d) GTEST_SKIP() << "cannot mount a tmpfs here (needs root or user namespaces)";
   EXPECT_EQ(d->exit_code, 4) << d->out;
