@@ -150,10 +150,10 @@ double CpuSeconds(pid_t pid) {
   return ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
-// Waits (up to 60 s) until `ready()`; false if it never became true.
+// Waits (up to `timeout_s`) until `ready()`; false if it never became true.
 template <class F>
-bool WaitFor(F ready) {
-  for (int i = 0; i < 12000; ++i) {
+bool WaitFor(F ready, int timeout_s = 60) {
+  for (int i = 0; i < timeout_s * 200; ++i) {
     if (ready()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -469,34 +469,39 @@ TEST(Metrics, ANonFiniteErrorIsNeverSummarisedAsANumber) {
 // gone: a tool that opens the file twice (a probe, then the read) waits forever on the second
 // open. Opened once, it reads the file and designs.
 TEST(InputFiles, AFifoIsReadThroughOneOpen) {
+  // The finding: a writer that writes the whole file at once and closes (`cat f > fifo`) does so
+  // while the first open is held; that open is closed unread, the data are gone, and a second
+  // open waits forever for a writer (16 of 20 tries). Each try here: the same writer, and the
+  // design must finish (it takes milliseconds; 20 s allows for a loaded machine).
   const fs::path root = Scratch("fifo");
-  const fs::path fifo = root / "design.yaml";
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   const std::string text =
       Slurp(fs::path(ARCLMI_SOURCE_DIR) / "examples" / "manipulator-design.yaml");
-  const pid_t writer = ::fork();
-  if (writer == 0) {
-    const int fd = ::open(fifo.c_str(), O_WRONLY);  // waits for the reader
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    ::signal(SIGPIPE, SIG_IGN);
-    const ssize_t n = ::write(fd, text.data(), text.size());
-    ::_exit(n == static_cast<ssize_t>(text.size()) ? 0 : 1);
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    const fs::path fifo = root / ("design-" + std::to_string(attempt) + ".yaml");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    const pid_t writer = ::fork();
+    if (writer == 0) {
+      ::signal(SIGPIPE, SIG_IGN);
+      const int fd = ::open(fifo.c_str(), O_WRONLY);  // waits for the reader's first open
+      const ssize_t n = ::write(fd, text.data(), text.size());
+      ::close(fd);
+      ::_exit(n == static_cast<ssize_t>(text.size()) ? 0 : 1);
+    }
+    const Child design = Start({"design", fifo.string()}, root);
+    int status = 0;
+    const bool finished =
+        WaitFor([&] { return ::waitpid(design.pid, &status, WNOHANG) == design.pid; }, 20);
+    if (!finished) {
+      ::kill(design.pid, SIGKILL);
+      ::waitpid(design.pid, nullptr, 0);
+    }
+    ::kill(writer, SIGKILL);
+    ::waitpid(writer, nullptr, 0);
+    const std::string out = Slurp(design.output);
+    ASSERT_TRUE(finished) << "arclmi design hung on the FIFO (try " << attempt + 1 << "): " << out;
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+    EXPECT_TRUE(Contains(out, "optimal (verified)")) << out;
   }
-  const Child design = Start({"design", fifo.string()}, root);
-  // A hang is the failure: after 60 s the design is killed (it takes milliseconds).
-  int status = 0;
-  const bool finished =
-      WaitFor([&] { return ::waitpid(design.pid, &status, WNOHANG) == design.pid; });
-  if (!finished) {
-    ::kill(design.pid, SIGKILL);
-    ::waitpid(design.pid, nullptr, 0);
-  }
-  ::kill(writer, SIGKILL);
-  ::waitpid(writer, nullptr, 0);
-  const std::string out = Slurp(design.output);
-  ASSERT_TRUE(finished) << "arclmi design hung on the FIFO: " << out;
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
-  EXPECT_TRUE(Contains(out, "optimal (verified)")) << out;
 }
 
 // ------------------------------------------------------------------ finding 7: signals
