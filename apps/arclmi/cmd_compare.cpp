@@ -95,7 +95,8 @@ void RegisterCompareCommand(CLI::App& app) {
   cmd->add_flag("--mat", f->output.mat,
                 "Also write log.mat (MATLAB/Octave) beside every log.csv; default: off");
   cmd->footer(
-      "Exit status: 0 every flight completed, 1 a flight crashed or was infeasible (the results "
+      "Exit status: 0 every flight ran to the end (completed or unfinished), 1 a flight crashed or "
+      "was infeasible (the results "
       "are still written), 2 bad flags or a refused --out, 3 bad mission file, 4 I/O error or "
       "--out busy, 130/143 interrupted.");
   cmd->callback([f] {

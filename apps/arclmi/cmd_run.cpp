@@ -1,7 +1,7 @@
 // arclmi run MISSION --out DIR [flags]: runs a thesis scenario and writes its result directory.
 // Missions are rows of kMissions (name -> flags + runner); the quadrotor missions
 // package-delivery, controller-comparison and building-inspection are added as rows.
-// Exit 0 for a completed run, 1 if the run failed (design infeasible, crashed; the results are
+// Exit 0 for a completed run, 1 if the run failed (unfinished, crashed, infeasible; the results are
 // still committed), 2 bad flags or a refused --out (README "Output directories"), 4 if the output
 // cannot be written or another run is writing it, 5 internal error, 128 + the signal number (130
 // SIGINT, 143 SIGTERM) for an interrupted run (only the staging directory .NAME.partial-* is
@@ -174,7 +174,7 @@ void AddBuiltInMission(CLI::App& run, const scenario::BuiltInMission& mission) {
   auto* payload =
       cmd->add_option("--payload-kg", *payload_kg,
                       "Payload mass [kg], >= 0, replacing the mission's (default: the mission's; "
-                      "a payload the rotors cannot lift makes the run crash)")
+                      "a payload the rotors cannot hold in hover makes the run infeasible)")
           ->check(NumberIn(0.0, 1000.0, "kg"));
   if (mission.name == "building-inspection") {
     cmd->add_option("--seed", options->seed, "Seed of the Dryden turbulence [-], 0 to 2^64 - 1")

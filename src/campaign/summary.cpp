@@ -203,6 +203,7 @@ json Heatmap(const CampaignPlan& plan, const RunTable& t, std::size_t ax,
     json ch;
     ch["runs"] = grid_of([](const std::vector<std::size_t>& r) { return json(r.size()); });
     ch["completed"] = fraction({Outcome::kCompleted});
+    ch["unfinished"] = fraction({Outcome::kUnfinished});
     ch["crashed"] = fraction({Outcome::kCrashed});
     ch["failed"] = fraction({Outcome::kCrashed, Outcome::kInfeasible, Outcome::kAborted,
                              Outcome::kInvalid, Outcome::kError});
@@ -250,9 +251,7 @@ const char* ToString(Outcome outcome) {
   return "unknown";
 }
 
-Outcome ClassifyOutcome(std::string_view status, std::string_view completed) {
-  if (status == "completed")
-    return completed == "true" ? Outcome::kCompleted : Outcome::kUnfinished;
+Outcome ClassifyOutcome(std::string_view status) {
   for (int o = 0; o < kOutcomeCount; ++o) {
     if (status == ToString(static_cast<Outcome>(o))) return static_cast<Outcome>(o);
   }
@@ -271,7 +270,6 @@ RunTable::RunTable(const CampaignPlan& plan) : plan_(&plan) {
   };
   first_drawn_ = 5 + plan.spec().grid.size();
   status_ = at("status");
-  completed_ = at("completed");
   first_metric_ = at(RowMetrics().front());
   metrics_.resize(RowMetrics().size());
   drawn_.resize(plan.spec().vary.size());
@@ -295,7 +293,7 @@ void RunTable::Add(const std::vector<std::string>& f) {
   run_.push_back(run);
   cell_.push_back(c.cell);
   controller_.push_back(static_cast<std::uint16_t>(c.controller));
-  outcome_.push_back(ClassifyOutcome(f[status_], f[completed_]));
+  outcome_.push_back(ClassifyOutcome(f[status_]));
   for (std::size_t m = 0; m < metrics_.size(); ++m)
     metrics_[m].push_back(Number(f[first_metric_ + m]));
   for (std::size_t v = 0; v < drawn_.size(); ++v) drawn_[v].push_back(Number(f[first_drawn_ + v]));

@@ -122,8 +122,8 @@ std::string CellTable(const json& s) {
   o << "<table class=\"stats\"><tr><th>cell</th>";
   for (const json& g : s.at("grid"))
     o << "<th>" << HtmlEscape(g.at("key").get<std::string>()) << "</th>";
-  o << "<th>controller</th><th>runs</th><th>completed</th><th>crashed</th><th>median "
-       "max_position_error_m</th></tr>";
+  o << "<th>controller</th><th>runs</th><th>completed</th><th>unfinished</th><th>crashed</th>"
+       "<th>median max_position_error_m</th></tr>";
   std::size_t rows = 0;
   for (const json& c : cells) {
     for (const auto& [controller, g] : c.at("controllers").items()) {
@@ -136,6 +136,7 @@ std::string CellTable(const json& s) {
       const json& m = g.at("metrics");
       o << "<td>" << HtmlEscape(controller) << "</td><td>" << g.at("runs").get<std::uint64_t>()
         << "</td><td>" << Percent(g.at("outcomes").at("completed").at("fraction")) << "</td><td>"
+        << Percent(g.at("outcomes").at("unfinished").at("fraction")) << "</td><td>"
         << Percent(g.at("outcomes").at("crashed").at("fraction")) << "</td><td>"
         << (m.contains("max_position_error_m") ? Num(m.at("max_position_error_m").at("median"))
                                                : "–")
@@ -186,7 +187,8 @@ constexpr const char* kCampaignJs = R"js(
       return [String(i), h.y_key === null ? h.x_key : h.x_key + ' × ' + h.y_key];
     }));
     fill('hm-controller', controllers.map(function (c) { return [c, c]; }));
-    fill('hm-quantity', [['completed', 'completed fraction'], ['crashed', 'crashed fraction'],
+    fill('hm-quantity', [['completed', 'completed fraction'], ['unfinished', 'unfinished fraction'],
+                         ['crashed', 'crashed fraction'],
                          ['failed', 'failed fraction (not run to the end)']].concat(
       S.metrics.map(function (m) { return ['median:' + m, 'median ' + m]; })));
     var drawHeatmap = function () {

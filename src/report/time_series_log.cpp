@@ -71,12 +71,10 @@ void CsvWriter::Append(std::span<const double> row) {
   }
   std::string& line = impl_->line;
   line.clear();
-  // The shortest text that reads back to the same double (std::to_chars): exact like "%.17g",
-  // shorter (0.1, not 0.10000000000000001), and several times cheaper than printf.
-  char cell[32];
+  char cell[40];
   for (std::size_t j = 0; j < row.size(); ++j) {
-    const std::to_chars_result r = std::to_chars(cell, cell + sizeof cell, row[j]);
-    line.append(cell, r.ptr);
+    const int len = std::snprintf(cell, sizeof cell, "%.17g", row[j]);
+    line.append(cell, static_cast<std::size_t>(len));
     line += j + 1 < row.size() ? ',' : '\n';
   }
   impl_->out.Write(line);

@@ -34,7 +34,7 @@ bool ReleasesPayload(const FlightConfig& c) {
 
 // Ran for the whole duration (no crash, no infeasible design, not aborted): its figures of
 // merit cover the same time as the others', so it is ranked and aggregated.
-bool RanToEnd(const FlightResult& f) { return f.metrics.status == FlightStatus::kOk; }
+bool RanToEnd(const FlightResult& f) { return RanToEnd(f.metrics.status); }
 
 std::string FormatSeconds(double t_s) {
   std::ostringstream s;
@@ -65,11 +65,10 @@ std::string Heading(const json& metric) {
   return MarkdownEscape(metric.at("label").get<std::string>() + " [" + unit + "]");
 }
 
-// The status cell: "completed", "crashed", plus the waypoints reached, and "unfinished" for a
-// flight that ran to the end without finishing its waypoints (e.g. the last hold).
+// The status cell: the flight's status (completed, unfinished, crashed, infeasible, aborted)
+// plus the waypoints reached.
 std::string StatusCell(const json& row) {
   std::string s = row.at("status").get<std::string>();
-  if (row.at("ran_to_end").get<bool>() && !row.at("completed").get<bool>()) s = "unfinished";
   const auto total = row.value("waypoints_total", 0);
   if (total > 0) {
     s += " (" + std::to_string(row.value("waypoints_reached", 0)) + "/" + std::to_string(total) +
@@ -247,7 +246,7 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
     json row;
     row["controller"] = f.config.controller;
     if (!plan.seeds.empty()) row["seed"] = plan.seeds[group];
-    row["status"] = RunStatus(f.metrics.status);
+    row["status"] = RunStatus(f.metrics);
     row["reason"] = f.metrics.reason;
     row["completed"] = f.metrics.completed;
     row["ran_to_end"] = RanToEnd(f);
@@ -279,7 +278,7 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
     for (std::size_t c = 0; c < per_seed; ++c) {
       json agg;
       agg["controller"] = plan.controllers[c];
-      std::size_t count = 0, ran = 0, completed = 0;
+      std::size_t count = 0, ran = 0, completed = 0, unfinished = 0, crashed = 0;
       json mean = json::object(), median = json::object(), worst = json::object();
       for (std::size_t k = 0; k < metrics.size(); ++k) {
         double sum = 0.0, w = kNan;
@@ -303,11 +302,16 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
       for (std::size_t i = c; i < flights.size(); i += per_seed) {
         ++count;
         if (RanToEnd(flights[i])) ++ran;
-        if (flights[i].metrics.completed) ++completed;
+        const std::string status = RunStatus(flights[i].metrics);
+        completed += status == "completed" ? 1 : 0;
+        unfinished += status == "unfinished" ? 1 : 0;
+        crashed += status == "crashed" ? 1 : 0;
       }
       agg["flights"] = count;
       agg["ran_to_end"] = ran;
       agg["completed"] = completed;
+      agg["unfinished"] = unfinished;
+      agg["crashed"] = crashed;
       agg["mean"] = mean;
       agg["median"] = median;
       agg["worst"] = worst;
@@ -332,8 +336,9 @@ std::string ComparisonTableMarkdown(const json& table) {
   }
   md << ". Bold: the best" << (seeded ? " of its seed" : "")
      << " among the flights that ran to the end (a crashed flight is never best); ‖ξ_e‖ is the "
-        "3-D position error, |h_e| the altitude error; \"unfinished\": ran to the end without "
-        "finishing its waypoints.\n\n";
+        "3-D position error, |h_e| the altitude error; status: completed (every waypoint and "
+        "hold done), unfinished (ran to the end, the mission not done), crashed, infeasible "
+        "(nothing flown) or aborted.\n\n";
 
   const json& metrics = table.at("metrics");
   md << "| controller |" << (seeded ? " seed |" : "") << " status |";
@@ -378,18 +383,20 @@ std::string ComparisonTableMarkdown(const json& table) {
     }
   }
   if (seeded && table.contains("aggregate")) {
-    md << "\nOver the seeds, median (worst) of the flights that ran to the end (crashed = "
-          "flights - ran to the end):\n\n"
-       << "| controller | ran to the end | completed |";
+    md << "\nOver the seeds, median (worst) of the flights that ran to the end (completed or "
+          "unfinished; not crashed, infeasible or aborted):\n\n"
+       << "| controller | ran to the end | completed | unfinished | crashed |";
     for (const json& m : metrics) md << " " << Heading(m) << " |";
-    md << "\n|---|---:|---:|";
+    md << "\n|---|---:|---:|---:|---:|";
     for (std::size_t k = 0; k < metrics.size(); ++k) md << "---:|";
     md << "\n";
     for (const json& agg : table["aggregate"]) {
       const std::string of = "/" + std::to_string(agg.at("flights").get<std::size_t>());
       md << "| " << agg.at("controller").get<std::string>() << " | "
          << agg.at("ran_to_end").get<std::size_t>() << of << " | "
-         << agg.at("completed").get<std::size_t>() << of << " |";
+         << agg.at("completed").get<std::size_t>() << of << " | "
+         << agg.value("unfinished", std::size_t{0}) << of << " | "
+         << agg.value("crashed", std::size_t{0}) << of << " |";
       for (const json& m : metrics) {
         const std::string key = m.at("key").get<std::string>();
         md << " " << Cell(agg.at("median").at(key)) << " (" << Cell(agg.at("worst").at(key))

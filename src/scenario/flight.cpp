@@ -105,6 +105,48 @@ double ThreadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+std::string FormatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Why a waypoint flight that ran to the end is completed or unfinished: the waypoint it was
+// still flying to (1-based, with the closest approach and the radius) or the hold that had not
+// ended.
+std::string WaypointOutcomeReason(const FlightMetrics& m, const WaypointPlan& plan,
+                                  const guidance::WaypointGuidance& g, double duration_s) {
+  std::ostringstream why;
+  const std::size_t total = plan.waypoints.size();
+  if (g.completed()) {
+    why << "ran " << m.sim_time_s << " s; every waypoint reached and held by t = "
+        << m.completion_time_s << " s";
+    return why.str();
+  }
+  const std::size_t k = g.active_waypoint();
+  if (g.holding()) {
+    const auto& events = g.events();
+    const auto reached = std::find_if(events.rbegin(), events.rend(), [&](const auto& e) {
+      return e.kind == guidance::GuidanceEvent::Kind::kReached && e.waypoint == k;
+    });
+    why << "waypoint " << k + 1 << " of " << total << " reached";
+    if (reached != events.rend()) why << " at t = " << reached->t_s << " s";
+    why << ", but its " << plan.waypoints[k].hold_s << " s hold had not ended by " << duration_s
+        << " s";
+  } else {
+    why << "waypoint " << k + 1 << " of " << total << " not reached; ";
+    if (std::isfinite(m.closest_to_active_waypoint_m)) {
+      why << "closest " << m.closest_to_active_waypoint_m << " m at t = "
+          << m.closest_to_active_waypoint_t_s << " s";
+    } else {
+      why << "no finite position measured";
+    }
+    why << " (reach radius " << plan.config.reached_radius_m << " m)";
+  }
+  why << "; " << m.waypoints_reached << " of " << total << " reached in " << m.sim_time_s << " s";
+  return why.str();
+}
+
 // What the controller produced at one call; held by the loop until the next call.
 struct ControlOutput {
   Eigen::Vector4d omega_cmd_radps = Eigen::Vector4d::Zero();
@@ -124,21 +166,28 @@ const char* ToString(FlightStatus status) {
       return "attitude-limit";
     case FlightStatus::kDesignFailed:
       return "design-failed";
+    case FlightStatus::kHoverBeyondRotorLimit:
+      return "hover-beyond-rotor-limit";
     case FlightStatus::kAborted:
       return "aborted";
   }
   return "unknown";
 }
 
-const char* RunStatus(FlightStatus status) {
-  switch (status) {
+bool Flown(FlightStatus status) {
+  return status != FlightStatus::kDesignFailed && status != FlightStatus::kHoverBeyondRotorLimit;
+}
+
+const char* RunStatus(const FlightMetrics& m) {
+  switch (m.status) {
     case FlightStatus::kOk:
-      return "completed";
+      return m.completed ? "completed" : "unfinished";
     case FlightStatus::kNonFiniteState:
     case FlightStatus::kGroundContact:
     case FlightStatus::kAttitudeLimit:
       return "crashed";
     case FlightStatus::kDesignFailed:
+    case FlightStatus::kHoverBeyondRotorLimit:
       return "infeasible";
     case FlightStatus::kAborted:
       return "aborted";
@@ -297,11 +346,43 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
 
   result.design = ap.design();
   m.true_mass_final_kg = params.mass_kg;
-  if (!result.design.ok) {
-    m.status = FlightStatus::kDesignFailed;
-    m.reason = "autopilot design failed: " + result.design.reason;
-    m.failed_channel = result.design.failed_part;
+  if (const auto* plan = std::get_if<WaypointPlan>(&config.reference))
+    m.waypoints_total = plan->waypoints.size();
+  const double omega_max = base.omega_max_radps;
+  const Eigen::Vector4d hover_radps = vehicle::HoverRotorSpeeds(params);
+  m.start_hover_rotor_speed_ratio = hover_radps.maxCoeff() / omega_max;
+  // Decided before flying: the metrics of a flight are those of nothing (NaN, null in the
+  // summary with the reason), not the zeros of a flight that never moved.
+  auto not_flown = [&](FlightStatus status, std::string reason) {
+    m.status = status;
+    m.reason = std::move(reason);
+    for (double* x :
+         {&m.max_position_error_m, &m.rms_position_error_m, &m.max_altitude_error_m,
+          &m.max_pre_restart_error_m, &m.max_path_deviation_m, &m.rms_path_deviation_m,
+          &m.max_rotor_speed_ratio, &m.rotor_saturation_fraction,
+          &m.max_roll_pitch_torque_shortfall_nm, &m.max_tilt_deg, &m.min_building_clearance_m,
+          &m.mass_estimate_final_kg, &m.max_altitude_error_gust_m,
+          &m.mean_altitude_error_after_m})
+      *x = kNaN;
+    m.mass_error_before_release = kNaN;
+    m.mass_error_5s_after_release = kNaN;
     return result;
+  };
+  // A start the rotors cannot hold: the loaded vehicle's hover trim beyond the rotor limit (the
+  // plant would start with its rotors above omega_max, and the first step would clamp them).
+  if (m.start_hover_rotor_speed_ratio > 1.0) {
+    std::ostringstream why;
+    why << "the start's hover trim needs a rotor at " << hover_radps.maxCoeff() << " rad/s, "
+        << m.start_hover_rotor_speed_ratio << " of the " << omega_max
+        << " rad/s rotor limit: the " << params.mass_kg << " kg vehicle weighs "
+        << params.mass_kg * params.g_mps2 << " N, the four rotors give at most "
+        << 4.0 * params.k_t_ns2 * omega_max * omega_max << " N; nothing flown";
+    return not_flown(FlightStatus::kHoverBeyondRotorLimit, why.str());
+  }
+  if (!result.design.ok) {
+    m.failed_channel = result.design.failed_part;
+    return not_flown(FlightStatus::kDesignFailed,
+                     "autopilot design failed: " + result.design.reason);
   }
 
   // The controller's telemetry, and its mass estimate for the mass metrics (NaN without one).
@@ -325,12 +406,12 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   if (const auto* plan = std::get_if<WaypointPlan>(&config.reference)) {
     waypoints.emplace(plan->config, plan->waypoints, 0.0, s0.p_N, s0.v_N, config.initial_psi_rad);
     planned_path = guidance::PlannedPath(s0.p_N, plan->waypoints);
-    m.waypoints_total = plan->waypoints.size();
   }
 
   const sim::LoopTiming timing =
       sim::LoopTiming::FromRates(config.plant_dt_s, config.controller_rate_hz);
-  const double omega_max = base.omega_max_radps;
+  // The start (the log's first row) counts: the observer sees only the states after a step.
+  m.max_rotor_speed_ratio = s0.omega_radps.maxCoeff() / omega_max;
 
   // The sensors and the filter, aligned at the start pose before t = 0. The filter sees the
   // plant at the start of every plant step, so the controller at t reads the samples up to
@@ -345,7 +426,10 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   double sum_sq_error = 0.0, sum_sq_path = 0.0;
   std::size_t n_control = 0, n_saturated = 0;
   double sum_late = 0.0;
-  std::size_t n_late = 0;
+  std::size_t n_late = 0, n_gust = 0;
+  // The closest approach to the active waypoint since it became active (the guidance's
+  // measured position, as it decides "reached").
+  std::size_t closest_for = 0;
   // When the tracking error first was not a finite number (a reference or state beyond double):
   // the error metrics are then NaN (null in summary.json, with the reason), never a max over the
   // finite steps only.
@@ -390,6 +474,19 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
           release(t_s);
         }
       }
+      const std::size_t active = waypoints->active_waypoint();
+      if (active != closest_for) {
+        closest_for = active;
+        m.closest_to_active_waypoint_m = kNaN;
+        m.closest_to_active_waypoint_t_s = kNaN;
+      }
+      if (!waypoints->completed() && active < waypoints->waypoints().size()) {
+        const double d = (waypoints->waypoints()[active].PositionNed() - meas.p_N_m).norm();
+        if (std::isfinite(d) && !(d >= m.closest_to_active_waypoint_m)) {
+          m.closest_to_active_waypoint_m = d;
+          m.closest_to_active_waypoint_t_s = t_s;
+        }
+      }
     } else {
       ref = sinusoid->Evaluate(t_s);
     }
@@ -428,6 +525,7 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
     if (config.gust_window_s && t_s >= config.gust_window_s->first &&
         t_s <= config.gust_window_s->second) {
       m.max_altitude_error_gust_m = std::max(m.max_altitude_error_gust_m, altitude_error);
+      ++n_gust;
     }
     if (config.late_window_start_s && t_s >= *config.late_window_start_s) {
       sum_late += altitude_error;
@@ -557,7 +655,10 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   m.rms_position_error_m = n_control > 0 ? std::sqrt(sum_sq_error / n_control) : 0.0;
   m.rms_path_deviation_m = n_control > 0 ? std::sqrt(sum_sq_path / n_control) : 0.0;
   m.rotor_saturation_fraction = n_control > 0 ? static_cast<double>(n_saturated) / n_control : 0.0;
-  m.mean_altitude_error_after_m = n_late > 0 ? sum_late / n_late : 0.0;
+  // A window the flight never reached (it crashed or ended before) has no value.
+  m.mean_altitude_error_after_m =
+      n_late > 0 ? sum_late / n_late : (config.late_window_start_s ? kNaN : 0.0);
+  if (config.gust_window_s && n_gust == 0) m.max_altitude_error_gust_m = kNaN;
   m.mass_estimate_final_kg = mass_estimate();
   m.true_mass_final_kg = params.mass_kg;
   m.max_position_error_m = std::max(m.max_position_error_m, m.max_pre_restart_error_m);
@@ -571,7 +672,10 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
                       &m.max_altitude_error_gust_m, &m.mean_altitude_error_after_m})
       *x = kNaN;
   }
-  if (waypoints) result.events = waypoints->events();
+  if (waypoints) {
+    result.events = waypoints->events();
+    m.active_waypoint = waypoints->completed() ? m.waypoints_total : waypoints->active_waypoint();
+  }
   if (nav) {
     using estimation::Aid;
     const estimation::NavigationFilter& f = nav->filter();
@@ -586,27 +690,9 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
   if (!waypoints && m.completed) m.completion_time_s = loop.t_s;
   if (!m.completed) m.completion_time_s = kNaN;
   if (m.status == FlightStatus::kOk) {
-    std::ostringstream why;
-    if (waypoints && !waypoints->completed()) {
-      why << "ran " << loop.t_s << " s; reached " << m.waypoints_reached << " of "
-          << m.waypoints_total << " waypoints";
-      // Every waypoint reached but the mission not complete: the last hold did not end in time.
-      const auto& events = result.events;
-      const auto last = std::find_if(events.rbegin(), events.rend(), [&](const auto& e) {
-        return e.kind == guidance::GuidanceEvent::Kind::kReached &&
-               e.waypoint + 1 == m.waypoints_total;
-      });
-      if (last != events.rend()) {
-        const auto& plan = std::get<WaypointPlan>(config.reference);
-        why << ", the last at " << last->t_s << " s, but its " << plan.waypoints.back().hold_s
-            << " s hold had not ended by " << config.duration_s << " s";
-      } else {
-        why << " (not completed)";
-      }
-    } else {
-      why << "ran " << loop.t_s << " s" << (waypoints ? "; every waypoint reached" : "");
-    }
-    m.reason = why.str();
+    m.reason = waypoints ? WaypointOutcomeReason(m, std::get<WaypointPlan>(config.reference),
+                                                 *waypoints, config.duration_s)
+                         : "ran " + FormatNumber(loop.t_s) + " s";
   }
   return result;
 }

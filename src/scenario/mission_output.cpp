@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "arclmi/report/gnuplot.hpp"
@@ -301,12 +302,23 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   // Every metric is a finite number or null, and a null says why (in "null_metrics"): a
   // non-finite value is never summarised as a number.
   nlohmann::json null_metrics = nlohmann::json::object();
-  auto metric = [&](const std::string& key, double v) {
+  const std::string status = RunStatus(m);
+  std::ostringstream ended;
+  ended << "the flight ended (" << status << ") at t = " << m.stop_time_s << " s";
+  // window_start_s: the start of the metric's time window, if it has one [s].
+  auto metric = [&](const std::string& key, double v, std::optional<double> window_start_s = {}) {
     j[key] = NumberOrNull(v);
     if (std::isfinite(v)) return;
-    if (!m.non_finite_error_reason.empty() && (key.find("_error_") != std::string::npos ||
-                                               key.find("path_deviation") != std::string::npos ||
-                                               key.rfind("mean_altitude_error", 0) == 0)) {
+    if (!Flown(m.status)) {
+      null_metrics[key] = "nothing flown (" + status + "): " + m.reason;
+    } else if (window_start_s && m.stop_time_s < *window_start_s) {
+      std::ostringstream why;
+      why << ended.str() << ", before this metric's window (from " << *window_start_s << " s)";
+      null_metrics[key] = why.str();
+    } else if (!m.non_finite_error_reason.empty() &&
+               (key.find("_error_") != std::string::npos ||
+                key.find("path_deviation") != std::string::npos ||
+                key.rfind("mean_altitude_error", 0) == 0)) {
       null_metrics[key] = m.non_finite_error_reason;
     } else {
       null_metrics[key] = std::isnan(v) ? "not a number (no value)" : "infinite";
@@ -344,11 +356,17 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   j["release_time_s"] =
       m.release_time_s ? nlohmann::json(*m.release_time_s) : nlohmann::json(nullptr);
   j["mass_estimate_error_before_release"] = NumberOrNull(m.mass_error_before_release);
-  j["mass_estimate_error_5s_after_release"] = NumberOrNull(m.mass_error_5s_after_release);
+  if (m.release_time_s) {
+    metric("mass_estimate_error_5s_after_release", m.mass_error_5s_after_release,
+           *m.release_time_s + 5.0);
+  } else {
+    j["mass_estimate_error_5s_after_release"] = nullptr;  // no release: no window
+  }
+  // One outcome: completed | unfinished | crashed (+ time_s) | infeasible (+ channel for a
+  // design) | aborted (+ time_s); `completed` is true exactly for "completed"; `stop` is the
+  // flight's own finer reason (ok, ground-contact, attitude-limit, hover-beyond-rotor-limit, ...).
   j["completed"] = m.completed;
-  // Issue 5: completed | crashed (+ time_s) | infeasible (+ channel) | aborted; `stop` is the
-  // flight's own finer reason (ground-contact, attitude-limit, ...).
-  j["status"] = RunStatus(m.status);
+  j["status"] = status;
   j["stop"] = ToString(m.status);
   j["reason"] = m.reason;
   if (m.status == FlightStatus::kNonFiniteState || m.status == FlightStatus::kGroundContact ||
@@ -356,6 +374,11 @@ nlohmann::json SummaryJson(const FlightResult& f) {
     j["time_s"] = m.stop_time_s;
   }
   if (m.status == FlightStatus::kDesignFailed) j["channel"] = m.failed_channel;
+  j["start_hover_rotor_speed_ratio"] = NumberOrNull(m.start_hover_rotor_speed_ratio);
+  if (!m.completed && Flown(m.status) && m.waypoints_total > 0) {
+    j["active_waypoint"] = m.active_waypoint;
+    j["closest_to_active_waypoint_m"] = NumberOrNull(m.closest_to_active_waypoint_m);
+  }
   j["waypoints_reached"] = m.waypoints_reached;
   j["waypoints_total"] = m.waypoints_total;
   j["sim_time_s"] = m.sim_time_s;
@@ -367,11 +390,13 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   if (f.config.claimed_max_position_error_m > 0)
     j["thesis_max_position_error_m"] = f.config.claimed_max_position_error_m;
   if (f.config.gust_window_s) {
-    metric("max_altitude_error_gust_m", m.max_altitude_error_gust_m);
+    metric("max_altitude_error_gust_m", m.max_altitude_error_gust_m,
+           f.config.gust_window_s->first);
     j["gust_window_s"] = {f.config.gust_window_s->first, f.config.gust_window_s->second};
   }
   if (f.config.late_window_start_s) {
-    metric(LateKey(*f.config.late_window_start_s), m.mean_altitude_error_after_m);
+    metric(LateKey(*f.config.late_window_start_s), m.mean_altitude_error_after_m,
+           *f.config.late_window_start_s);
   }
   // What the flight measured with; with sensors, the estimate's errors against the truth (the
   // tracking errors above are the truth's, whatever the controller was told).

@@ -91,9 +91,9 @@ guidance::GuidanceConfig MissionGuidance() {
 std::string OneLine(const FlightResult& f) {
   std::ostringstream s;
   const FlightMetrics& m = f.metrics;
-  s << "  status " << RunStatus(m.status)
-    << (m.status == FlightStatus::kOk ? std::string() : std::string(": ") + ToString(m.status))
-    << " (" << m.reason << ")\n"
+  s << "  status " << RunStatus(m)
+    << (RanToEnd(m.status) ? std::string() : std::string(": ") + ToString(m.status)) << " ("
+    << m.reason << ")\n"
     << "  max position error " << m.max_position_error_m << " m, rms " << m.rms_position_error_m
     << " m, max altitude error " << m.max_altitude_error_m << " m\n"
     << "  max rotor speed ratio " << m.max_rotor_speed_ratio << ", saturated "
@@ -248,13 +248,13 @@ std::vector<FlightResult> FlyAll(const std::vector<FlightJob>& jobs,
   return flights;
 }
 
-// Worst status over the flights: aborted > infeasible > crashed > completed.
+// Worst status over the flights: aborted > infeasible > crashed > unfinished > completed.
 std::string WorstStatus(std::span<const FlightResult> flights) {
   int worst = 0;
-  const char* names[] = {"completed", "crashed", "infeasible", "aborted"};
+  const char* names[] = {"completed", "unfinished", "crashed", "infeasible", "aborted"};
   for (const FlightResult& f : flights) {
-    const std::string s = RunStatus(f.metrics.status);
-    for (int k = 0; k < 4; ++k)
+    const std::string s = RunStatus(f.metrics);
+    for (int k = 0; k < 5; ++k)
       if (s == names[k]) worst = std::max(worst, k);
   }
   return names[worst];
@@ -310,7 +310,7 @@ MissionRunReport Finish(const std::string& name, report::StagedDirectory& staged
   r.ok = !aborted && !flights.empty();
   for (const FlightResult& f : flights) {
     r.ok = r.ok && (success == Success::kMissionCompleted ? f.metrics.completed
-                                                          : f.metrics.status == FlightStatus::kOk);
+                                                          : RanToEnd(f.metrics.status));
   }
   r.summary = std::move(summary);
   r.warnings = std::move(warnings);
@@ -324,9 +324,12 @@ MissionRunReport Finish(const std::string& name, report::StagedDirectory& staged
   } else {
     r.out_dir = staged.Commit();
     r.committed = true;
-    // A flight that ran to the end without finishing its waypoints has status "completed".
-    const std::string why = r.status == "completed" ? "mission not completed" : r.status;
-    msg << name << ": " << (r.ok ? "completed" : "FAILED (" + why + ")") << "\n"
+    // The outcome in words: a comparison whose flights all ran to the end is a result even if
+    // one of them is unfinished (its table says so).
+    std::string head = r.ok ? "completed" : "FAILED (" + r.status + ")";
+    if (r.ok && r.status != "completed") head = "every flight ran to the end (" + r.status + ")";
+    if (!r.ok && flights.size() == 1) head += ": " + flights.front().metrics.reason;
+    msg << name << ": " << head << "\n"
         << details << "results in " << r.out_dir.string() << "\n";
   }
   r.message = msg.str();
@@ -476,7 +479,7 @@ MissionRunReport RunComparison(const std::string& name, const FlightConfig& base
     if (seeded) {
       group_summary["status"] = WorstStatus(group);
       group_summary["reason"] =
-          group_reasons.str().empty() ? "every controller ran to the end" : group_reasons.str();
+          group_reasons.str().empty() ? "every flight completed" : group_reasons.str();
       report::WriteJsonFile(dir / "summary.json", group_summary);
       const ComparisonPlan one_seed{plan.controllers, {seed_of(first)}};
       report::WriteJsonFile(dir / "comparison.json", ComparisonTableJson(name, group, one_seed));
@@ -488,7 +491,7 @@ MissionRunReport RunComparison(const std::string& name, const FlightConfig& base
   report::WriteTextFile(staged.path() / "comparison.md", ComparisonTableMarkdown(table));
   summary["status"] = aborted ? std::string("aborted") : WorstStatus(flights);
   summary["reason"] = aborted                 ? "interrupted"
-                      : reasons.str().empty() ? "every controller ran to the end"
+                      : reasons.str().empty() ? "every flight completed"
                                               : reasons.str();
   report::WriteJsonFile(staged.path() / "summary.json", summary);
   std::vector<std::string> warnings;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -395,6 +396,66 @@ TEST(CampaignRow, AnInvalidDrawIsARowNamingKeyAndValue) {
     if (invalid == 3) break;
   }
   EXPECT_EQ(invalid, 3);
+}
+
+TEST(CampaignRow, EveryOutcomeIsItsOwnStatusWithItsReasonAndFraction) {
+  // Issue 10 item 6 in a campaign: 3 s of the delivery does not reach waypoint 1 (unfinished),
+  // 3 kg cannot hover (infeasible), a 0.5 deg attitude limit crashes at the first manoeuvre, and
+  // the whole delivery completes.
+  const CampaignPlan plan = Plan(R"(campaign:
+  mission: package-delivery
+  seed: 3
+  runs: 1
+  grid:
+    simulation.duration_s: [3, 60]
+    payload.mass_kg: [0.5, 3]
+    simulation.max_tilt_deg: [90, 0.5]
+)");
+  ASSERT_EQ(plan.run_count(), 8u);
+  const std::vector<std::string> cols = RowColumns(plan);
+  auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+  };
+  RunTable t(plan);
+  std::map<std::string, int> seen;
+  for (std::uint64_t r = 0; r < plan.run_count(); ++r) {
+    const RunValues v = plan.Values(r);
+    const double duration = std::stod(v.grid[0].Scalar()), payload = std::stod(v.grid[1].Scalar()),
+                 tilt = std::stod(v.grid[2].Scalar());
+    const FlownRun row = FlyRun(plan, r);
+    const std::vector<std::string> f = SplitCsvLine(row.row);
+    ASSERT_EQ(f.size(), cols.size());
+    EXPECT_EQ(f[column("status")], row.status);
+    EXPECT_EQ(f[column("completed")], row.status == "completed" ? "true" : "false") << row.row;
+    const std::string& reason = f[column("reason")];
+    if (payload == 3.0) {
+      EXPECT_EQ(row.status, "infeasible") << row.row;
+      EXPECT_NE(reason.find("hover trim"), std::string::npos) << reason;
+      EXPECT_EQ(f[column("max_position_error_m")], "");  // nothing flown: no metric
+    } else if (tilt == 0.5) {
+      EXPECT_EQ(row.status, "crashed") << row.row;
+      EXPECT_NE(f[column("time_s")], "");
+      EXPECT_NE(reason.find("tilt"), std::string::npos) << reason;
+    } else if (duration == 3.0) {
+      EXPECT_EQ(row.status, "unfinished") << row.row;
+      EXPECT_EQ(reason.rfind("waypoint 1 of 4 not reached; closest ", 0), 0u) << reason;
+    } else {
+      EXPECT_EQ(row.status, "completed") << row.row;
+    }
+    ++seen[row.status];
+    t.Add(f);
+  }
+  EXPECT_EQ(seen, (std::map<std::string, int>{
+                      {"completed", 1}, {"unfinished", 1}, {"crashed", 2}, {"infeasible", 4}}));
+  const nlohmann::json g = CampaignSummaryJson(plan, t, {})["overall"]["arc-lmi"];
+  for (const auto& [status, n] : seen) {
+    const nlohmann::json& o = g["outcomes"][status];
+    EXPECT_EQ(o["count"], n) << status;
+    EXPECT_DOUBLE_EQ(o["fraction"].get<double>(), n / 8.0) << status;
+    const Interval w = WilsonInterval(n, 8);
+    EXPECT_EQ(o["wilson95"][0].get<double>(), w.lo) << status;
+    EXPECT_EQ(o["wilson95"][1].get<double>(), w.hi) << status;
+  }
 }
 
 // ------------------------------------------------------------------------------ statistics

@@ -96,8 +96,16 @@ TEST(CompareCli, SeedForSeedEveryFlightIsTheRunOfThatSeed) {
   EXPECT_NE(md.find("| arc-lmi | 7 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| drc | 2024 |"), std::string::npos) << md;
   EXPECT_NE(md.find("Over the seeds"), std::string::npos) << md;
+  // The top status is the worst of the flights' (here they all ran to the end: completed, or
+  // unfinished if one did not finish its waypoints in time).
+  bool all_completed = true;
+  for (const json& row : table.at("rows")) {
+    EXPECT_TRUE(row.at("ran_to_end").get<bool>()) << row;
+    EXPECT_EQ(row.at("completed").get<bool>(), row.at("status") == "completed") << row;
+    all_completed = all_completed && row.at("status") == "completed";
+  }
   const json top = ReadJson(out / "summary.json");
-  EXPECT_EQ(top.at("status"), "completed");
+  EXPECT_EQ(top.at("status"), all_completed ? "completed" : "unfinished");
   EXPECT_EQ(top.at("seeds"), json({7, 2024}));
 }
 
@@ -187,9 +195,9 @@ TEST(CompareCli, OverlayFiguresAndTheIndexReport) {
   EXPECT_NE(html.find("An index of 2 runs"), std::string::npos);
 }
 
-TEST(CompareCli, ACrashIsARowAndExitOne) {
-  // 6 kg: the hover trim is above the rotor limit.
-  const fs::path out = FreshDir("crash");
+TEST(CompareCli, AnInfeasibleStartIsARowAndExitOne) {
+  // 6 kg: the hover trim is above the rotor limit; nothing flies, and the table says why.
+  const fs::path out = FreshDir("infeasible");
   const auto r = RunCli(
       "compare package-delivery --controllers arc-lmi,drc --payload-kg 6 "
       "--out " +
@@ -197,11 +205,52 @@ TEST(CompareCli, ACrashIsARowAndExitOne) {
   EXPECT_EQ(r.exit_code, 1) << r.out;
   const json table = ReadJson(out / "comparison.json");  // committed anyway
   for (const json& row : table.at("rows")) {
-    EXPECT_EQ(row.at("status"), "crashed");
+    EXPECT_EQ(row.at("status"), "infeasible");
+    EXPECT_EQ(row.at("completed"), false);
     EXPECT_TRUE(row.at("best").empty());
   }
-  EXPECT_EQ(ReadJson(out / "summary.json").at("status"), "crashed");
-  EXPECT_NE(ReadText(out / "comparison.md").find("did not complete"), std::string::npos);
+  EXPECT_EQ(ReadJson(out / "summary.json").at("status"), "infeasible");
+  const std::string md = ReadText(out / "comparison.md");
+  EXPECT_NE(md.find("did not complete"), std::string::npos);
+  EXPECT_NE(md.find("| infeasible (0/4 wp) |"), std::string::npos) << md;
+}
+
+TEST(CompareCli, UnfinishedAndCrashedFlightsAreTheirOwnStatusInTheTable) {
+  // The delivery cut at 3 s: every controller is still flying to waypoint 1 (unfinished, a
+  // result of the comparison: exit 0); with a 0.5 deg attitude limit they crash (exit 1).
+  const fs::path dir = FreshDir("files");
+  fs::create_directories(dir);
+  std::string yaml = ReadText(Shipped("package-delivery"));
+  const std::string key = "duration_s: 60";
+  ASSERT_NE(yaml.find(key), std::string::npos);
+  yaml.replace(yaml.find(key), key.size(), "duration_s: 3");
+  std::ofstream(dir / "short.yaml") << yaml;
+  const std::string sim = "simulation:\n";
+  yaml.insert(yaml.find(sim) + sim.size(), "  max_tilt_deg: 0.5\n");
+  std::ofstream(dir / "crash.yaml") << yaml;
+
+  const fs::path out = FreshDir("unfinished");
+  auto r = RunCli("compare " + Q(dir / "short.yaml") + " --controllers arc-lmi,drc --out " +
+                  Q(out) + " --no-plots --no-report");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  json table = ReadJson(out / "comparison.json");
+  for (const json& row : table.at("rows")) {
+    EXPECT_EQ(row.at("status"), "unfinished");
+    EXPECT_EQ(row.at("ran_to_end"), true);
+    EXPECT_NE(row.at("reason").get<std::string>().find("waypoint 1 of 4 not reached"),
+              std::string::npos)
+        << row.at("reason");
+  }
+  EXPECT_EQ(ReadJson(out / "summary.json").at("status"), "unfinished");
+  EXPECT_NE(ReadText(out / "comparison.md").find("| unfinished (0/4 wp) |"), std::string::npos);
+
+  const fs::path crash = FreshDir("crash");
+  r = RunCli("compare " + Q(dir / "crash.yaml") + " --controllers arc-lmi,drc --out " + Q(crash) +
+             " --no-plots --no-report");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  table = ReadJson(crash / "comparison.json");
+  for (const json& row : table.at("rows")) EXPECT_EQ(row.at("status"), "crashed");
+  EXPECT_EQ(ReadJson(crash / "summary.json").at("status"), "crashed");
 }
 
 TEST(CompareCli, BadFlagsAreRefusedBeforeAnythingFlies) {

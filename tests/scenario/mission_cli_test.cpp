@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -116,19 +117,39 @@ TEST(MissionCli, InspectionWritesFigures) {
   EXPECT_TRUE(fs::exists(out / "report.html"));
 }
 
-// Issue 5: a package too heavy for the rotors (the hover trim is above the rotor limit, so the
-// vehicle tips over or sinks, whichever comes first); the run ends
-// with status crashed, a reason and the time, keeps the log up to the crash, commits its
-// directory (report.html, log.mat) and exits 1.
-TEST(MissionCli, ImpossiblePayloadCrashesWithStatusAndExit1) {
+// The shipped delivery with the attitude limit at 0.5 deg: it crashes at its first manoeuvre.
+// The text of scenarios/package-delivery.yaml.
+std::string ShippedDeliveryYaml() {
+  std::ifstream in(std::string(ARCLMI_SOURCE_DIR) + "/scenarios/package-delivery.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path CrashingMissionFile(const fs::path& dir) {
+  fs::create_directories(dir);
+  std::string yaml = ShippedDeliveryYaml();
+  const std::string section = "simulation:\n";
+  const std::size_t at = yaml.find(section);
+  EXPECT_NE(at, std::string::npos);
+  yaml.insert(at + section.size(), "  max_tilt_deg: 0.5\n");
+  const fs::path file = dir / "crashing-delivery.yaml";
+  std::ofstream(file) << yaml;
+  return file;
+}
+
+// A crash: the run ends with status crashed, a reason and the time, keeps the log up to the
+// crash, commits its directory (report.html, log.mat) and exits 1.
+TEST(MissionCli, ACrashHasStatusTimeAndLogAndExit1) {
   const fs::path out = FreshDir("crash");
-  const Cli r =
-      RunCli("run package-delivery --payload-kg 5 --mat --no-plots --out '" + out.string() + "'");
+  const fs::path file = CrashingMissionFile(FreshDir("crash-file"));
+  const Cli r = RunCli("run '" + file.string() + "' --mat --no-plots --out '" + out.string() + "'");
   EXPECT_EQ(r.exit_code, 1) << r.out;
   ASSERT_TRUE(fs::exists(out / "summary.json")) << r.out;
   const nlohmann::json s = ReadJson(out / "summary.json");
   EXPECT_EQ(s["status"], "crashed");
-  EXPECT_FALSE(s["reason"].get<std::string>().empty());
+  EXPECT_EQ(s["completed"], false);
+  EXPECT_NE(s["reason"].get<std::string>().find("tilt"), std::string::npos) << s["reason"];
   const double crash_t = s["time_s"].get<double>();
   EXPECT_LT(crash_t, 60.0);
   const auto log = arclmi::report::TimeSeriesLog::ReadCsv(out / "log.csv");
@@ -144,8 +165,49 @@ TEST(MissionCli, ImpossiblePayloadCrashesWithStatusAndExit1) {
   mat.read(head.data(), 128);
   const std::string mark = head.substr(126, 2);
   EXPECT_TRUE(mark == "IM" || mark == "MI") << mark;
-  EXPECT_NE(r.out.find("crashed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FAILED (crashed): tilt"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find('\r'), std::string::npos) << r.out;  // no progress line when piped
+}
+
+// Issue 10 item 6: a package too heavy for the rotors to hover (3 kg: the hover trim is ~1.05 of
+// the rotor limit) is infeasible before flying, with the numbers; committed (summary,
+// report.html), exit 1.
+TEST(MissionCli, AStartBeyondTheRotorLimitIsInfeasibleAndExit1) {
+  const fs::path out = FreshDir("infeasible");
+  const Cli r = RunCli("run package-delivery --payload-kg 3 --no-plots --out '" + out.string() +
+                       "'");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  const nlohmann::json s = ReadJson(out / "summary.json");
+  EXPECT_EQ(s["status"], "infeasible");
+  EXPECT_EQ(s["stop"], "hover-beyond-rotor-limit");
+  EXPECT_EQ(s["completed"], false);
+  EXPECT_GT(s["start_hover_rotor_speed_ratio"].get<double>(), 1.0);
+  EXPECT_TRUE(s["max_position_error_m"].is_null());
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+  EXPECT_NE(r.out.find("FAILED (infeasible): the start's hover trim needs a rotor at"),
+            std::string::npos)
+      << r.out;
+}
+
+// Ran to the end without finishing its mission: unfinished, with the waypoint, exit 1.
+TEST(MissionCli, AnUnfinishedMissionSaysWhereAndExit1) {
+  const fs::path dir = FreshDir("unfinished-file");
+  fs::create_directories(dir);
+  std::string yaml = ShippedDeliveryYaml();
+  const std::string key = "duration_s: 60";
+  ASSERT_NE(yaml.find(key), std::string::npos);
+  yaml.replace(yaml.find(key), key.size(), "duration_s: 3");
+  std::ofstream(dir / "short.yaml") << yaml;
+  const fs::path out = FreshDir("unfinished");
+  const Cli r = RunCli("run '" + (dir / "short.yaml").string() + "' --no-plots --no-report --out '" +
+                       out.string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  const nlohmann::json s = ReadJson(out / "summary.json");
+  EXPECT_EQ(s["status"], "unfinished");
+  EXPECT_EQ(s["completed"], false);
+  EXPECT_NE(r.out.find("FAILED (unfinished): waypoint 1 of 4 not reached; closest "),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(MissionCli, NegativePayloadIsAUsageError) {
@@ -205,8 +267,8 @@ TEST(MissionCli, ProgressLineOnATerminal) {
   const pid_t pid = ::forkpty(&master, nullptr, nullptr, nullptr);
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    ::execl(ARCLMI_CLI_PATH, ARCLMI_CLI_PATH, "run", "package-delivery", "--payload-kg", "5",
-            "--no-plots", "--no-report", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::execl(ARCLMI_CLI_PATH, ARCLMI_CLI_PATH, "run", "package-delivery", "--no-plots",
+            "--no-report", "--out", out.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   std::string seen;
@@ -216,7 +278,7 @@ TEST(MissionCli, ProgressLineOnATerminal) {
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ::close(master);
   ASSERT_TRUE(WIFEXITED(status)) << seen;
-  EXPECT_EQ(WEXITSTATUS(status), 1) << seen;  // the crash of the impossible payload
+  EXPECT_EQ(WEXITSTATUS(status), 0) << seen;  // the shipped delivery completes
   EXPECT_NE(seen.find("\rpackage-delivery:"), std::string::npos) << seen;
   EXPECT_NE(seen.find(" %"), std::string::npos) << seen;
 }

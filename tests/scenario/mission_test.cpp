@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +15,8 @@
 #include "../support/reported_figure.hpp"
 #include "arclmi/scenario/flight.hpp"
 #include "arclmi/scenario/missions.hpp"
+#include "arclmi/vehicle/payload.hpp"
+#include "arclmi/vehicle/quadrotor_model.hpp"
 
 namespace arclmi::scenario {
 namespace {
@@ -185,33 +189,193 @@ TEST(MissionRunner, SlowerControllerRateHoldsCommands) {
   EXPECT_THROW((void)FlyMission(c), std::invalid_argument);
 }
 
-// Issue 5: a package the rotors cannot lift (5 kg + 1.282 kg against a thrust limit of
-// T/W = 3.1 bare, i.e. ~3.97 kg) makes the vehicle sink to the ground: a crash, not a hang.
-constexpr double kImpossiblePayloadKg = 5.0;
+std::filesystem::path TempDir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("arclmi_mission_test_" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d.parent_path());
+  return d;
+}
 
-TEST(MissionStatus, ImpossiblePayloadCrashesAndKeepsTheLogUpToIt) {
+nlohmann::json ReadJson(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// A package the rotors cannot hold in hover: 3 kg + 1.282 kg needs the front rotors at ~1.05
+// of omega_max (the four give 39.0 N against 42.0 N of weight). Issue 10 item 6: infeasible
+// before flying, with the numbers; the flight metrics are null with the reason, not the zeros
+// of a flight that never moved.
+constexpr double kImpossiblePayloadKg = 3.0;
+
+// A flight that crashes at its first manoeuvre: the attitude limit at 0.5 deg (the delivery's
+// first leg and the 1 m/s wind need more), deterministic whatever the controller's tuning.
+FlightConfig CrashingDelivery() {
+  FlightConfig c = PackageDeliveryConfig();
+  c.max_tilt_deg = 0.5;
+  return c;
+}
+
+TEST(MissionStatus, AStartBeyondTheRotorLimitIsInfeasibleWithTheNumbers) {
   FlightConfig c = PackageDeliveryConfig();
   c.payload->mass_kg = kImpossiblePayloadKg;
   const FlightResult f = FlyMission(c);
   const FlightMetrics& m = f.metrics;
-  EXPECT_STREQ(RunStatus(m.status), "crashed") << ToString(m.status) << ": " << m.reason;
+  EXPECT_EQ(m.status, FlightStatus::kHoverBeyondRotorLimit) << m.reason;
+  EXPECT_STREQ(RunStatus(m), "infeasible");
+  EXPECT_FALSE(m.completed);
+  EXPECT_EQ(f.log.rows(), 0u);  // nothing flown
+  const double ratio =
+      vehicle::HoverRotorSpeeds(vehicle::ParamsWithPayload(c.plant, *c.payload)).maxCoeff() /
+      c.plant.omega_max_radps;
+  ASSERT_GT(ratio, 1.0);
+  EXPECT_DOUBLE_EQ(m.start_hover_rotor_speed_ratio, ratio);
+  for (const char* part : {"hover trim", "rad/s rotor limit", "750", "4.282 kg", "nothing flown"})
+    EXPECT_NE(m.reason.find(part), std::string::npos) << part << " in: " << m.reason;
+  const nlohmann::json j = SummaryJson(f);
+  EXPECT_EQ(j["status"], "infeasible");
+  EXPECT_EQ(j["stop"], "hover-beyond-rotor-limit");
+  EXPECT_EQ(j["completed"], false);
+  EXPECT_DOUBLE_EQ(j["start_hover_rotor_speed_ratio"].get<double>(), ratio);
+  for (const char* key : {"max_position_error_m", "max_rotor_speed_ratio", "max_tilt_deg",
+                          "rotor_saturation_fraction", "mass_estimate_final_kg"}) {
+    EXPECT_TRUE(j[key].is_null()) << key << " = " << j[key];
+    ASSERT_TRUE(j["null_metrics"].contains(key)) << key;
+    EXPECT_NE(j["null_metrics"][key].get<std::string>().find("nothing flown (infeasible)"),
+              std::string::npos)
+        << j["null_metrics"][key];
+  }
+  // Just inside the limit (2.5 kg: ~0.98) it flies.
+  c.payload->mass_kg = 2.5;
+  c.duration_s = 0.2;
+  const FlightResult inside = FlyMission(c);
+  EXPECT_TRUE(RanToEnd(inside.metrics.status)) << inside.metrics.reason;
+  EXPECT_LT(inside.metrics.start_hover_rotor_speed_ratio, 1.0);
+  EXPECT_GT(inside.metrics.start_hover_rotor_speed_ratio, 0.95);
+}
+
+TEST(MissionStatus, TheMaxRotorRatioIncludesTheStart) {
+  // 2.5 kg on board at the start (hover trim ~0.98 of the limit), released at once: the rotors
+  // slow down from the first step and never come back to the start's speed, so the log's first
+  // row holds the flight's maximum.
+  FlightConfig c = PackageDeliveryConfig();
+  c.payload->mass_kg = 2.5;
+  c.payload->release_time_s = 0.0;
+  c.duration_s = 2.0;
+  const FlightResult f = FlyMission(c);
+  ASSERT_TRUE(RanToEnd(f.metrics.status)) << f.metrics.reason;
+  double logged = 0.0, first = 0.0;
+  for (const char* col : {"omega1_ratio", "omega2_ratio", "omega3_ratio", "omega4_ratio"}) {
+    const auto& v = f.log.Column(col);
+    first = std::max(first, v.front());
+    for (double x : v) logged = std::max(logged, x);
+  }
+  ASSERT_DOUBLE_EQ(first, logged);  // the case this test is about
+  EXPECT_GE(f.metrics.max_rotor_speed_ratio, logged);
+  EXPECT_DOUBLE_EQ(f.metrics.max_rotor_speed_ratio, f.metrics.start_hover_rotor_speed_ratio);
+}
+
+TEST(MissionStatus, ACrashIsCrashedWithItsTimeAndKeepsTheLogUpToIt) {
+  const FlightConfig c = CrashingDelivery();
+  const FlightResult f = FlyMission(c);
+  const FlightMetrics& m = f.metrics;
+  EXPECT_EQ(m.status, FlightStatus::kAttitudeLimit) << m.reason;
+  EXPECT_STREQ(RunStatus(m), "crashed");
   EXPECT_FALSE(m.completed);
   EXPECT_LT(m.stop_time_s, c.duration_s);
-  EXPECT_FALSE(m.reason.empty());
+  EXPECT_NE(m.reason.find("at t = "), std::string::npos) << m.reason;
   ASSERT_GT(f.log.rows(), 1u);
   const double last_t = f.log.Column("t_s").back();
   EXPECT_LE(last_t, m.stop_time_s);
   EXPECT_GE(last_t, m.stop_time_s - c.log_period_s - c.plant_dt_s);  // logged up to the crash
   const nlohmann::json j = SummaryJson(f);
   EXPECT_EQ(j["status"], "crashed");
+  EXPECT_EQ(j["completed"], false);
   EXPECT_DOUBLE_EQ(j["time_s"].get<double>(), m.stop_time_s);
-  EXPECT_EQ(j["payload_mass_kg"], kImpossiblePayloadKg);
 }
 
-TEST(MissionStatus, ALastHoldCutShortIsNotCompletedAndSaysWhy) {
+TEST(MissionStatus, MetricsOfWindowsACrashedFlightNeverReachedAreNull) {
+  // The comparison's windows: the gust's 5-12 s and the mean |h_e| from 15 s. A flight stopped
+  // by a 0.5 deg attitude limit in the 1 m/s wind long before 5 s reaches neither.
+  FlightConfig c = ControllerComparisonConfig(ComparisonControllers().front());
+  c.max_tilt_deg = 0.5;
+  const FlightResult f = FlyMission(c);
+  ASSERT_STREQ(RunStatus(f.metrics), "crashed") << f.metrics.reason;
+  ASSERT_LT(f.metrics.stop_time_s, 5.0);
+  EXPECT_TRUE(std::isnan(f.metrics.mean_altitude_error_after_m));
+  EXPECT_TRUE(std::isnan(f.metrics.max_altitude_error_gust_m));
+  const nlohmann::json j = SummaryJson(f);
+  for (const char* key : {"mean_altitude_error_after_15s_m", "max_altitude_error_gust_m"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_TRUE(j[key].is_null()) << key << " = " << j[key];
+    const std::string why = j["null_metrics"].value(key, "");
+    EXPECT_NE(why.find("the flight ended (crashed) at t = "), std::string::npos) << why;
+    EXPECT_NE(why.find("before this metric's window"), std::string::npos) << why;
+  }
+  // The metrics of what it flew stay numbers.
+  EXPECT_TRUE(j["max_altitude_error_m"].is_number());
+  EXPECT_TRUE(j["max_tilt_deg"].is_number());
+  // A flight that reaches the windows has them.
+  c.max_tilt_deg = 90.0;
+  c.duration_s = 16.0;
+  const FlightResult full = FlyMission(c);
+  ASSERT_STREQ(RunStatus(full.metrics), "completed") << full.metrics.reason;
+  EXPECT_TRUE(std::isfinite(full.metrics.mean_altitude_error_after_m));
+  EXPECT_GT(full.metrics.max_altitude_error_gust_m, 0.0);
+}
+
+TEST(MissionStatus, AFlightThatRanToTheEndWithoutItsWaypointsIsUnfinishedAndSaysWhere) {
+  // 3 s: the first waypoint (5 m away) is not reached yet.
+  FlightConfig c = PackageDeliveryConfig();
+  c.duration_s = 3.0;
+  const FlightResult f = FlyMission(c);
+  const FlightMetrics& m = f.metrics;
+  ASSERT_EQ(m.status, FlightStatus::kOk) << m.reason;
+  EXPECT_STREQ(RunStatus(m), "unfinished");
+  EXPECT_FALSE(m.completed);
+  EXPECT_EQ(m.waypoints_reached, 0u);
+  EXPECT_EQ(m.active_waypoint, 0u);
+  // The closest approach to waypoint 1 over every controller step: at most the logged rows'
+  // closest, and close to it (rows every 10 ms, the vehicle moves < 3 cm in 10 ms).
+  const auto& plan = std::get<WaypointPlan>(c.reference);
+  const Eigen::Vector3d w = plan.waypoints[0].PositionNed();
+  double logged = std::numeric_limits<double>::infinity();
+  const auto &n = f.log.Column("n_m"), &e = f.log.Column("e_m"), &h = f.log.Column("h_m");
+  for (std::size_t i = 0; i < n.size(); ++i)
+    logged = std::min(logged, (Eigen::Vector3d(n[i], e[i], -h[i]) - w).norm());
+  EXPECT_LE(m.closest_to_active_waypoint_m, logged + 1e-12);
+  EXPECT_GT(m.closest_to_active_waypoint_m, logged - 0.03);
+  EXPECT_GT(m.closest_to_active_waypoint_m, plan.config.reached_radius_m);
+  std::ostringstream closest;
+  closest << "waypoint 1 of 4 not reached; closest " << m.closest_to_active_waypoint_m
+          << " m at t = ";
+  EXPECT_EQ(m.reason.rfind(closest.str(), 0), 0u) << m.reason;
+  EXPECT_NE(m.reason.find("(reach radius 0.25 m)"), std::string::npos) << m.reason;
+  const nlohmann::json j = SummaryJson(f);
+  EXPECT_EQ(j["status"], "unfinished");
+  EXPECT_EQ(j["completed"], false);
+  EXPECT_EQ(j["reason"], m.reason);
+  EXPECT_EQ(j["active_waypoint"], 0);
+  EXPECT_FALSE(j.contains("time_s"));  // not a crash
+  // The run's report and exit: not a success.
+  MissionRunOptions o;
+  o.out_dir = TempDir("unfinished");
+  o.plots = false;
+  o.html_report = false;
+  const MissionRunReport r = RunFlights("short-delivery", {c}, o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.status, "unfinished");
+  EXPECT_NE(r.message.find("FAILED (unfinished): waypoint 1 of 4 not reached"), std::string::npos)
+      << r.message;
+  std::filesystem::remove_all(o.out_dir);
+}
+
+TEST(MissionStatus, ALastHoldCutShortIsUnfinishedAndSaysWhy) {
   FlightConfig c = PackageDeliveryConfig();
   const FlightResult full = FlyMission(c);
   ASSERT_TRUE(full.metrics.completed);
+  EXPECT_STREQ(RunStatus(full.metrics), "completed");
+  EXPECT_EQ(SummaryJson(full)["status"], "completed");
   double last_reached_s = -1.0;
   for (const auto& e : full.events) {
     if (e.kind == guidance::GuidanceEvent::Kind::kReached && e.waypoint == 3) last_reached_s = e.t_s;
@@ -222,20 +386,31 @@ TEST(MissionStatus, ALastHoldCutShortIsNotCompletedAndSaysWhy) {
   const FlightResult cut = FlyMission(c);
   EXPECT_EQ(cut.metrics.status, FlightStatus::kOk);
   EXPECT_FALSE(cut.metrics.completed);
+  EXPECT_STREQ(RunStatus(cut.metrics), "unfinished");
+  EXPECT_EQ(SummaryJson(cut)["status"], "unfinished");
   EXPECT_EQ(cut.metrics.waypoints_reached, 4u);
-  EXPECT_NE(cut.metrics.reason.find("reached 4 of 4 waypoints, the last at"), std::string::npos)
+  EXPECT_NE(cut.metrics.reason.find("waypoint 4 of 4 reached at t = "), std::string::npos)
       << cut.metrics.reason;
   EXPECT_NE(cut.metrics.reason.find("its 3 s hold had not ended"), std::string::npos)
       << cut.metrics.reason;
 }
 
 TEST(MissionStatus, StatusNames) {
-  EXPECT_STREQ(RunStatus(FlightStatus::kOk), "completed");
-  EXPECT_STREQ(RunStatus(FlightStatus::kNonFiniteState), "crashed");
-  EXPECT_STREQ(RunStatus(FlightStatus::kGroundContact), "crashed");
-  EXPECT_STREQ(RunStatus(FlightStatus::kAttitudeLimit), "crashed");
-  EXPECT_STREQ(RunStatus(FlightStatus::kDesignFailed), "infeasible");
-  EXPECT_STREQ(RunStatus(FlightStatus::kAborted), "aborted");
+  // completed agrees with the status: true exactly for "completed".
+  FlightMetrics m;
+  m.status = FlightStatus::kOk;
+  m.completed = true;
+  EXPECT_STREQ(RunStatus(m), "completed");
+  m.completed = false;
+  EXPECT_STREQ(RunStatus(m), "unfinished");
+  const std::pair<FlightStatus, const char*> others[] = {
+      {FlightStatus::kNonFiniteState, "crashed"},   {FlightStatus::kGroundContact, "crashed"},
+      {FlightStatus::kAttitudeLimit, "crashed"},    {FlightStatus::kDesignFailed, "infeasible"},
+      {FlightStatus::kHoverBeyondRotorLimit, "infeasible"}, {FlightStatus::kAborted, "aborted"}};
+  for (const auto& [status, name] : others) {
+    m.status = status;
+    EXPECT_STREQ(RunStatus(m), name) << ToString(status);
+  }
 }
 
 TEST(MissionStatus, MonitorIsCalledPeriodicallyAndCanStopTheFlight) {
@@ -270,19 +445,6 @@ TEST(MissionStatus, ProgressFractionCoversTheWholeRun) {
   EXPECT_DOUBLE_EQ((RunProgress{"x", 2, 3, 30.0, 30.0}.Fraction()), 1.0);
 }
 
-std::filesystem::path TempDir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() /
-                 ("arclmi_mission_test_" + std::to_string(::getpid())) / name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d.parent_path());
-  return d;
-}
-
-nlohmann::json ReadJson(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
-
 TEST(MissionRunnerStatus, AbortedRunLeavesOnlyTheStagingDirectory) {
   MissionRunOptions o;
   o.out_dir = TempDir("aborted");
@@ -305,8 +467,7 @@ TEST(MissionRunnerStatus, CrashedRunIsCommittedWithMatAndReport) {
   o.out_dir = TempDir("crashed");
   o.plots = false;
   o.mat = true;
-  o.payload_mass_kg = kImpossiblePayloadKg;
-  const MissionRunReport r = RunPackageDelivery(o);
+  const MissionRunReport r = RunFlights("package-delivery", {CrashingDelivery()}, o);
   EXPECT_TRUE(r.committed);
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.status, "crashed");
@@ -317,6 +478,16 @@ TEST(MissionRunnerStatus, CrashedRunIsCommittedWithMatAndReport) {
   EXPECT_GT(std::filesystem::file_size(o.out_dir / "log.mat"), 128u);  // more than the header
   EXPECT_TRUE(std::filesystem::exists(o.out_dir / "report.html"));
   for (const auto& w : r.warnings) ADD_FAILURE() << w;
+  std::filesystem::remove_all(o.out_dir);
+  // Infeasible: committed too, with its report, and not a success.
+  o.payload_mass_kg = kImpossiblePayloadKg;
+  const MissionRunReport infeasible = RunPackageDelivery(o);
+  EXPECT_TRUE(infeasible.committed);
+  EXPECT_FALSE(infeasible.ok);
+  EXPECT_EQ(infeasible.status, "infeasible");
+  EXPECT_EQ(ReadJson(o.out_dir / "summary.json")["status"], "infeasible");
+  EXPECT_TRUE(std::filesystem::exists(o.out_dir / "report.html"));
+  for (const auto& w : infeasible.warnings) ADD_FAILURE() << w;
   o.payload_mass_kg = -1.0;
   EXPECT_THROW((void)RunPackageDelivery(o), std::invalid_argument);
 }

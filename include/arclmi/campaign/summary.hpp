@@ -6,8 +6,8 @@
 /// in as the fields of runs.csv.
 ///
 /// Outcomes: completed (every waypoint and hold done), unfinished (ran to the end without
-/// finishing the mission: summary status `completed` with `completed: false`, or the status
-/// `unfinished`), crashed, infeasible, aborted, invalid (the drawn values make an invalid
+/// finishing the mission), crashed, infeasible (nothing flown: a failed design, or a hover trim
+/// beyond the rotor limit), aborted, invalid (the drawn values make an invalid
 /// mission), error (the flight threw or its process died). The metric statistics are over the
 /// runs that ran to the end (completed or unfinished): a crashed flight's maximum covers only the
 /// time it flew, so it is counted in the outcome fractions instead.
@@ -35,8 +35,9 @@ enum class Outcome : std::uint8_t {
 inline constexpr int kOutcomeCount = 7;
 /// "completed", "unfinished", "crashed", "infeasible", "aborted", "invalid", "error".
 [[nodiscard]] const char* ToString(Outcome outcome);
-/// The outcome of a row's status and completed fields.
-[[nodiscard]] Outcome ClassifyOutcome(std::string_view status, std::string_view completed);
+/// The outcome of a row's status field (the flight's summary.json `status`); kError for any
+/// other text.
+[[nodiscard]] Outcome ClassifyOutcome(std::string_view status);
 /// Completed or unfinished: the flight ran for its whole duration.
 [[nodiscard]] bool RanToEnd(Outcome outcome);
 
@@ -62,7 +63,7 @@ class RunTable {
  private:
   const CampaignPlan* plan_;
   std::size_t columns_ = 0;
-  std::size_t first_drawn_ = 0, status_ = 0, completed_ = 0, first_metric_ = 0;
+  std::size_t first_drawn_ = 0, status_ = 0, first_metric_ = 0;
   std::vector<std::uint64_t> run_, cell_;
   std::vector<std::uint16_t> controller_;
   std::vector<Outcome> outcome_;

@@ -61,11 +61,12 @@ struct ComparisonMetric {
 ///    "metrics": [{key, label, unit, lower_is_better, ranked}],
 ///    "told_about_mass": {controller: {"mass_kg", "mass": one line}} (from each controller's
 ///              design summary, "told"; a controller whose summary has none is left out),
-///    "rows": [{"controller", "seed" (with seeds), "status", "reason", "completed" (the mission:
-///              every waypoint and hold), "ran_to_end" (status completed: no crash),
+///    "rows": [{"controller", "seed" (with seeds), "status" (RunStatus), "reason", "completed"
+///              (the mission: every waypoint and hold), "ran_to_end" (completed or unfinished),
 ///              "waypoints_reached", "waypoints_total", "values": {key: number | null},
 ///              "best": [keys where this row is best within its seed]}],
-///    "aggregate": [{"controller", "flights", "ran_to_end", "completed", "mean": {key: v},
+///    "aggregate": [{"controller", "flights", "ran_to_end", "completed", "unfinished",
+///                   "crashed", "mean": {key: v},
 ///                   "median": {key: v}, "worst": {key: v}}]}
 /// "values" are scaled (percent where the unit is %). Best = the smallest (largest where
 /// !lower_is_better) among the flights of the same seed that ran to the end; ties are all best;

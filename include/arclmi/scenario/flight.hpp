@@ -10,6 +10,10 @@
 /// payload.release_time_s or when a waypoint's release action fires (ParamsAfterRelease,
 /// Table 3.2). The controller never learns of it except through its own estimates.
 ///
+/// Before flying: a failed controller design or a start whose hover trim (the loaded vehicle's)
+/// needs a rotor beyond omega_max ends the run as infeasible, nothing flown; its flight metrics
+/// are NaN (null in summary.json, with the reason).
+///
 /// The run stops early on a non-finite state, ground contact (h <= ground_altitude_m) or a tilt
 /// past max_tilt_deg (angle between z_B and down), or when the caller's FlightMonitor says so;
 /// FlightMetrics::status names the reason.
@@ -110,14 +114,29 @@ enum class FlightStatus {
   kGroundContact,   ///< h <= ground_altitude_m
   kAttitudeLimit,   ///< tilt > max_tilt_deg
   kDesignFailed,    ///< the controller's design failed, e.g. an LMI (nothing flown)
-  kAborted,         ///< the FlightMonitor asked to stop (e.g. SIGINT)
+  /// the loaded vehicle's hover trim needs a rotor faster than omega_max (nothing flown)
+  kHoverBeyondRotorLimit,
+  kAborted,  ///< the FlightMonitor asked to stop (e.g. SIGINT)
 };
-/// "ok", "non-finite-state", "ground-contact", "attitude-limit", "design-failed", "aborted".
+/// "ok", "non-finite-state", "ground-contact", "attitude-limit", "design-failed",
+/// "hover-beyond-rotor-limit", "aborted".
 [[nodiscard]] const char* ToString(FlightStatus status);
+/// False for the statuses decided before anything flew (design-failed, hover-beyond-rotor-limit).
+[[nodiscard]] bool Flown(FlightStatus status);
+/// Ran for the whole duration_s (kOk), whether or not the mission was done.
+[[nodiscard]] inline bool RanToEnd(FlightStatus status) { return status == FlightStatus::kOk; }
 
-/// The run status of summary.json (issue 5): "completed" (ran for duration_s), "crashed"
-/// (non-finite state, ground contact, attitude limit), "infeasible" (LMI design), "aborted".
-[[nodiscard]] const char* RunStatus(FlightStatus status);
+struct FlightMetrics;
+/// The one outcome of a flight (summary.json's `status`):
+/// - "completed": ran to the end and the mission is done (every waypoint reached and held; a
+///   reference without waypoints: flown to the end);
+/// - "unfinished": ran to the end, the mission not done (FlightMetrics::reason says what is left);
+/// - "crashed": non-finite state, ground contact or attitude limit (reason and time);
+/// - "infeasible": decided before flying (the controller's design failed, or the start's hover
+///   trim exceeds the rotor limit, with the numbers);
+/// - "aborted": the FlightMonitor stopped it (SIGINT, SIGTERM).
+/// FlightMetrics::completed is true exactly when this is "completed".
+[[nodiscard]] const char* RunStatus(const FlightMetrics& metrics);
 
 /// The figures of merit of one flight (the keys of summary.json).
 struct FlightMetrics {
@@ -138,7 +157,12 @@ struct FlightMetrics {
   /// [s] when the mission completed (every waypoint reached and held; the end of the run for a
   /// reference without waypoints that ran to the end); NaN when it did not.
   double completion_time_s = std::numeric_limits<double>::quiet_NaN();
-  double max_rotor_speed_ratio = 0.0;    ///< max Omega_i / Omega_max of the plant's rotors
+  /// max Omega_i / Omega_max of the plant's rotors, from the start's trim on (the log's first
+  /// row included); NaN when nothing flew
+  double max_rotor_speed_ratio = 0.0;
+  /// [-] the largest rotor speed of the loaded vehicle's hover trim at the start, over omega_max
+  /// (above 1: kHoverBeyondRotorLimit)
+  double start_hover_rotor_speed_ratio = 0.0;
   double rotor_saturation_fraction = 0.0;  ///< fraction of controller steps with a clamped rotor
   /// [N m] largest |realised - commanded| roll or pitch torque over controller steps, realised =
   /// what the rotor commands give through the mixing (3.18) of the controller's model: the roll
@@ -155,8 +179,10 @@ struct FlightMetrics {
   /// [-] |m_hat - m| / m just before the release and 5 s after it (NaN without release).
   double mass_error_before_release = 0.0;
   double mass_error_5s_after_release = 0.0;
-  double max_altitude_error_gust_m = 0.0;    ///< in gust_window_s (0 if none)
-  double mean_altitude_error_after_m = 0.0;  ///< from late_window_start_s (0 if none)
+  /// [m] in gust_window_s (0 without a window; NaN when the flight ended before the window)
+  double max_altitude_error_gust_m = 0.0;
+  /// [m] from late_window_start_s (0 without a window; NaN when the flight ended before it)
+  double mean_altitude_error_after_m = 0.0;
   double sim_time_s = 0.0;                   ///< [s] simulated
   /// [s] wall-clock time of the simulation loop (set by the caller that timed it; 0 otherwise)
   double wall_time_s = 0.0;
@@ -165,6 +191,12 @@ struct FlightMetrics {
   double cpu_time_s = 0.0;
   std::size_t waypoints_reached = 0;
   std::size_t waypoints_total = 0;
+  /// The waypoint being flown to when the run ended (index; waypoints_total once complete), and
+  /// the closest the guidance's measured position came to it since it became active [m] and
+  /// when [s] (NaN if no finite measurement).
+  std::size_t active_waypoint = 0;
+  double closest_to_active_waypoint_m = std::numeric_limits<double>::quiet_NaN();
+  double closest_to_active_waypoint_t_s = std::numeric_limits<double>::quiet_NaN();
   /// With sensors: the estimate the controller was given against the truth, over the controller
   /// steps, and the measurements each innovation gate rejected. Empty with the ideal profile.
   std::optional<estimation::EstimationErrors> estimation_errors;

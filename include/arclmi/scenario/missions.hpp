@@ -61,7 +61,8 @@ struct MissionRunOptions {
   bool html_report = true;                      ///< report.html in every result directory
   bool mat = false;                             ///< log.mat (MATLAB/Octave) beside every log.csv
   std::uint64_t seed = kDefaultInspectionSeed;  ///< Dryden seed (building-inspection)
-  /// [kg] replaces the mission's payload mass (>= 0; an impossible payload makes a crash).
+  /// [kg] replaces the mission's payload mass (>= 0; one the rotors cannot hold in hover makes
+  /// the run infeasible).
   std::optional<double> payload_mass_kg;
   ProgressCallback progress;  ///< none: no progress, never aborted
   /// Files (name relative to the result directory, content) written into the staging directory
@@ -75,7 +76,8 @@ struct MissionRunReport {
   /// a single flight: it completed its mission (every waypoint and hold); a comparison: every
   /// flight ran to the end (no crash, no infeasible design)
   bool ok = false;
-  /// "completed", "crashed", "infeasible" or "aborted" (the worst over the flights).
+  /// "completed", "unfinished", "crashed", "infeasible" or "aborted" (the worst over the
+  /// flights: aborted > infeasible > crashed > unfinished > completed).
   std::string status;
   bool committed = false;             ///< the results are in out_dir (false: aborted, staging kept)
   std::string message;                ///< one paragraph for the terminal
