@@ -12,3 +12,5 @@ include(vehicle.cmake)
 include(autopilot.cmake)
 include(scenario.cmake)
 include(estimation.cmake)
+# The result files (log.csv) of a run.
+arclmi_add_benchmark(bench_report SOURCES bench_report.cpp LIBS arclmi_scenario)

@@ -71,10 +71,12 @@ void CsvWriter::Append(std::span<const double> row) {
   }
   std::string& line = impl_->line;
   line.clear();
-  char cell[40];
+  // The shortest text that reads back to the same double (std::to_chars): exact like "%.17g",
+  // shorter (0.1, not 0.10000000000000001), and several times cheaper than printf.
+  char cell[32];
   for (std::size_t j = 0; j < row.size(); ++j) {
-    const int len = std::snprintf(cell, sizeof cell, "%.17g", row[j]);
-    line.append(cell, static_cast<std::size_t>(len));
+    const std::to_chars_result r = std::to_chars(cell, cell + sizeof cell, row[j]);
+    line.append(cell, r.ptr);
     line += j + 1 < row.size() ? ',' : '\n';
   }
   impl_->out.Write(line);

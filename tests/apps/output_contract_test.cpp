@@ -150,10 +150,10 @@ double CpuSeconds(pid_t pid) {
   return ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
-// Waits (up to 60 s) until `ready()`; false if it never became true.
+// Waits (up to `timeout_s`) until `ready()`; false if it never became true.
 template <class F>
-bool WaitFor(F ready) {
-  for (int i = 0; i < 12000; ++i) {
+bool WaitFor(F ready, int timeout_s = 60) {
+  for (int i = 0; i < timeout_s * 200; ++i) {
     if (ready()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -383,9 +383,27 @@ TEST(OutputContract, ADiskFullWhileFiguresAreDrawnFailsAndCommitsNothing) {
   const fs::path root = Scratch("full-figures");
   const fs::path disk = root / "disk";
   fs::create_directories(disk);
-  // 880 KiB: the log (~760 KB) and two figures fit, the third PNG does not (gnuplot exits 0).
-  const auto d =
-      RunOnSmallTmpfs(disk, "880k", "run manipulator --duration-s 2 --no-report --out r");
+  // Sized from the same run on the real disk: room for every other file (in 4 KiB pages, with
+  // four to spare for the lock and the staging marker) and half of the figures, so the log and
+  // the summary fit and a PNG does not (gnuplot exits 0 with a truncated file).
+  const std::string args = "run manipulator --duration-s 2 --no-report --out r";
+  const fs::path sized = root / "sized";
+  fs::create_directories(sized);
+  ASSERT_EQ(RunArclmi({"run", "manipulator", "--duration-s", "2", "--no-report", "--out", "r"},
+                      sized)
+                .exit_code,
+            0);
+  std::uintmax_t other_pages = 4, figure_bytes = 0;
+  for (const auto& e : fs::directory_iterator(sized / "r")) {
+    if (e.path().extension() == ".png") {
+      figure_bytes += e.file_size();
+    } else {
+      other_pages += (e.file_size() + 4095) / 4096;
+    }
+  }
+  ASSERT_GT(figure_bytes, 3u * 4096u) << "three figures of several pages each";
+  const std::string size = std::to_string(other_pages * 4 + figure_bytes / 2 / 1024) + "k";
+  const auto d = RunOnSmallTmpfs(disk, size, args);
   if (!d) GTEST_SKIP() << "cannot mount a tmpfs here (needs root or user namespaces)";
   EXPECT_EQ(d->exit_code, 4) << d->out;
   EXPECT_TRUE(Contains(d->out, "No space left on device") || Contains(d->out, "truncated") ||
@@ -401,7 +419,7 @@ TEST(OutputContract, ADiskFullWhileTheReportIsWrittenFailsAndCommitsNothing) {
   const fs::path root = Scratch("full-report");
   const fs::path disk = root / "disk";
   fs::create_directories(disk);
-  // 2 MiB: the log (~760 KB) and the summary fit, report.html (Plotly alone ~3.5 MB) does not.
+  // 2 MiB: the log (~700 KB) and the summary fit, report.html (Plotly alone ~3.5 MB) does not.
   const auto d = RunOnSmallTmpfs(disk, "2m", "run manipulator --duration-s 2 --no-plots --out r");
   if (!d) GTEST_SKIP() << "cannot mount a tmpfs here (needs root or user namespaces)";
   EXPECT_EQ(d->exit_code, 4) << d->out;
@@ -451,34 +469,39 @@ TEST(Metrics, ANonFiniteErrorIsNeverSummarisedAsANumber) {
 // gone: a tool that opens the file twice (a probe, then the read) waits forever on the second
 // open. Opened once, it reads the file and designs.
 TEST(InputFiles, AFifoIsReadThroughOneOpen) {
+  // The finding: a writer that writes the whole file at once and closes (`cat f > fifo`) does so
+  // while the first open is held; that open is closed unread, the data are gone, and a second
+  // open waits forever for a writer (16 of 20 tries). Each try here: the same writer, and the
+  // design must finish (it takes milliseconds; 20 s allows for a loaded machine).
   const fs::path root = Scratch("fifo");
-  const fs::path fifo = root / "design.yaml";
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   const std::string text =
       Slurp(fs::path(ARCLMI_SOURCE_DIR) / "examples" / "manipulator-design.yaml");
-  const pid_t writer = ::fork();
-  if (writer == 0) {
-    const int fd = ::open(fifo.c_str(), O_WRONLY);  // waits for the reader
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    ::signal(SIGPIPE, SIG_IGN);
-    const ssize_t n = ::write(fd, text.data(), text.size());
-    ::_exit(n == static_cast<ssize_t>(text.size()) ? 0 : 1);
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    const fs::path fifo = root / ("design-" + std::to_string(attempt) + ".yaml");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    const pid_t writer = ::fork();
+    if (writer == 0) {
+      ::signal(SIGPIPE, SIG_IGN);
+      const int fd = ::open(fifo.c_str(), O_WRONLY);  // waits for the reader's first open
+      const ssize_t n = ::write(fd, text.data(), text.size());
+      ::close(fd);
+      ::_exit(n == static_cast<ssize_t>(text.size()) ? 0 : 1);
+    }
+    const Child design = Start({"design", fifo.string()}, root);
+    int status = 0;
+    const bool finished =
+        WaitFor([&] { return ::waitpid(design.pid, &status, WNOHANG) == design.pid; }, 20);
+    if (!finished) {
+      ::kill(design.pid, SIGKILL);
+      ::waitpid(design.pid, nullptr, 0);
+    }
+    ::kill(writer, SIGKILL);
+    ::waitpid(writer, nullptr, 0);
+    const std::string out = Slurp(design.output);
+    ASSERT_TRUE(finished) << "arclmi design hung on the FIFO (try " << attempt + 1 << "): " << out;
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+    EXPECT_TRUE(Contains(out, "optimal (verified)")) << out;
   }
-  const Child design = Start({"design", fifo.string()}, root);
-  // A hang is the failure: after 60 s the design is killed (it takes milliseconds).
-  int status = 0;
-  const bool finished =
-      WaitFor([&] { return ::waitpid(design.pid, &status, WNOHANG) == design.pid; });
-  if (!finished) {
-    ::kill(design.pid, SIGKILL);
-    ::waitpid(design.pid, nullptr, 0);
-  }
-  ::kill(writer, SIGKILL);
-  ::waitpid(writer, nullptr, 0);
-  const std::string out = Slurp(design.output);
-  ASSERT_TRUE(finished) << "arclmi design hung on the FIFO: " << out;
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
-  EXPECT_TRUE(Contains(out, "optimal (verified)")) << out;
 }
 
 // ------------------------------------------------------------------ finding 7: signals

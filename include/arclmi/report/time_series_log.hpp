@@ -41,7 +41,7 @@ class CsvWriter {
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
   ~CsvWriter();
-  /// One row of 17-significant-digit numbers; throws std::invalid_argument on a wrong length.
+  /// One row of numbers, each the shortest text that reads back to the same double; throws std::invalid_argument on a wrong length.
   void Append(std::span<const double> row);
   void Close();
 
@@ -68,7 +68,7 @@ class TimeSeriesLog {
   [[nodiscard]] std::size_t ColumnIndex(std::string_view name) const;
   [[nodiscard]] std::vector<double> Column(std::string_view name) const;
 
-  /// Writes a header row and one line per row (17 significant digits, so values round-trip);
+  /// Writes a header row and one line per row (shortest round-trip digits, so values read back exactly);
   /// every write and the close are checked (std::runtime_error with errno's text).
   void WriteCsv(const std::filesystem::path& path) const;
   /// Reads a file written by WriteCsv; throws std::runtime_error with file:line on bad input and
