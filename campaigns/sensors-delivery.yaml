@@ -1,6 +1,6 @@
-# The package delivery (thesis Section 3.3.1) flown on estimates (docs/estimation.md "In the
-# loop: how far the tracking error grows"): every registered controller with the rtk and the gps
-# sensor profile over the sensor seeds 1-20; the tracking error against the truth.
+# The package delivery (thesis Section 3.3.1) flown on estimates (docs/estimation.md "How far
+# the tracking error grows"): every registered controller with the rtk and the gps sensor
+# profile over the sensor seeds 1-20; the tracking error against the truth.
 # sensors-delivery-ideal.yaml flies the same controllers on the true state beside it.
 # `arclmi campaign run` flies the ARC-LMI family (the built-in mission's design values are
 # theirs); scripts/sensor-sweeps.sh flies every registered controller on the same samples

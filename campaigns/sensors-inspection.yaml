@@ -1,5 +1,5 @@
 # The building inspection (thesis Section 3.3.2: Dryden turbulence and a 7 m/s gust) flown on
-# estimates (docs/estimation.md "In the loop: how far the tracking error grows"): every
+# estimates (docs/estimation.md "How far the tracking error grows"): every
 # registered controller with the rtk and the gps sensor profile over the Dryden seeds 1-20, each
 # with a sensor seed drawn per sample (every controller flies the same draws).
 # sensors-inspection-ideal.yaml flies the same Dryden seeds on the true state beside it.

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The sweeps of docs/estimation.md "In the loop: how far the tracking error grows": the package
+# The sweeps of docs/estimation.md "How far the tracking error grows": the package
 # delivery and the building inspection flown on the true state (ideal) and on the rtk and gps
 # estimates by every registered controller, one core, no files written (build/bench/envelope_sweep
-# --controllers all --estimation), a Markdown table each on stdout. 1,134 flights, ~5 min of CPU.
+# --controllers all --estimation), a Markdown table each on stdout. 707 flights.
 # Run from a configured build:
 #   nice -n 10 scripts/sensor-sweeps.sh [BUILD_DIR] > sensor-sweeps.md
 set -euo pipefail

@@ -443,6 +443,10 @@ TEST(ShippedCampaigns, EveryFileChecksAndHasItsDocumentedSize) {
       {"comparison-gust-9", "6 runs = 2 grid cells x 1 draws x 3 controllers"},
       {"delivery-payloads", "5 runs = 5 grid cells x 1 draws x 1 controllers"},
       {"inspection-100hz", "100 runs = 100 grid cells x 1 draws x 1 controllers"},
+      {"sensors-delivery", "120 runs = 40 grid cells x 1 draws x 3 controllers"},
+      {"sensors-delivery-ideal", "3 runs = 1 grid cells x 1 draws x 3 controllers"},
+      {"sensors-inspection", "120 runs = 40 grid cells x 1 draws x 3 controllers"},
+      {"sensors-inspection-ideal", "60 runs = 20 grid cells x 1 draws x 3 controllers"},
   };
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(fs::path(ARCLMI_SOURCE_DIR) / "campaigns"))

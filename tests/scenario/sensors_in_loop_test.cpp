@@ -149,7 +149,8 @@ TEST(SensorsInTheLoop, RtkKeepsTheBuildingInspectionClaim) {
 // Every shipped mission with every registered controller flies with both sensor profiles
 // without a crash (measured: every flight runs to its end; se3-i, the worst, tilts to 60.5 deg
 // on the delivery with rtk since the desaturating allocation, 52 deg before it; 13 deg with the
-// truth: its integrator against the estimate is the open question, docs/estimation.md).
+// truth: the sensors' one plant step of latency tips its post-release attitude oscillation,
+// docs/estimation.md "se3-i's tilt with sensors").
 TEST(SensorsInTheLoop, EveryMissionAndControllerFliesWithRtkAndGps) {
   for (const controllers::ControllerEntry& e : controllers::Registry()) {
     std::vector<FlightConfig> missions = {PackageDeliveryConfig(), BuildingInspectionConfig(),
