@@ -7,7 +7,7 @@
 #   arclmi campaign run campaigns/sensors-delivery-ideal.yaml --out results/sensors-delivery-ideal
 campaign:
   name: sensors-delivery-ideal
-  description: "package delivery on the true state, every controller"
+  description: "package delivery on the true state, the ARC-LMI family (every controller: scripts/sensor-sweeps.sh)"
   mission: package-delivery
   controllers: [arc-lmi, direct-adaptive, drc]
   seed: 14

@@ -9,7 +9,7 @@
 #   arclmi campaign run campaigns/sensors-delivery.yaml --out results/sensors-delivery
 campaign:
   name: sensors-delivery
-  description: "package delivery on rtk and gps estimates, sensor seeds 1-20, every controller"
+  description: "package delivery on rtk and gps estimates, sensor seeds 1-20, the ARC-LMI family (every controller: scripts/sensor-sweeps.sh)"
   mission: package-delivery
   controllers: [arc-lmi, direct-adaptive, drc]
   seed: 14

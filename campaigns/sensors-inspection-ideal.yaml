@@ -6,7 +6,7 @@
 #   arclmi campaign run campaigns/sensors-inspection-ideal.yaml --out results/sensors-inspection-ideal
 campaign:
   name: sensors-inspection-ideal
-  description: "building inspection on the true state, Dryden seeds 1-20, every controller"
+  description: "building inspection on the true state, Dryden seeds 1-20, the ARC-LMI family (every controller: scripts/sensor-sweeps.sh)"
   mission: building-inspection
   controllers: [arc-lmi, direct-adaptive, drc]
   seed: 14

@@ -10,7 +10,7 @@
 #   arclmi campaign run campaigns/sensors-inspection.yaml --out results/sensors-inspection
 campaign:
   name: sensors-inspection
-  description: "building inspection on rtk and gps estimates, Dryden seeds 1-20, every controller"
+  description: "building inspection on rtk and gps estimates, Dryden seeds 1-20, the ARC-LMI family (every controller: scripts/sensor-sweeps.sh)"
   mission: building-inspection
   controllers: [arc-lmi, direct-adaptive, drc]
   seed: 14
