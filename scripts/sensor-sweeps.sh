@@ -2,7 +2,7 @@
 # The sweeps of docs/estimation.md "How far the tracking error grows": the package
 # delivery and the building inspection flown on the true state (ideal) and on the rtk and gps
 # estimates by every registered controller, one core, no files written (build/bench/envelope_sweep
-# --controllers all --estimation), a Markdown table each on stdout. 707 flights.
+# --controllers all --estimation), a Markdown table each on stdout. 707 flights, ~1 min of CPU.
 # Run from a configured build:
 #   nice -n 10 scripts/sensor-sweeps.sh [BUILD_DIR] > sensor-sweeps.md
 set -euo pipefail
