@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "arclmi/config/mission_file.hpp"
+#include "arclmi/controllers/flight_controller.hpp"
 #include "arclmi/scenario/flight.hpp"
 
 namespace arclmi::scenario {
@@ -78,6 +79,68 @@ TEST(Envelope, HeavyPayloadTheRotorsCanLiftIsFlown) {
   EXPECT_EQ(r[0].metrics.waypoints_reached, 4u);
   EXPECT_LT(r[0].metrics.max_tilt_deg, 30.0);
   EXPECT_LT(r[0].metrics.max_position_error_m, 0.15);  // 0.086 m measured
+}
+
+/// The shipped delivery in a steady wind of `speed_mps` from `from_deg`, no turbulence.
+std::string DeliveryInWind(double speed_mps, int from_deg) {
+  return Replaced(Scenario("package-delivery.yaml"), "constant: {speed_mps: 1.0, from_deg: 315}",
+                  "constant: {speed_mps: " + std::to_string(speed_mps) +
+                      ", from_deg: " + std::to_string(from_deg) + "}");
+}
+
+/// One flight of `yaml` and its controller's last `column` of telemetry.
+std::pair<FlightResult, double> FlyWithTelemetry(const std::string& yaml,
+                                                 const std::string& column) {
+  const config::MissionFile m =
+      config::ReadMissionFile(config::YamlView::LoadString(yaml, "envelope.yaml"));
+  EXPECT_EQ(m.flights.size(), 1u);
+  const auto controller = MakeController(m.flights.at(0));
+  FlightResult r = FlyMission(m.flights.at(0), *controller);
+  const auto at = controllers::FindTelemetryColumn(*controller, column);
+  EXPECT_TRUE(at.has_value()) << column;
+  std::vector<double> values(controller->telemetry_columns().size());
+  controller->Telemetry(values);
+  return {std::move(r), at ? values[*at] : std::nan("")};
+}
+
+// A 7 m/s crosswind with the 0.5 kg package (35 deg of tilt holds station): the tilt went past
+// 90 deg at 9.7 s (the per-angle clip of (3.79) let the tilt reach 60 deg and turned the force;
+// the estimates adapted on torque and thrust never delivered). Now the tilt cap is on the total
+// tilt, direction kept, and it flies to the end (unfinished: the steady offset exceeds the
+// reached radius until the wind is in the model).
+TEST(Envelope, SevenMetrePerSecondCrosswindDoesNotFlip) {
+  const auto [r, share] = FlyWithTelemetry(DeliveryInWind(7.0, 90), "horizontal_limited_share");
+  EXPECT_EQ(r.metrics.status, FlightStatus::kOk) << r.metrics.reason;
+  EXPECT_LT(r.metrics.max_tilt_deg, 60.0);           // 55.2 deg measured
+  EXPECT_LT(r.metrics.max_altitude_error_m, 0.5);    // 0.27 m
+  EXPECT_LT(r.metrics.max_position_error_m, 3.0);    // 1.95 m
+  // The outer loop limit-cycles at this wind (the steady wind is left to the robust term):
+  // it is held at its limits 77 % of the time, against > 90 % beyond the authority (below).
+  EXPECT_LT(share, 0.9);
+}
+
+// Beyond the tilt authority (10 m/s needs 49 deg with the package, bare 56 deg; the cap is 45)
+// the vehicle keeps its attitude and altitude and drifts downwind; at 8 m/s (inside it, just)
+// it lost its altitude to the ground at 18.2 s: the altitude law now comes first at the thrust
+// limit.
+TEST(Envelope, BeyondTheTiltAuthorityAltitudeIsHeldAndTheVehicleDrifts) {
+  {
+    const auto [r, share] =
+        FlyWithTelemetry(DeliveryInWind(8.0, 90), "horizontal_limited_share");
+    EXPECT_EQ(r.metrics.status, FlightStatus::kOk) << r.metrics.reason;
+    EXPECT_LT(r.metrics.max_altitude_error_m, 0.5);  // 0.22 m measured
+    EXPECT_LT(r.metrics.max_tilt_deg, 60.0);         // 56.2 deg
+  }
+  const auto [r, share] = FlyWithTelemetry(DeliveryInWind(10.0, 90), "horizontal_limited_share");
+  EXPECT_EQ(r.metrics.status, FlightStatus::kOk) << r.metrics.reason;
+  EXPECT_FALSE(r.metrics.completed);
+  EXPECT_LT(r.metrics.max_altitude_error_m, 0.2);   // 0.08 m measured
+  EXPECT_LT(r.metrics.max_tilt_deg, 60.0);          // 54.6 deg
+  EXPECT_GT(r.metrics.max_position_error_m, 50.0);  // 121 m: blown away, upright
+  EXPECT_GT(share, 0.9) << "held at the tilt cap";
+  // The shipped delivery (1 m/s) is never held at its limits at its end.
+  EXPECT_LT(FlyWithTelemetry(Scenario("package-delivery.yaml"), "horizontal_limited_share").second,
+            0.01);
 }
 
 }  // namespace

@@ -114,6 +114,8 @@ const std::vector<Binding>& Bindings() {
 const std::vector<TelemetryColumn>& ArcTelemetryColumns() {
   static const std::vector<TelemetryColumn> kColumns = {
       {std::string(kMassEstimateColumn), "1 / c_m_hat of the altitude channel"},
+      {"horizontal_limited", "1 when the tilt cap or altitude-first cut the horizontal demand"},
+      {"horizontal_limited_share", "share of recent steps (first order, 5 s) with it cut"},
   };
   return kColumns;
 }
@@ -300,6 +302,8 @@ void ArcLmiController::Telemetry(std::span<double> values) const {
                                 " columns");
   }
   values[0] = last_.mass_estimate_kg;
+  values[1] = last_.horizontal_limited ? 1.0 : 0.0;
+  values[2] = last_.horizontal_limited_share;
 }
 
 std::vector<ControllerEntry> RegistryEntries() {

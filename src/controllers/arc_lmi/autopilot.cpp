@@ -19,6 +19,16 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/// [-] the share of the rotors' largest collective thrust (every rotor at omega_max) the outer
+/// loop plans with: the tilt is limited so that holding the altitude law's vertical force needs
+/// at most this thrust, which leaves the rest for the roll/pitch torques.
+constexpr double kThrustReserve = 0.9;
+/// [-] the horizontal share of the planned thrust kept whatever the altitude law asks (PX4's
+/// MPC_THR_XY_MARG default): altitude before position, but never no position control at all.
+constexpr double kHorizontalMargin = 0.3;
+/// [s] time constant of the share of recent steps whose horizontal demand was limited.
+constexpr double kLimitedShareTimeConstantS = 5.0;
+
 /// (-pi, pi]
 double WrapPi(double a) {
   if (a > -kPi && a <= kPi) return a;  // the usual case, without a libm call
@@ -151,6 +161,9 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
   ap.model_ = nominal_model;
   ap.coefficients_ = ComputeChannelCoefficients(nominal_model);
   ap.allocation_ = allocation::MakeAllocationModel(nominal_model);
+  // Row 1 of M (3.18) applied to omega_max^2 on every rotor.
+  ap.max_thrust_newton_ = ap.allocation_.mixing.row(0).sum() * ap.allocation_.omega_max_radps *
+                          ap.allocation_.omega_max_radps;
   const ChannelCoefficients& c = ap.coefficients_;
   const ChannelSwitches sw = SwitchesFor(config.type);
 
@@ -327,12 +340,37 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     in[ch].g_u = -thrust_for_position;
     control::ArcChannelFixedEnd<1>(cfg[ch].config, est[ch], in[ch], &out[ch]);
   }
-  cmd.u2_u4 << out[kNorth].u, out[kEast].u;
+  // --- The limits of the horizontal demand (docs/autopilot.md "At the tilt and thrust limits").
+  // |(u2, u4)| is the sine of the tilt asked for. It is scaled, its direction kept, to the
+  // smallest of: the tilt cap on the total tilt (the thesis's (3.79) saturates phi_d and
+  // theta_d apart, which lets the tilt reach 60 deg and turns the force when one of them
+  // clips), and altitude before position: the tilt at which the altitude law's vertical force
+  // F_v = T cos(phi) cos(theta) needs the planned thrust kThrustReserve T_max, but at least
+  // kHorizontalMargin of the demand's sine. Beyond that the vehicle keeps its attitude and
+  // altitude and drifts with the wind.
+  double u2 = out[kNorth].u, u4 = out[kEast].u;
+  const double demand = std::hypot(u2, u4);
+  {
+    const double f_v = thrust * in[kAltitude].g_u;
+    const double cos_min = std::clamp(f_v / (kThrustReserve * max_thrust_newton_), 0.0, 1.0);
+    const double sin_for_altitude =
+        std::max(std::sqrt(1.0 - cos_min * cos_min), std::min(demand, kHorizontalMargin));
+    const double sin_max = std::min(std::sin(config_.max_tilt_rad), sin_for_altitude);
+    cmd.horizontal_limit = sin_max;
+    cmd.horizontal_limited = demand > sin_max;
+    if (cmd.horizontal_limited) {
+      const double scale = sin_max / demand;
+      u2 *= scale;
+      u4 *= scale;
+    }
+  }
+  cmd.horizontal_demand = demand;
+  cmd.u2_u4 << u2, u4;
 
   // --- Angle commands (3.76), (3.77), corrected (3.78) (errata 19), with the measured heading.
-  const AngleCommand angles = InvertAngleCommandsWithHeading(out[kNorth].u, out[kEast].u, cos_psi,
-                                                             sin_psi, config_.max_tilt_rad);
-  cmd.tilt_saturated = angles.saturated;
+  const AngleCommand angles =
+      InvertAngleCommandsWithHeading(u2, u4, cos_psi, sin_psi, config_.max_tilt_rad);
+  cmd.tilt_saturated = angles.saturated || cmd.horizontal_limited;
   cmd.euler_raw_cmd_rad << angles.phi_d_rad, angles.theta_d_rad, ref.psi_d_rad;
 
   // --- Command filter (design notes) or the thesis's constant references.
@@ -439,6 +477,37 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
     cmd.valid = false;
     cmd.channels = channels;
     return cmd;
+  }
+
+  // --- No adaptation on what was not delivered. The rates above were taken with the commanded
+  // input; a channel whose input the allocation did not realise in full (its axis share below
+  // 1: allocation::Allocation::axis_fraction), or whose demand the limits above cut, keeps its
+  // estimates this step: its error then grew from the missing input, not from a wrong estimate
+  // (adapting on it drove the mass estimate to its bound in a gust and the yaw gain to its
+  // bound at the rotor limits). So every estimate adapts on an input that was realised, i.e. on
+  // the realised input. The horizontal force is the thrust times its direction, so a cut in the
+  // collective holds N and E too. The robust terms have no state to wind up.
+  {
+    const Eigen::Vector4d& f = rc.axis_fraction;
+    const bool thrust_cut = f(allocation::kThrust) != 1.0;
+    const bool horizontal_cut = thrust_cut || cmd.tilt_saturated;
+    const bool hold[kChannelCount] = {f(allocation::kRoll) != 1.0, f(allocation::kPitch) != 1.0,
+                                      f(allocation::kYaw) != 1.0,  thrust_cut,
+                                      horizontal_cut,              horizontal_cut};
+    for (int ch = 0; ch < kChannelCount; ++ch) {
+      cmd.estimates_held[ch] = hold[ch];
+      if (!hold[ch]) continue;
+      out[ch].theta_hat_dot.setZero();
+      out[ch].theta_u_hat_dot = 0.0;
+    }
+  }
+  // The share of recent steps with the horizontal demand cut (first order, time constant kLimitedShareTimeConstantS): near
+  // 1 when a wind beyond the tilt authority holds the vehicle at its limits.
+  {
+    const double a = 1.0 - std::exp(-dt_s / kLimitedShareTimeConstantS);
+    state_.horizontal_limited_share +=
+        a * ((cmd.horizontal_limited ? 1.0 : 0.0) - state_.horizontal_limited_share);
+    cmd.horizontal_limited_share = state_.horizontal_limited_share;
   }
 
   // --- Advance: estimates (projection + clamp), command filter, cross-term memory.

@@ -154,6 +154,96 @@ TEST(AutopilotAdaptation, DrcFreezesEstimatesAndDirectAdaptiveHasNoRobustTerm) {
   }
 }
 
+// ------------------------------------------------- at the tilt and thrust limits (envelope)
+
+// A position error far beyond what the tilt cap allows: the demand is scaled to sin(max_tilt),
+// its direction kept, so the total tilt asked for is the cap (the thesis's (3.79) alone clips
+// phi_d and theta_d apart: a 60 deg tilt, and a turned force).
+TEST(AutopilotLimits, HorizontalDemandIsScaledToTheTiltCapDirectionKept) {
+  const vehicle::QuadrotorParams model = vehicle::IrisTable31();
+  const AutopilotConfig config = DefaultAutopilotConfig();
+  Autopilot ap = Autopilot::Build(config, model);
+  const Measurement m = HoverMeasurement(model);
+  const Command c = ap.Update(m, HoldReference({-30.0, 40.0, -10.0}), kDt);
+  ASSERT_TRUE(c.valid);
+  const double n = c.channels[kNorth].u, e = c.channels[kEast].u;  // the laws' own outputs
+  ASSERT_GT(std::hypot(n, e), 1.0);
+  EXPECT_TRUE(c.horizontal_limited);
+  EXPECT_TRUE(c.tilt_saturated);
+  EXPECT_DOUBLE_EQ(c.horizontal_demand, std::hypot(n, e));
+  EXPECT_NEAR(c.u2_u4.norm(), std::sin(config.max_tilt_rad), 1e-12);
+  EXPECT_NEAR(c.u2_u4(0) * e - c.u2_u4(1) * n, 0.0, 1e-12);  // parallel
+  EXPECT_GT(c.u2_u4(0) * n + c.u2_u4(1) * e, 0.0);            // not reversed
+  const double phi = c.euler_raw_cmd_rad(0), theta = c.euler_raw_cmd_rad(1);
+  EXPECT_NEAR(std::acos(std::cos(phi) * std::cos(theta)), config.max_tilt_rad, 1e-9);
+  // A small error is not limited.
+  Autopilot calm = Autopilot::Build(config, model);
+  const Command s = calm.Update(m, HoldReference({0.1, -0.1, -10.0}), kDt);
+  EXPECT_FALSE(s.horizontal_limited);
+  EXPECT_EQ(s.u2_u4(0), s.channels[kNorth].u);
+  EXPECT_EQ(s.u2_u4(1), s.channels[kEast].u);
+}
+
+// 30 m below its reference the altitude law asks for far more than the rotors give: the tilt
+// is held to the horizontal margin (0.3 of the thrust), so the thrust goes to the altitude.
+TEST(AutopilotLimits, AltitudeBeforePositionAtTheThrustLimit) {
+  const vehicle::QuadrotorParams model = vehicle::IrisTable31();
+  Autopilot ap = Autopilot::Build(DefaultAutopilotConfig(), model);
+  const Measurement m = HoverMeasurement(model);
+  const Command c = ap.Update(m, HoldReference({20.0, 0.0, -40.0}), kDt);
+  ASSERT_TRUE(c.valid);
+  const double max_thrust = 4.0 * model.k_t_ns2 * model.omega_max_radps * model.omega_max_radps;
+  ASSERT_GT(c.thrust_newton, max_thrust);
+  EXPECT_TRUE(c.horizontal_limited);
+  EXPECT_NEAR(c.horizontal_limit, 0.3, 1e-12);
+  EXPECT_NEAR(c.u2_u4.norm(), 0.3, 1e-12);
+  // At hover the limit is the tilt at which 0.9 of the largest thrust holds the weight.
+  Autopilot hover = Autopilot::Build(DefaultAutopilotConfig(), model);
+  const Command h = hover.Update(m, HoldReference(m.p_N_m), kDt);
+  const double cos_min = h.thrust_newton / (0.9 * max_thrust);
+  EXPECT_NEAR(h.horizontal_limit,
+              std::min(std::sin(DefaultAutopilotConfig().max_tilt_rad),
+                       std::sqrt(1.0 - cos_min * cos_min)),
+              1e-12);
+}
+
+// The yaw demand of a half-turn and the thrust demand of a 30 m climb are beyond the rotors:
+// their channels keep their estimates (they would adapt on torque and thrust never flown) while
+// a delivered channel adapts.
+TEST(AutopilotLimits, EstimatesAreHeldWhileTheirAxisIsNotDelivered) {
+  const vehicle::QuadrotorParams model = vehicle::IrisTable31();
+  Measurement m = HoverMeasurement(model);
+  m.w_B_radps = {0.2, -0.1, 0.3};
+  m.v_N_mps = {0.2, 0.1, 0.0};
+  Reference r = HoldReference({0.3, 0.0, -40.0});
+  r.psi_d_rad = 3.0;
+  Autopilot ap = Autopilot::Build(DefaultAutopilotConfig(), model);
+  const AutopilotState before = ap.state();
+  Command c;
+  for (int k = 0; k < 5; ++k) c = ap.Update(m, r, kDt);
+  ASSERT_TRUE(c.valid);
+  ASSERT_LT(c.allocation.axis_fraction(allocation::kYaw), 1.0);
+  ASSERT_LT(c.allocation.axis_fraction(allocation::kThrust), 1.0);
+  for (int ch : {kYaw, kAltitude, kNorth, kEast}) {
+    SCOPED_TRACE(ChannelName(ch));
+    EXPECT_TRUE(c.estimates_held[ch]);
+    EXPECT_EQ(ap.state().estimates[ch].theta_hat, before.estimates[ch].theta_hat);
+    EXPECT_EQ(ap.state().estimates[ch].theta_u_hat, before.estimates[ch].theta_u_hat);
+  }
+  // The same measurement with a reachable reference: every estimate is free to move.
+  Autopilot free = Autopilot::Build(DefaultAutopilotConfig(), model);
+  Command f;
+  for (int k = 0; k < 5; ++k) f = free.Update(m, HoldReference({0.3, 0.0, -10.2}), kDt);
+  ASSERT_EQ(f.allocation.axis_fraction, Eigen::Vector4d::Ones());
+  for (int ch = 0; ch < kChannelCount; ++ch) {
+    SCOPED_TRACE(ChannelName(ch));
+    EXPECT_FALSE(f.estimates_held[ch]);
+  }
+  EXPECT_NE(free.state().estimates[kAltitude].theta_u_hat,
+            before.estimates[kAltitude].theta_u_hat);
+  EXPECT_NE(free.state().estimates[kYaw].theta_hat, before.estimates[kYaw].theta_hat);
+}
+
 // ------------------------------------------------------------------ invalid inputs flagged
 
 TEST(AutopilotUpdate, NonFiniteInputsGiveAFlaggedCommandAndFreezeTheState) {

@@ -117,7 +117,9 @@ struct AutopilotConfig {
   /// [rad/s] bound on the pitch rate |q| in the roll and yaw polytopes (errata 15, 16): the
   /// guarantee is regional, valid while |q| <= q_max.
   double q_max_radps = 3.0;
-  /// [rad] the saturation angle of (3.79) on phi_d, theta_d (the thesis's "beta"; not the LMI's).
+  /// [rad] the tilt cap: the total tilt the outer loop may ask for (its demand scaled, direction
+  /// kept), and the saturation angle of (3.79) on phi_d, theta_d (the thesis's "beta"; not the
+  /// LMI's), which then no longer binds.
   double max_tilt_rad = 0.7853981633974483;
   /// [-] the floor on cos(theta) cos(phi) in the altitude law and on T / (m_nominal g) in the
   /// position laws, so a momentary extreme attitude cannot divide by ~0.
@@ -231,7 +233,21 @@ struct Command {
   std::array<bool, 4> rotor_saturated{};
   /// The shared allocation's result (allocation::Allocate) of thrust_newton and torque_B_Nm.
   allocation::Allocation allocation;
-  bool tilt_saturated = false;  ///< (3.79) or an asin clamp was active
+  bool tilt_saturated = false;  ///< (3.79), an asin clamp or the horizontal limit was active
+  /// [-] |(u2, u4)| the position laws asked for: the sine of the tilt they want.
+  double horizontal_demand = 0.0;
+  /// [-] the largest |(u2, u4)| allowed this step: sin(max_tilt_rad) or less, when holding the
+  /// altitude law's vertical force at that tilt would need more than 0.9 of the rotors' largest
+  /// thrust (altitude before position; docs/autopilot.md "At the tilt and thrust limits").
+  double horizontal_limit = 1.0;
+  /// The horizontal demand exceeded horizontal_limit and was scaled to it (direction kept).
+  bool horizontal_limited = false;
+  /// [-] the share of recent steps (first order, 5 s) with horizontal_limited: near 1 when a
+  /// wind beyond the tilt authority holds the vehicle at its limits.
+  double horizontal_limited_share = 0.0;
+  /// Per channel: its estimates were held this step (its input not delivered in full, or for
+  /// N and E the horizontal demand limited).
+  std::array<bool, kChannelCount> estimates_held{};
   /// False when the measurement, reference or dt was non-finite / invalid or the design
   /// failed: the command then repeats the last valid one (hover trim before any) and no
   /// estimate moves.
@@ -252,6 +268,7 @@ struct AutopilotState {
       0.0;  ///< [N m] last yaw torque realised (roll's cross-term compensation)
   Command last_command;
   bool has_command = false;
+  double horizontal_limited_share = 0.0;  ///< [-] Command::horizontal_limited_share
 };
 
 class Autopilot {
@@ -288,6 +305,7 @@ class Autopilot {
   /// Scratch for the channel outputs of one Update() (every field rewritten each step).
   std::array<control::ArcChannelOutput, kChannelCount> outputs_;
   allocation::AllocationModel allocation_;  ///< the mixing of model_ and its rotor limits, once
+  double max_thrust_newton_ = 0.0;  ///< [N] every rotor of allocation_ at omega_max
 };
 
 }  // namespace arclmi::controllers::arc_lmi
