@@ -447,6 +447,7 @@ TEST(ShippedCampaigns, EveryFileChecksAndHasItsDocumentedSize) {
       {"sensors-delivery-ideal", "3 runs = 1 grid cells x 1 draws x 3 controllers"},
       {"sensors-inspection", "120 runs = 40 grid cells x 1 draws x 3 controllers"},
       {"sensors-inspection-ideal", "60 runs = 20 grid cells x 1 draws x 3 controllers"},
+      {"survey-100-seeds", "100 runs = 100 grid cells x 1 draws x 1 controllers"},
   };
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(fs::path(ARCLMI_SOURCE_DIR) / "campaigns"))
