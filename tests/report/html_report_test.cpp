@@ -36,8 +36,12 @@ constexpr std::size_t kMaxPoints = 5000;      // the report's default budget per
 constexpr double kSpikeOmega_radps = 1234.5;  // exactly representable in 7 significant digits
 constexpr double kReleaseTime_s = 20.0;
 
+// Under a directory of this process: test runs of other builds on the same machine, at the same
+// time, must not share a log or an error file.
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("arclmi_html_report_test_" + name);
+  const fs::path dir = fs::temp_directory_path() /
+                       ("arclmi_html_report_test_" + std::to_string(::getpid())) /
+                       ("arclmi_html_report_test_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -20,7 +20,9 @@ using arclmi::report::TimeSeriesLog;
 namespace {
 
 fs::path FreshTempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("arclmi_report_test_" + name);
+  // Per process: other builds' test runs on the same machine must not share it.
+  const fs::path dir = fs::temp_directory_path() /
+                       ("arclmi_report_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
