@@ -7,6 +7,7 @@
 
 #include "arclmi/campaign/random.hpp"
 #include "arclmi/config/mission_file.hpp"
+#include "arclmi/controllers/registry.hpp"
 #include "arclmi/config/vehicle_file.hpp"
 
 namespace arclmi::campaign {
@@ -110,7 +111,15 @@ YAML::Node Compose(const YAML::Node& base, const std::vector<Assignment>& assign
       throw a.at->Error(std::string("cannot write this key path into the mission: ") + e.what());
     }
   }
-  if (!controller.empty()) SetAtPath(tree, ControllerTypePath(), Scalar(controller));
+  // The controller flown, with the mission's design values that it accepts: those only another
+  // controller accepts would be unknown keys to it (an ARC-LMI mission flown by px4).
+  if (!controller.empty()) {
+    if (controllers::FindController(controller) == nullptr) {
+      SetAtPath(tree, ControllerTypePath(), Scalar(controller));  // the reader names the choices
+    } else {
+      tree["controller"] = config::ControllerSectionFor(view["controller"], controller);
+    }
+  }
   return tree;
 }
 

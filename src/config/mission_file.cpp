@@ -78,6 +78,33 @@ controllers::DesignValues ReadDesignValues(
   return values;
 }
 
+}  // namespace
+
+YAML::Node ControllerSectionFor(const YAML::Node& section, const std::string& controller) {
+  const controllers::ControllerEntry& entry = controllers::RequireController(controller);
+  YAML::Node out(YAML::NodeType::Map);
+  out["type"] = controller;
+  if (!section.IsDefined() || !section.IsMap()) return out;
+  for (const auto& item : section) {
+    const std::string name = item.first.Scalar();
+    if (name == "type") continue;
+    if (!item.second.IsMap()) {
+      out[name] = YAML::Clone(item.second);  // not a section of design values: the reader judges
+      continue;
+    }
+    YAML::Node kept(YAML::NodeType::Map);
+    for (const auto& value : item.second) {
+      const std::string key = value.first.Scalar();
+      if (controllers::Accepts(entry, name, key) || !controllers::AnyAccepts(name, key))
+        kept[key] = YAML::Clone(value.second);
+    }
+    if (kept.size() > 0) out[name] = kept;
+  }
+  return out;
+}
+
+namespace {
+
 // controller: {type: NAME | [NAMES], <section>: {<key>: value}, ...} -> the controllers' names
 // (distinct, in order) and the design values, checked by each listed controller.
 std::pair<std::vector<std::string>, controllers::DesignValues> ReadController(const YamlView& c) {

@@ -1,6 +1,7 @@
 // The registered controllers: one line per controller folder.
 #include "arclmi/controllers/registry.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "arclmi/controllers/arc_lmi/arc_lmi_controller.hpp"
@@ -33,6 +34,24 @@ const ControllerEntry& RequireController(std::string_view name) {
   if (const ControllerEntry* e = FindController(name)) return *e;
   throw std::invalid_argument("controller \"" + std::string(name) + "\": allowed " +
                               ControllerNameList());
+}
+
+bool Accepts(const ControllerEntry& entry, std::string_view section, std::string_view key) {
+  return std::any_of(entry.design_values.begin(), entry.design_values.end(),
+                     [&](const DesignValueSpec& v) { return v.section == section && v.key == key; });
+}
+
+bool AnyAccepts(std::string_view section, std::string_view key) {
+  return std::any_of(Registry().begin(), Registry().end(),
+                     [&](const ControllerEntry& e) { return Accepts(e, section, key); });
+}
+
+DesignValues AcceptedValues(const ControllerEntry& entry, const DesignValues& values) {
+  DesignValues out;
+  for (const DesignValueSpec& v : entry.design_values) {
+    if (const auto it = values.find(v.Path()); it != values.end()) out.insert(*it);
+  }
+  return out;
 }
 
 std::vector<std::string> ControllerNames() {

@@ -120,6 +120,10 @@ std::vector<FlightConfig> ComparisonFlights(const FlightConfig& base, const Comp
     for (const std::string& controller : plan.controllers) {
       FlightConfig c = base;
       c.controller = controller;
+      // The mission's design values that this controller accepts (those of another one's
+      // schema, e.g. the ARC-LMI's altitude.gamma_c_m flown by px4, are not its to read).
+      c.design_values = controllers::AcceptedValues(controllers::RequireController(controller),
+                                                    base.design_values);
       if (!plan.seeds.empty()) c.wind.turbulence->seed = plan.seeds[s];
       flights.push_back(std::move(c));
     }

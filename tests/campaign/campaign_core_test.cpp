@@ -2,6 +2,7 @@
 // pairing, validation located in the file), the row, the statistics.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <numeric>
@@ -22,6 +23,7 @@
 #include "arclmi/campaign/summary.hpp"
 #include "arclmi/config/mission_file.hpp"
 #include "arclmi/config/vehicle_file.hpp"
+#include "arclmi/controllers/registry.hpp"
 #include "arclmi/controllers/registry.hpp"
 #include "arclmi/scenario/missions.hpp"
 
@@ -456,6 +458,79 @@ TEST(CampaignRow, EveryOutcomeIsItsOwnStatusWithItsReasonAndFraction) {
     EXPECT_EQ(o["wilson95"][0].get<double>(), w.lo) << status;
     EXPECT_EQ(o["wilson95"][1].get<double>(), w.hi) << status;
   }
+}
+
+// Issue 12: a campaign whose controllers are the baselines flies a mission written with
+// ARC-LMI design values. Every shipped mission file x every registered controller, a short run
+// each: the plan builds, no run is invalid, and each run's mission holds the design values its
+// controller accepts (the ARC-LMI's kept for the ARC-LMI family, left out for the others).
+TEST(CampaignPlan, EveryShippedMissionFliesWithEveryRegisteredController) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files;
+  for (const char* dir : {"scenarios", "examples"}) {
+    for (const auto& e : fs::directory_iterator(fs::path(ARCLMI_SOURCE_DIR) / dir)) {
+      const std::string text = ReadFile(e.path().string());
+      if (e.path().extension() == ".yaml" && text.find("\nwaypoints:") != std::string::npos)
+        files.push_back(e.path());
+      else if (e.path().extension() == ".yaml" && text.find("\nreference:") != std::string::npos)
+        files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 4u);  // the three scenarios and the survey example
+  std::string list;
+  for (const std::string& name : controllers::ControllerNames()) list += (list.empty() ? "" : ", ") + name;
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.string());
+    const std::string campaign = "campaign:\n  mission: " + file.string() + "\n  controllers: [" +
+                                 list + "]\n  seed: 1\n  runs: 1\n  grid:\n" +
+                                 "    simulation.duration_s: [0.05]\n";
+    const BaseMission mission{file.string(), file.stem().string(), ReadFile(file.string())};
+    const CampaignPlan plan = Plan(campaign, mission);
+    ASSERT_EQ(plan.run_count(), controllers::ControllerNames().size());
+    const YAML::Node base = YAML::Load(mission.text);
+    for (std::uint64_t r = 0; r < plan.run_count(); ++r) {
+      const RunValues v = plan.Values(r);
+      const std::string controller = plan.controllers()[v.at.controller];
+      SCOPED_TRACE(controller);
+      const YAML::Node section = plan.MissionTree(v)["controller"];
+      EXPECT_EQ(section["type"].Scalar(), controller);
+      const controllers::ControllerEntry& entry = controllers::RequireController(controller);
+      std::size_t kept = 0, dropped = 0;
+      if (base["controller"].IsMap()) {
+        for (const auto& s : base["controller"]) {
+          if (s.first.Scalar() == "type" || !s.second.IsMap()) continue;
+          for (const auto& k : s.second) {
+            const bool accepted = controllers::Accepts(entry, s.first.Scalar(), k.first.Scalar());
+            const YAML::Node part = section[s.first.Scalar()];
+            const bool defined = part.IsDefined() && part[k.first.Scalar()].IsDefined();
+            EXPECT_EQ(defined, accepted) << s.first.Scalar() << "." << k.first.Scalar();
+            if (accepted && defined)
+              EXPECT_EQ(part[k.first.Scalar()].Scalar(), k.second.Scalar());
+            ++(accepted ? kept : dropped);
+          }
+        }
+      }
+      const scenario::FlightConfig flight = plan.Flight(v);
+      EXPECT_EQ(flight.controller, controller);
+      EXPECT_EQ(flight.design_values.size(), kept);
+      const FlownRun row = FlyRun(plan, r);
+      EXPECT_TRUE(row.status == "completed" || row.status == "unfinished") << row.row;
+    }
+  }
+  // Another controller's design values are left out; a key no controller has is kept, so that
+  // the mission reader still refuses a misspelling.
+  const YAML::Node written = config::ControllerSectionFor(
+      YAML::Load("{type: arc-lmi, altitude: {gamma_c_m: 5, gama_c_m: 1}}"), "px4");
+  EXPECT_EQ(written["type"].Scalar(), "px4");
+  EXPECT_FALSE(written["altitude"]["gamma_c_m"].IsDefined());
+  EXPECT_EQ(written["altitude"]["gama_c_m"].Scalar(), "1");
+  const YAML::Node same = config::ControllerSectionFor(
+      YAML::Load("{type: px4, altitude: {gamma_c_m: 5}}"), "arc-lmi");
+  EXPECT_EQ(same["altitude"]["gamma_c_m"].Scalar(), "5");
+  EXPECT_NE(ErrorOf("campaign:\n  mission: package-delivery\n  controllers: [px4]\n  seed: 1\n"
+                    "  runs: 1\n  grid:\n    controller.altitude.gama_c_m: [1]\n"),
+            "");
 }
 
 // ------------------------------------------------------------------------------ statistics

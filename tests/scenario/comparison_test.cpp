@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "arclmi/controllers/registry.hpp"
 #include "arclmi/scenario/missions.hpp"
 
 namespace arclmi::scenario {
@@ -103,6 +104,29 @@ TEST(ComparisonFlights, SeedMajorAndOtherwiseTheBaseFlight) {
   const std::vector<FlightConfig> unseeded = ComparisonFlights(base, {{kArc, kDa, kDrc}, {}});
   ASSERT_EQ(unseeded.size(), 3u);
   for (const FlightConfig& c : unseeded) EXPECT_EQ(c.wind.turbulence->seed, 42u);
+}
+
+TEST(ComparisonFlights, EachControllerGetsTheDesignValuesItsSchemaAccepts) {
+  // The missions' ARC-LMI value altitude.gamma_c_m = 5: kept for the ARC-LMI family, left out
+  // for a baseline whose schema does not have it.
+  const FlightConfig base = PackageDeliveryConfig();
+  ASSERT_EQ(base.design_values.count("altitude.gamma_c_m"), 1u);
+  const std::vector<std::string> names = controllers::ControllerNames();
+  const std::vector<FlightConfig> flights = ComparisonFlights(base, {names, {}});
+  ASSERT_EQ(flights.size(), names.size());
+  bool some_dropped = false;
+  for (const FlightConfig& f : flights) {
+    const controllers::ControllerEntry& e = controllers::RequireController(f.controller);
+    for (const auto& [path, value] : base.design_values) {
+      const std::size_t dot = path.find('.');
+      const bool accepted = controllers::Accepts(e, path.substr(0, dot), path.substr(dot + 1));
+      EXPECT_EQ(f.design_values.count(path), accepted ? 1u : 0u) << f.controller << " " << path;
+      if (accepted) EXPECT_EQ(f.design_values.at(path), value);
+      some_dropped = some_dropped || !accepted;
+    }
+    for (const auto& [path, value] : f.design_values) EXPECT_EQ(base.design_values.count(path), 1u);
+  }
+  EXPECT_TRUE(some_dropped);  // a baseline flew it
 }
 
 TEST(ComparisonFlights, SeedsNeedTurbulence) {

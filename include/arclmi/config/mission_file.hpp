@@ -51,6 +51,15 @@ struct MissionFile {
 /// assembled flight is inconsistent, located at the root).
 [[nodiscard]] MissionFile ReadMissionFile(const YamlView& root);
 
+/// A mission's `controller:` section as flown by `controller` instead of the controller(s) it
+/// was written for: `type: controller`, the design values its schema accepts (kept as written),
+/// without the design values that only other registered controllers accept (an ARC-LMI
+/// `altitude: {gamma_c_m: 5}` flown by px4), and every other key kept, so that the reader still
+/// refuses a misspelt one. A section left empty is dropped. `section` may be undefined (none).
+/// `controller` must be registered (std::invalid_argument otherwise).
+[[nodiscard]] YAML::Node ControllerSectionFor(const YAML::Node& section,
+                                              const std::string& controller);
+
 /// Loads and reads a mission file; the name defaults to the file's stem. Throws ConfigError
 /// (also for a missing or unreadable file).
 [[nodiscard]] MissionFile LoadMissionFile(const std::filesystem::path& path);
