@@ -65,16 +65,23 @@ controllers::Measurement Measure(double t_s, const estimation::NavigationOutput&
   return m;
 }
 
-// What the sensors see of the plant at t_s, in the air v_wind_N.
-sensors::TruthSample Truth(double t_s, const vehicle::QuadrotorState& s,
-                           const Eigen::Vector3d& v_wind_N, const vehicle::QuadrotorParams& params,
-                           const vehicle::QuadrotorDerivedParams& derived) {
+// The plant's motion at t_s without its specific force: what the estimation errors are
+// measured against.
+sensors::TruthSample TruthMotion(double t_s, const vehicle::QuadrotorState& s) {
   sensors::TruthSample truth;
   truth.t_s = t_s;
   truth.p_N_m = s.p_N;
   truth.v_N_mps = s.v_N;
   truth.q_NB = s.q_NB.normalized();
   truth.w_B_radps = s.w_B;
+  return truth;
+}
+
+// What the sensors see of the plant at t_s, in the air v_wind_N.
+sensors::TruthSample Truth(double t_s, const vehicle::QuadrotorState& s,
+                           const Eigen::Vector3d& v_wind_N, const vehicle::QuadrotorParams& params,
+                           const vehicle::QuadrotorDerivedParams& derived) {
+  sensors::TruthSample truth = TruthMotion(t_s, s);
   truth.f_B_mps2 = vehicle::SpecificForceBody(s, v_wind_N, params, derived);
   return truth;
 }
@@ -455,7 +462,7 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
     if (payload_on_board && t_s >= config.payload->release_time_s) release(t_s);
     const controllers::Measurement meas =
         nav ? Measure(t_s, nav->Output(), s) : Measure(t_s, s, last_wind_N, params, derived);
-    if (nav) nav->AccumulateErrors(Truth(t_s, s, last_wind_N, params, derived));
+    if (nav) nav->AccumulateErrors(TruthMotion(t_s, s));
     guidance::Reference ref;
     if (waypoints) {
       // The guidance knows where the vehicle is from the controller's measurement.
@@ -574,10 +581,10 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
         row[c++] = (meas.p_N_m - s.p_N).norm();
         row[c++] =
             estimation::AttitudeErrorNed(s.q_NB.normalized(), meas.q_NB).norm() * kRadToDeg;
-        const estimation::DelayedState d = nav->filter().Delayed();
+        const estimation::ErrorCovariance& P = nav->filter().covariance();
         for (int i = 0; i < 3; ++i) {
           const int k = estimation::error_index::kPosition + i;
-          row[c++] = 3.0 * std::sqrt(std::max(d.covariance(k, k), 0.0));
+          row[c++] = 3.0 * std::sqrt(std::max(P(k, k), 0.0));
         }
         const estimation::AidStatistics& gps =
             nav->filter().Statistics(estimation::Aid::kGpsPosition);

@@ -185,6 +185,8 @@ class NavigationFilter {
 
   [[nodiscard]] const NavigationOutput& Output() const { return output_; }
   [[nodiscard]] DelayedState Delayed() const;
+  /// The error covariance at the fusion horizon (Delayed().covariance without the copy).
+  [[nodiscard]] const ErrorCovariance& covariance() const { return P_; }
   [[nodiscard]] const AidStatistics& Statistics(Aid aid) const {
     return stats_[static_cast<std::size_t>(aid)];
   }

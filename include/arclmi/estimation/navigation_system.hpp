@@ -82,7 +82,8 @@ class NavigationSystem {
   /// The readings of the last Step (for logs).
   [[nodiscard]] const sensors::SensorReadings& last_readings() const { return readings_; }
 
-  /// Adds the error of the current estimate against `truth` to the running errors.
+  /// Adds the error of the current estimate against `truth` to the running errors. Reads only
+  /// its position, velocity and attitude (the caller need not compute the specific force).
   void AccumulateErrors(const sensors::TruthSample& truth);
   /// The errors so far (rms over the accumulated samples).
   [[nodiscard]] EstimationErrors Errors() const;
