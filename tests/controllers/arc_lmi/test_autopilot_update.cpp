@@ -12,6 +12,7 @@
 #include "arclmi/sim/plant_step.hpp"
 #include "arclmi/vehicle/payload.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
+#include "true_measurement.hpp"
 
 namespace arclmi::controllers::arc_lmi {
 namespace {
@@ -32,17 +33,7 @@ Reference HoldReference(const Eigen::Vector3d& p_N) {
   return r;
 }
 
-Measurement Measure(const vehicle::QuadrotorState& s, double t) {
-  Measurement m;
-  m.t_s = t;
-  m.p_N_m = s.p_N;
-  m.v_N_mps = s.v_N;
-  const vehicle::EulerAngles e = vehicle::EulerFromQuaternion(s.q_NB);
-  m.euler_rad << e.phi_rad, e.theta_rad, e.psi_rad;
-  m.w_B_radps = s.w_B;
-  m.omega_radps = s.omega_radps;
-  return m;
-}
+using testing::Measure;
 
 // ---------------------------------------------------------------------------- hover trim
 
