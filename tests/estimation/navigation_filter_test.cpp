@@ -381,13 +381,7 @@ TEST(NavigationFilterPlant, OpenLoopIrisInWindIsTrackedWithinItsCovariance) {
   for (int k = 0; k <= 25000; ++k) {
     const double t = t0 + k * dt;
     const Eigen::Vector3d wind = t < 0.0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(0.0, 4.0, 0.0);
-    sensors::TruthSample truth;
-    truth.t_s = t;
-    truth.p_N_m = x.p_N;
-    truth.v_N_mps = x.v_N;
-    truth.q_NB = x.q_NB;
-    truth.w_B_radps = x.w_B;
-    truth.f_B_mps2 = vehicle::SpecificForceBody(x, wind, params, derived);
+    const sensors::TruthSample truth = testing::TruthOf(t, x, wind, params, derived);
     sensors::SensorReadings r;
     suite.Step(truth, &r);
     filter.Add(r);
@@ -481,13 +475,8 @@ TEST(NavigationSystem, AlignsBeforeTheFlightAndTracksAPlantThatStartsMoving) {
   const Eigen::Vector4d cmd = x.omega_radps;
   for (int k = 0; k < 3000; ++k) {
     const double t = k * dt;
-    sensors::TruthSample truth;
-    truth.t_s = t;
-    truth.p_N_m = x.p_N;
-    truth.v_N_mps = x.v_N;
-    truth.q_NB = x.q_NB;
-    truth.w_B_radps = x.w_B;
-    truth.f_B_mps2 = vehicle::SpecificForceBody(x, Eigen::Vector3d::Zero(), params, derived);
+    const sensors::TruthSample truth =
+        testing::TruthOf(t, x, Eigen::Vector3d::Zero(), params, derived);
     nav.Step(truth);
     nav.AccumulateErrors(truth);
     x = sim::StepPlantRk4(x, t, dt, {cmd, Eigen::Vector3d::Zero()}, params, derived);

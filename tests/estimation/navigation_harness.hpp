@@ -14,6 +14,7 @@
 #include "arclmi/estimation/navigation_filter.hpp"
 #include "arclmi/sensors/sensor_models.hpp"
 #include "arclmi/sensors/sensor_specs.hpp"
+#include "arclmi/vehicle/quadrotor_model.hpp"
 
 namespace arclmi::estimation::testing {
 
@@ -173,6 +174,22 @@ struct Harness {
 };
 
 /// Normalised estimation error squared e^T P^-1 e.
+// What the sensors see of a plant state in the air `v_wind_N` (the accelerometer's specific force
+// of the plant's own forces).
+inline sensors::TruthSample TruthOf(double t_s, const vehicle::QuadrotorState& x,
+                                    const Eigen::Vector3d& v_wind_N,
+                                    const vehicle::QuadrotorParams& params,
+                                    const vehicle::QuadrotorDerivedParams& derived) {
+  sensors::TruthSample truth;
+  truth.t_s = t_s;
+  truth.p_N_m = x.p_N;
+  truth.v_N_mps = x.v_N;
+  truth.q_NB = x.q_NB;
+  truth.w_B_radps = x.w_B;
+  truth.f_B_mps2 = vehicle::SpecificForceBody(x, v_wind_N, params, derived);
+  return truth;
+}
+
 inline double Nees(const ErrorVector& e, const ErrorCovariance& P) {
   return e.dot(P.ldlt().solve(e));
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../../fuzz/mission_file_oracle.hpp"
+#include "../support/mission_text.hpp"
 #include "arclmi/config/mission_file.hpp"
 #include "arclmi/scenario/missions.hpp"
 
@@ -64,15 +65,7 @@ TEST(MissionFile, ComparisonFileFliesEachControllerAsTheBuiltIn) {
   }
 }
 
-// The message of the ConfigError a text raises ("" if none).
-std::string ErrorOf(const std::string& text) {
-  try {
-    (void)config::ReadMissionFile(config::YamlView::LoadString(text, "m.yaml"));
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+const auto& ErrorOf = arclmi::testing::MissionTextError;
 
 constexpr const char* kMinimal = "waypoints:\n  - {n_m: 1, e_m: 0, h_m: 10}\n";
 

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../support/mission_text.hpp"
 #include "arclmi/config/mission_file.hpp"
 #include "arclmi/controllers/registry.hpp"
 #include "arclmi/scenario/missions.hpp"
@@ -25,14 +26,7 @@ FlightConfig WithSensors(FlightConfig c, const std::string& profile, unsigned lo
   return c;
 }
 
-std::string ErrorOf(const std::string& text) {
-  try {
-    (void)config::ReadMissionFile(config::YamlView::LoadString(text, "m.yaml"));
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+const auto& ErrorOf = arclmi::testing::MissionTextError;
 
 config::MissionFile Read(const std::string& text) {
   return config::ReadMissionFile(config::YamlView::LoadString(text, "m.yaml"));
