@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "arclmi/campaign/run_row.hpp"
+#include "arclmi/lmi/synthesis_memo.hpp"
 
 namespace arclmi::campaign::internal {
 namespace {
@@ -72,6 +73,9 @@ int OpenJournal(const std::filesystem::path& path, const std::string& header) {
                  std::strerror(errno));
     ::_exit(3);
   }
+  // Every run of a campaign designs its controller: the same gains each time unless a drawn
+  // value changes the design, so the worker keeps the LMI solutions (bit-identical results).
+  const lmi::ScopedSynthesisMemo memo;
   for (;;) {
     if (options.stop != nullptr && *options.stop != 0) break;
     const std::uint64_t j = shared->next.fetch_add(1);

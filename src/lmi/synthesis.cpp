@@ -15,6 +15,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "csdp_backend.hpp"
+#include "synthesis_memo_internal.hpp"
 
 namespace arclmi::lmi {
 namespace {
@@ -473,12 +474,8 @@ std::string ScaleText(double c) {
   return os.str();
 }
 
-}  // namespace
-
-SynthesisResult SynthesizeStateFeedback(const PolytopicSystem& system,
-                                        const SynthesisOptions& options) {
-  system.Validate();
-  ValidateOptions(options);
+// The solve behind SynthesizeStateFeedback, on a validated problem.
+SynthesisResult Solve(const PolytopicSystem& system, const SynthesisOptions& options) {
   const auto vertices = system.Vertices();
   const int n = system.n();
   const int m = system.m();
@@ -596,6 +593,18 @@ SynthesisResult SynthesizeStateFeedback(const PolytopicSystem& system,
   r.reason = "CSDP found no usable answer (" + internal::DescribeCsdpCode(r.csdp_return_code) +
              "); attempts: " + tried;
   return r;
+}
+
+}  // namespace
+
+SynthesisResult SynthesizeStateFeedback(const PolytopicSystem& system,
+                                        const SynthesisOptions& options) {
+  system.Validate();
+  ValidateOptions(options);
+  if (auto kept = internal::MemoLookup(system, options)) return *std::move(kept);
+  SynthesisResult result = Solve(system, options);
+  internal::MemoKeep(system, options, result);
+  return result;
 }
 
 }  // namespace arclmi::lmi

@@ -1,6 +1,6 @@
 # Tests of the lmi domain.
 arclmi_add_test(test_lmi_synthesis
-  SOURCES test_manipulator.cpp test_synthesis.cpp
+  SOURCES test_manipulator.cpp test_synthesis.cpp test_synthesis_memo.cpp
   LIBS arclmi_lmi)
 
 arclmi_add_test(test_lmi_polytope_file
