@@ -6,6 +6,10 @@ add_library(arclmi_report
   gnuplot.cpp
   mat_file.cpp
   html_page.cpp
+  report_columns.cpp
+  report_scene.cpp
+  report_figures.cpp
+  report_tables.cpp
   html_report.cpp
   campaign_report.cpp)
 target_include_directories(arclmi_report PUBLIC ${PROJECT_SOURCE_DIR}/include)

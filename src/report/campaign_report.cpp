@@ -1,7 +1,6 @@
 // A campaign's report.html (include/arclmi/report/campaign_report.hpp).
 #include "arclmi/report/campaign_report.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -23,11 +22,7 @@ constexpr const char* kTableMetrics[] = {"max_position_error_m", "rms_position_e
                                          "max_tilt_deg"};
 
 std::string Num(const json& v, int digits = 4) {
-  if (!v.is_number()) return "–";
-  char buf[40];
-  const auto r =
-      std::to_chars(buf, buf + sizeof buf, v.get<double>(), std::chars_format::general, digits);
-  return std::string(buf, r.ptr);
+  return v.is_number() ? internal::FormatNumber(v.get<double>(), digits) : "–";
 }
 
 std::string Percent(const json& fraction) {
@@ -261,12 +256,10 @@ constexpr const char* kCampaignJs = R"js(
 })();
 )js";
 
-}  // namespace
-
-std::string RenderCampaignReport(const json& s, const json& data) {
+// The heading and the line under it: the mission, the runs, the grid and the drawn keys.
+std::string CampaignHeading(const json& s) {
   const std::string name = s.value("campaign", std::string("campaign"));
   std::ostringstream o;
-  o << internal::PageHead("arclmi campaign: " + name, kExtraCss);
   o << "<h1>campaign: " << HtmlEscape(name) << "</h1>\n<p class=\"meta\">";
   if (!s.value("description", std::string()).empty())
     o << HtmlEscape(s.at("description").get<std::string>()) << "<br>";
@@ -286,6 +279,16 @@ std::string RenderCampaignReport(const json& s, const json& data) {
     }
   }
   o << "</p>\n";
+  return o.str();
+}
+
+}  // namespace
+
+std::string RenderCampaignReport(const json& s, const json& data) {
+  const std::string name = s.value("campaign", std::string("campaign"));
+  std::ostringstream o;
+  o << internal::PageHead("arclmi campaign: " + name, kExtraCss);
+  o << CampaignHeading(s);
   const bool any_heatmap = !data.at("heatmaps").empty(), any_x = !data.at("x_keys").empty();
   o << "<nav><a href=\"#outcomes\">outcomes</a>"
     << (any_heatmap ? "<a href=\"#envelope\">envelope</a>" : "")

@@ -1,6 +1,9 @@
 // What every report.html page shares (html_page.hpp).
 #include "html_page.hpp"
 
+#include <charconv>
+#include <cmath>
+
 namespace arclmi::report::internal {
 namespace {
 
@@ -35,6 +38,14 @@ pre { font-size: 12px; max-height: 300px; overflow: auto; }
 )css";
 
 }  // namespace
+
+std::string FormatNumber(double v, int digits) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, digits);
+  return std::string(buf, r.ptr);
+}
 
 std::string HtmlEscape(std::string_view s) {
   std::string out;

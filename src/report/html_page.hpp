@@ -11,6 +11,8 @@ namespace arclmi::report::internal {
 // (cmake/EmbedFile.cmake).
 std::span<const std::string_view> PlotlyJs();
 
+/// `v` with `digits` significant digits (shortest form); NaN, inf, -inf as such.
+[[nodiscard]] std::string FormatNumber(double v, int digits = 6);
 /// Text for HTML: & < > " escaped.
 [[nodiscard]] std::string HtmlEscape(std::string_view s);
 /// JSON placed inside <script>: "</" and "<!" would end the element.
