@@ -39,6 +39,10 @@ set_target_properties(matio::matio PROPERTIES IMPORTED_LOCATION "${MATIO_LIBRARY
 
 add_subdirectory(src)
 add_subdirectory(apps/arclmi)
+# The layers (cmake/Layers.cmake, docs/architecture.md): a library linking its own or a higher
+# layer fails the configure.
+include(Layers)
+arclmi_check_layer_links()
 
 if(ARCLMI_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,5 @@
 # libFuzzer targets (ARCLMI_BUILD_FUZZERS=ON, Clang only; scripts/fuzz.sh drives them).
-# The code under test (the link closure of the fuzzer: arclmi_scenario and every arclmi_* library
+# The code under test (the link closure of the fuzzer: arclmi_mission_file and every arclmi_* library
 # below it) is compiled with -fsanitize=fuzzer-no-link,address,undefined; the fuzzer itself is
 # linked with -fsanitize=fuzzer. Only the fuzzer and what it links are built by scripts/fuzz.sh.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -33,10 +33,10 @@ function(arclmi_fuzz_instrument target)
     endforeach()
   endif()
 endfunction()
-arclmi_fuzz_instrument(arclmi_scenario)
+arclmi_fuzz_instrument(arclmi_mission_file)
 
 add_executable(mission_file_fuzzer mission_file_fuzzer.cpp)
-target_link_libraries(mission_file_fuzzer PRIVATE arclmi_scenario arclmi_warnings)
+target_link_libraries(mission_file_fuzzer PRIVATE arclmi_mission_file arclmi_warnings)
 target_compile_options(mission_file_fuzzer PRIVATE ${ARCLMI_FUZZ_COMPILE_FLAGS})
 target_link_options(mission_file_fuzzer PRIVATE -fsanitize=fuzzer,${ARCLMI_FUZZ_SANITIZERS})
 

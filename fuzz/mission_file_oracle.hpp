@@ -18,7 +18,7 @@
 #include <string_view>
 #include <variant>
 
-#include "arclmi/config/mission_file.hpp"
+#include "arclmi/mission_file/mission_file.hpp"
 #include "arclmi/env/wind_field.hpp"
 #include "arclmi/guidance/waypoints.hpp"
 #include "arclmi/scenario/flight.hpp"

@@ -12,6 +12,6 @@ add_executable(arclmi
 target_link_libraries(arclmi PRIVATE
   CLI11::CLI11
   arclmi_campaign_runner arclmi_campaign
-  arclmi_scenario arclmi_sim arclmi_arc_lmi arclmi_control arclmi_lmi arclmi_vehicle arclmi_env arclmi_guidance
+  arclmi_runner arclmi_mission_file arclmi_scenario arclmi_sim arclmi_arc_lmi arclmi_control arclmi_lmi arclmi_vehicle arclmi_env arclmi_guidance
   arclmi_config arclmi_report
   arclmi_warnings)

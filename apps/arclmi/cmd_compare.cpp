@@ -12,7 +12,7 @@
 
 #include "arclmi/controllers/registry.hpp"
 #include "arclmi/scenario/comparison.hpp"
-#include "arclmi/scenario/missions.hpp"
+#include "arclmi/runner/mission_runs.hpp"
 #include "cli_numbers.hpp"
 #include "commands.hpp"
 #include "run_support.hpp"

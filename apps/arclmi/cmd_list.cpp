@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "arclmi/controllers/registry.hpp"
-#include "arclmi/scenario/manipulator.hpp"
-#include "arclmi/scenario/missions.hpp"
+#include "arclmi/runner/manipulator_run.hpp"
+#include "arclmi/runner/mission_runs.hpp"
 #include "commands.hpp"
 
 namespace arclmi::app {

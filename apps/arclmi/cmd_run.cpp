@@ -15,11 +15,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "arclmi/config/mission_file.hpp"
+#include "arclmi/mission_file/mission_file.hpp"
 #include "arclmi/report/interrupt.hpp"
 #include "arclmi/report/output_directory.hpp"
-#include "arclmi/scenario/manipulator.hpp"
-#include "arclmi/scenario/missions.hpp"
+#include "arclmi/runner/manipulator_run.hpp"
+#include "arclmi/runner/mission_runs.hpp"
 #include "cli_numbers.hpp"
 #include "commands.hpp"
 #include "run_support.hpp"

@@ -13,9 +13,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "arclmi/config/mission_file.hpp"
+#include "arclmi/mission_file/mission_file.hpp"
 #include "arclmi/report/interrupt.hpp"
-#include "arclmi/scenario/missions.hpp"
+#include "arclmi/runner/mission_runs.hpp"
 
 namespace arclmi::app {
 

@@ -11,7 +11,8 @@ add_library(arclmi_campaign STATIC
   builtin_missions.cpp)
 target_include_directories(arclmi_campaign PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arclmi_campaign
-  PUBLIC arclmi_scenario arclmi_config yaml-cpp nlohmann_json::nlohmann_json
+  PUBLIC arclmi_runner arclmi_mission_file arclmi_scenario arclmi_config yaml-cpp
+         nlohmann_json::nlohmann_json
   PRIVATE Boost::boost arclmi_warnings)
 include(EmbedFile)
 foreach(mission package-delivery controller-comparison building-inspection)
@@ -35,5 +36,5 @@ add_library(arclmi_campaign_runner STATIC
   process_pool.cpp)
 target_include_directories(arclmi_campaign_runner PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arclmi_campaign_runner
-  PUBLIC arclmi_campaign arclmi_scenario arclmi_report
+  PUBLIC arclmi_campaign arclmi_runner arclmi_mission_file arclmi_scenario arclmi_report
   PRIVATE arclmi_warnings)

@@ -20,7 +20,7 @@
 #include "arclmi/campaign/builtin_missions.hpp"
 #include "arclmi/campaign/run_row.hpp"
 #include "arclmi/campaign/summary.hpp"
-#include "arclmi/config/mission_file.hpp"
+#include "arclmi/mission_file/mission_file.hpp"
 #include "arclmi/report/campaign_report.hpp"
 #include "arclmi/report/output_directory.hpp"
 #include "process_pool.hpp"

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "arclmi/campaign/random.hpp"
-#include "arclmi/config/mission_file.hpp"
+#include "arclmi/mission_file/mission_file.hpp"
 #include "arclmi/controllers/registry.hpp"
 #include "arclmi/config/vehicle_file.hpp"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <exception>
 
-#include "arclmi/scenario/missions.hpp"
+#include "arclmi/runner/mission_runs.hpp"
 
 namespace arclmi::campaign {
 namespace {

@@ -1,6 +1,6 @@
-// Mission files: the YAML form of scenario::FlightConfig (include/arclmi/config/mission_file.hpp).
+// Mission files: the YAML form of scenario::FlightConfig (include/arclmi/mission_file/mission_file.hpp).
 // Compiled into arclmi_scenario (it builds scenario types; arclmi_config stays below scenario).
-#include "arclmi/config/mission_file.hpp"
+#include "arclmi/mission_file/mission_file.hpp"
 
 #include <algorithm>
 #include <cmath>

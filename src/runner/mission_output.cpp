@@ -9,7 +9,7 @@
 #include "arclmi/report/gnuplot.hpp"
 #include "arclmi/report/html_report.hpp"
 #include "arclmi/report/output_directory.hpp"
-#include "arclmi/scenario/missions.hpp"
+#include "arclmi/runner/mission_runs.hpp"
 
 namespace arclmi::scenario {
 namespace {

@@ -21,11 +21,11 @@
 #include "arclmi/campaign/run_row.hpp"
 #include "arclmi/campaign/statistics.hpp"
 #include "arclmi/campaign/summary.hpp"
-#include "arclmi/config/mission_file.hpp"
+#include "arclmi/mission_file/mission_file.hpp"
 #include "arclmi/config/vehicle_file.hpp"
 #include "arclmi/controllers/registry.hpp"
 #include "arclmi/controllers/registry.hpp"
-#include "arclmi/scenario/missions.hpp"
+#include "arclmi/runner/mission_runs.hpp"
 
 namespace arclmi::campaign {
 namespace {

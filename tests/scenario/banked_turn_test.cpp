@@ -15,7 +15,7 @@
 
 #include <gtest/gtest.h>
 
-#include "arclmi/config/mission_file.hpp"
+#include "arclmi/mission_file/mission_file.hpp"
 #include "arclmi/scenario/flight.hpp"
 
 namespace arclmi::scenario {

@@ -11,8 +11,8 @@
 
 #include "../../fuzz/mission_file_oracle.hpp"
 #include "../support/mission_text.hpp"
-#include "arclmi/config/mission_file.hpp"
-#include "arclmi/scenario/missions.hpp"
+#include "arclmi/mission_file/mission_file.hpp"
+#include "arclmi/runner/mission_runs.hpp"
 
 namespace arclmi::scenario {
 namespace {

@@ -14,7 +14,7 @@
 
 #include "../support/reported_figure.hpp"
 #include "arclmi/scenario/flight.hpp"
-#include "arclmi/scenario/missions.hpp"
+#include "arclmi/runner/mission_runs.hpp"
 #include "arclmi/vehicle/payload.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
 

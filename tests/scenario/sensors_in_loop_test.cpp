@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/mission_text.hpp"
-#include "arclmi/config/mission_file.hpp"
+#include "arclmi/mission_file/mission_file.hpp"
 #include "arclmi/controllers/registry.hpp"
-#include "arclmi/scenario/missions.hpp"
+#include "arclmi/runner/mission_runs.hpp"
 #include "arclmi/sensors/sensor_specs.hpp"
 
 namespace arclmi::scenario {

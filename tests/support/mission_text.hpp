@@ -3,7 +3,7 @@
 // the mission-file keys.
 #include <string>
 
-#include "arclmi/config/mission_file.hpp"
+#include "arclmi/mission_file/mission_file.hpp"
 
 namespace arclmi::testing {
 

@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "arclmi/campaign/plan.hpp"
-#include "arclmi/scenario/missions.hpp"
+#include "arclmi/runner/mission_runs.hpp"
 
 namespace arclmi::campaign {
 

@@ -3,9 +3,8 @@
 /// The single-link manipulator of thesis Section 2.3 under the ARC-LMI law: plant (2.48)
 /// with J = 1 kg m^2, error dynamics (2.49), polytope (2.52)-(2.54), regressors (2.55),
 /// rho (2.56) as corrected by errata item 7. RunManipulator() is a pure function of its
-/// options; WriteManipulatorRun() is the I/O edge (CSV log, summary.json, figures).
+/// options; WriteManipulatorRun() (runner/manipulator_run.hpp) is its I/O edge.
 
-#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -129,24 +128,5 @@ inline constexpr double kMaxManipulatorLogRows = 1e6;
 [[nodiscard]] ManipulatorResult SimulateManipulator(const ManipulatorOptions& options,
                                                     const control::ArcChannelConfig& config,
                                                     const ManipulatorMonitor& monitor = {});
-
-struct ManipulatorWriteOptions {
-  bool plots = true;        ///< write the PNG figures (skipped with a warning without gnuplot)
-  bool html_report = true;  ///< write report.html (a failure is a warning)
-  bool mat = false;         ///< also write log.mat (MATLAB/Octave, the columns of log.csv)
-};
-
-/// One line for `arclmi list`.
-inline constexpr const char* kManipulatorDescription =
-    "Section 2.3: single-link manipulator under ARC-LMI, switching disturbance until 15 s, 25 s";
-
-/// Writes log.csv, summary.json (status completed | infeasible | crashed), log.mat if asked,
-/// report.html and fig_2_2_tracking_error.png, fig_2_3_parameter_errors.png,
-/// fig_2_4_control_input.png into `out_dir` through a StagedDirectory (complete or absent).
-/// Returns warnings for the user (e.g. gnuplot missing). Throws std::runtime_error on I/O
-/// failure.
-std::vector<std::string> WriteManipulatorRun(const ManipulatorResult& result,
-                                             const std::filesystem::path& out_dir,
-                                             const ManipulatorWriteOptions& write_options = {});
 
 }  // namespace arclmi::scenario
