@@ -70,6 +70,15 @@ void ArcChannelConfig::Validate() const {
            ">= theta_min" + idx + " = " + std::to_string(theta_min(i)));
     }
     if (!(gamma(i) > 0.0) || !std::isfinite(gamma(i))) Fail("gamma" + idx, gamma(i), "> 0");
+    if (robust_cover.size() == p &&
+        !(robust_cover(i) >= 0.0 && robust_cover(i) <= theta_max(i) - theta_min(i))) {
+      Fail("robust_cover" + idx, robust_cover(i),
+           "in [0, theta_max - theta_min = " + std::to_string(theta_max(i) - theta_min(i)) + "]");
+    }
+  }
+  if (robust_cover.size() != 0 && robust_cover.size() != p) {
+    Fail("robust_cover.size()", static_cast<double>(robust_cover.size()),
+         "0 (the whole box) or theta_min.size() = " + std::to_string(p));
   }
   if (input_gain_uncertain) {
     RequireFinite("theta_u_max", theta_u_max);
@@ -82,6 +91,9 @@ void ArcChannelConfig::Validate() const {
     if (!(gamma_u >= 0.0) || !std::isfinite(gamma_u)) Fail("gamma_u", gamma_u, ">= 0");
     if (!(max_input_gain_ratio > 0.0 && max_input_gain_ratio < 1.0)) {
       Fail("max_input_gain_ratio", max_input_gain_ratio, "in (0, 1)");
+    }
+    if (!(input_gain_cover_ratio >= 0.0 && input_gain_cover_ratio < 1.0)) {
+      Fail("input_gain_cover_ratio", input_gain_cover_ratio, "in [0, 1) (0: the box)");
     }
   }
 }
@@ -127,11 +139,9 @@ void EvaluateImpl(const ArcChannelConfig& config, const ArcChannelState& state,
   out.u_s = config.K.dot(z);
 
   // rho0 (2.31): |phi_adapt|^T (theta_max - theta_min) + delta >= |phi_adapt^T theta_tilde +
-  // Delta|.
+  // Delta| (or the declared cover instead of the box).
   double rho0 = input.delta;
-  for (Eigen::Index i = 0; i < p; ++i) {
-    rho0 += std::abs(input.phi_adapt(i)) * (config.theta_max(i) - config.theta_min(i));
-  }
+  for (Eigen::Index i = 0; i < p; ++i) rho0 += std::abs(input.phi_adapt(i)) * CoveredError(config, i);
 
   SetRobustBound(config, state.theta_u_hat, rho0, out);
   // Input gain of the plant: g = g_u theta_u.

@@ -35,6 +35,10 @@ wind:
 controller:
   type: arc-lmi
   altitude: {gamma_c_m: 5}
+  # The thesis's position laws (drag on the ground velocity, no wind estimate): with the wind
+  # estimate these seeds no longer reach the rotor limits, the case this test is about.
+  north: {wind_max_mps: 0}
+  east: {wind_max_mps: 0}
 waypoints:
   - {n_m: 0,  e_m: 0,  h_m: 8}
   - {n_m: 6,  e_m: 0,  h_m: 8}

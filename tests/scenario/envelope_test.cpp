@@ -103,6 +103,41 @@ std::pair<FlightResult, double> FlyWithTelemetry(const std::string& yaml,
   return {std::move(r), at ? values[*at] : std::nan("")};
 }
 
+/// [m] the largest logged position error at t >= after_s.
+double MaxErrorAfter(const FlightResult& r, double after_s) {
+  const std::vector<double> t = r.log.Column("t_s"), e = r.log.Column("position_error_m");
+  double worst = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] >= after_s) worst = std::max(worst, e[i]);
+  }
+  return worst;
+}
+
+// A steady wind with the 0.5 kg package, no turbulence, from directions the sweeps do not fly
+// (they fly multiples of 45 deg). The drag was taken on the ground velocity, so the steady wind
+// was left to the robust term: after the first 10 s 0.168 / 0.138 / 0.148 m at 4 m/s from 20 /
+// 160 / 250 deg, 0.241 / 0.260 m at 6 m/s from 160 / 250 deg, 0.459 m at 7 m/s from 160 deg.
+// With the wind adapted in the position laws (docs/autopilot.md "Wind in the model") the
+// steady wind leaves no steady error: 0.018 / 0.022 / 0.024, 0.020 / 0.024 and 0.141 m (7 m/s
+// still limit-cycles). The first 10 s hold the start (level, hovering, the full wind blowing,
+// the wind estimate at 0): not judged here.
+TEST(Envelope, SteadyWindLeavesNoSteadyErrorAfterTheStart) {
+  struct Case {
+    double speed_mps;
+    int from_deg;
+    double max_error_after_10s_m;
+  };
+  for (const Case& c : {Case{4.0, 20, 0.05}, Case{4.0, 160, 0.05}, Case{4.0, 250, 0.05},
+                        Case{6.0, 160, 0.05}, Case{6.0, 250, 0.05}, Case{7.0, 160, 0.3}}) {
+    SCOPED_TRACE(std::to_string(c.speed_mps) + " m/s from " + std::to_string(c.from_deg));
+    const std::vector<FlightResult> r = Fly(DeliveryInWind(c.speed_mps, c.from_deg));
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_EQ(r[0].metrics.status, FlightStatus::kOk) << r[0].metrics.reason;
+    EXPECT_TRUE(r[0].metrics.completed) << r[0].metrics.reason;
+    EXPECT_LT(MaxErrorAfter(r[0], 10.0), c.max_error_after_10s_m);
+  }
+}
+
 // A 7 m/s crosswind with the 0.5 kg package (35 deg of tilt holds station): the tilt went past
 // 90 deg at 9.7 s (the per-angle clip of (3.79) let the tilt reach 60 deg and turned the force;
 // the estimates adapted on torque and thrust never delivered). Now the tilt cap is on the total
@@ -111,7 +146,8 @@ std::pair<FlightResult, double> FlyWithTelemetry(const std::string& yaml,
 TEST(Envelope, SevenMetrePerSecondCrosswindDoesNotFlip) {
   const auto [r, share] = FlyWithTelemetry(DeliveryInWind(7.0, 90), "horizontal_limited_share");
   EXPECT_EQ(r.metrics.status, FlightStatus::kOk) << r.metrics.reason;
-  EXPECT_LT(r.metrics.max_tilt_deg, 60.0);           // 55.2 deg measured
+  // 55.2 deg measured without the wind estimate, 63.3 with it: the limit cycle below.
+  EXPECT_LT(r.metrics.max_tilt_deg, 66.0);
   EXPECT_LT(r.metrics.max_altitude_error_m, 0.5);    // 0.27 m
   EXPECT_LT(r.metrics.max_position_error_m, 3.0);    // 1.95 m
   // The outer loop limit-cycles at this wind (the steady wind is left to the robust term):

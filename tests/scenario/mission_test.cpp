@@ -28,10 +28,10 @@ using arclmi::testing::ReportedRange;
 // README.md, "What it reproduces", the "Measured by this code" column: one constant per figure
 // (tests/support/reported_figure.hpp). A flight-path change that moves one past its margin
 // updates README.md and the constant together. Margins: 10 %, which covers the printed digits
-// (0.035 for 0.0353 m, 0.07 % for 0.067 %) and catches any regression the thesis's
+// (0.039 for 0.0390 m, 0.07 % for 0.067 %) and catches any regression the thesis's
 // thresholds (0.1 m, 0.2 m, < 1, 5 %) let through.
 constexpr double kReadmeMargin = 0.10;
-constexpr ReportedFigure kDeliveryMaxError{"README.md, package delivery: 0.035 m", 0.035,
+constexpr ReportedFigure kDeliveryMaxError{"README.md, package delivery: 0.039 m", 0.039,
                                            kReadmeMargin};
 constexpr ReportedFigure kDeliveryRotorRatio{
     "README.md, package delivery: rotors <= 0.76 of the limit", 0.76, kReadmeMargin, true};
@@ -47,9 +47,9 @@ constexpr ReportedFigure kComparisonLate[3] = {
     {"README.md, Figure 3.17: mean |h_e| after 15 s direct adaptive 8.6e-3 m", 8.6e-3,
      kReadmeMargin},
     {"README.md, Figure 3.17: mean |h_e| after 15 s DRC 1.1e-4 m", 1.1e-4, kReadmeMargin}};
-// Each seed's maximum lies in the printed range (0.078 for seed 7 .. 0.131 for 2024).
+// Each seed's maximum lies in the printed range (0.057 for seed 1 .. 0.136 for 42).
 constexpr ReportedRange kInspectionMaxError{
-    "README.md, building inspection: 0.08-0.13 m over Dryden seeds 1, 7, 42, 2024", 0.08, 0.13,
+    "README.md, building inspection: 0.06-0.14 m over Dryden seeds 1, 7, 42, 2024", 0.06, 0.14,
     kReadmeMargin};
 // 0.984 for seed 2024, printed 0.98; 2 % keeps it below the thesis-independent 1.0.
 constexpr ReportedFigure kInspectionRotorRatio{

@@ -56,6 +56,11 @@ struct ArcChannelConfig {
   ParamVector theta_min;  ///< lower bounds of theta (size p <= kMaxParams)
   ParamVector theta_max;  ///< upper bounds of theta (size p)
   ParamVector gamma;      ///< diagonal of Gamma (size p), > 0
+  /// The estimate error rho covers per parameter (size p), or empty: the whole box
+  /// theta_max - theta_min (the thesis). A smaller cover declares the estimate error bounded
+  /// by it (e.g. a wind estimate whose box is the largest wind but whose error, once adapted,
+  /// is the wind's variation): the transient bound then assumes |theta_tilde_i| <= cover_i.
+  ParamVector robust_cover;
 
   /// Remark 2.2.1: g = g_u theta_u with theta_u uncertain in [theta_u_min, theta_u_max].
   /// When false, theta_u_hat is ignored and u = u_bar / g_u.
@@ -66,6 +71,11 @@ struct ArcChannelConfig {
   /// Cap on r = (theta_u_max - theta_u_min) / theta_u_hat in the closed form of rho that
   /// breaks its dependence on u (errata item 9): rho = (rho0 + r |u_m + u_s|) / (1 - r).
   double max_input_gain_ratio = 0.9;
+  /// r the robust term covers, declared (0: the box, r = (theta_u_max - theta_u_min) /
+  /// theta_u_hat): an input-gain estimate taken from elsewhere (the position channels' 1/m is
+  /// the altitude channel's) with a declared relative error. The transient bound then assumes
+  /// |theta_u_tilde| <= r theta_u_hat.
+  double input_gain_cover_ratio = 0.0;
 
   bool robust_term = true;  ///< false: u_r = 0 ("direct adaptive")
   bool adaptation = true;   ///< false: estimates frozen ("deterministic robust")
@@ -150,6 +160,14 @@ void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOut
   return -rho * std::tanh(kappa * rho * eta / epsilon);
 }
 
+/// The estimate error of parameter i that rho covers: robust_cover(i) when given, else the
+/// projection box theta_max(i) - theta_min(i).
+[[nodiscard]] inline double CoveredError(const ArcChannelConfig& config, Eigen::Index i) {
+  return config.robust_cover.size() == config.theta_min.size()
+             ? config.robust_cover(i)
+             : config.theta_max(i) - config.theta_min(i);
+}
+
 /// rho of (2.31) from rho0 and, for an uncertain input gain, Remark 2.2.1 (errata item 9): sets
 /// out.rho and out.input_gain_ratio(_capped); needs out.u_m and out.u_s. Shared by both laws.
 inline void SetRobustBound(const ArcChannelConfig& config, double theta_u_hat, double rho0,
@@ -160,7 +178,9 @@ inline void SetRobustBound(const ArcChannelConfig& config, double theta_u_hat, d
     // so the extra uncertainty is |g_u u| |theta_u_tilde| <= r |u_m + u_s + u_r| with
     // r = (theta_u_max - theta_u_min) / theta_u_hat. Using |u_r| <= rho,
     //   rho >= rho0 + r (|u_m + u_s| + rho)  <=>  rho >= (rho0 + r |u_m + u_s|) / (1 - r).
-    const double r_raw = (config.theta_u_max - config.theta_u_min) / theta_u_hat;
+    const double r_raw = config.input_gain_cover_ratio > 0.0
+                             ? config.input_gain_cover_ratio
+                             : (config.theta_u_max - config.theta_u_min) / theta_u_hat;
     out.input_gain_ratio = std::min(r_raw, config.max_input_gain_ratio);
     out.input_gain_ratio_capped = r_raw > config.max_input_gain_ratio;
     out.rho =
@@ -204,11 +224,9 @@ inline void ArcChannelFixedBegin(const ArcChannelConfig& config, const ArcChanne
   out.u_s = config.K(0) * z1 + config.K(1) * z2;
 
   // rho0 (2.31): |phi_adapt|^T (theta_max - theta_min) + delta >= |phi_adapt^T theta_tilde +
-  // Delta|.
+  // Delta| (or the declared cover instead of the box).
   double rho0 = input.delta;
-  for (int i = 0; i < kP; ++i) {
-    rho0 += std::abs(input.phi_adapt(i)) * (config.theta_max(i) - config.theta_min(i));
-  }
+  for (int i = 0; i < kP; ++i) rho0 += std::abs(input.phi_adapt(i)) * CoveredError(config, i);
 
   SetRobustBound(config, state.theta_u_hat, rho0, out);
 }

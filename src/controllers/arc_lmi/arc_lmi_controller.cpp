@@ -94,7 +94,29 @@ std::vector<Binding> MakeBindings() {
       {{"gamma_c1", "", "adaptation gain Gamma of c1 = 1/m", kNonNegative}, &P::gamma_c1},
       {{"c2_min_per_m", "1/m", "lower bound of c2 = k_s / m", kNonNegative}, &P::c2_min_per_m},
       {{"c2_max_per_m", "1/m", "upper bound of c2", kNonNegative}, &P::c2_max_per_m},
-      {{"gamma_c2", "", "adaptation gain Gamma of c2", kNonNegative}, &P::gamma_c2},
+      {{"gamma_c2", "", "adaptation gain Gamma of c2 (without the wind estimate)", kNonNegative},
+       &P::gamma_c2},
+      {{"wind_max_mps", "m/s",
+        "bound of the adapted steady wind along the axis (0: drag on the ground velocity, c2 "
+        "adapted)",
+        kNonNegative},
+       &P::wind_max_mps},
+      {{"gamma_wind", "", "adaptation gain Gamma of the wind estimate", kPositive},
+       &P::gamma_wind},
+      {{"wind_error_cover_mps", "m/s", "wind-estimate error the robust term covers",
+        kNonNegative},
+       &P::wind_error_cover_mps},
+      {{"wind_sensitivity_floor_mps", "m/s", "floor on the air speed in the wind's regressor",
+        kPositive},
+       &P::wind_sensitivity_floor_mps},
+      {{"drag_coefficient_cover", "", "relative error of c2 = k_s c1_hat covered by Delta",
+        kFraction},
+       &P::drag_coefficient_cover},
+      {{"mass_error_cover", "",
+        "with the wind estimate: relative error of the altitude channel's 1/m the robust term "
+        "covers (0: the channel adapts its own c1)",
+        kFraction},
+       &P::mass_error_cover},
   };
   std::vector<Binding> b;
   AddSection("roll", &AutopilotConfig::roll, attitude, b);

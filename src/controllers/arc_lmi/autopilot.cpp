@@ -88,9 +88,19 @@ control::ArcChannelConfig PositionConfig(const PositionChannelConfig& c, Channel
   *alpha_out = alpha;
   control::ArcChannelConfig base;
   base.epsilon = c.epsilon;
-  base.theta_min = Vec({c.c2_min_per_m});
-  base.theta_max = Vec({c.c2_max_per_m});
-  base.gamma = Vec({c.gamma_c2});
+  if (c.wind_max_mps > 0.0) {
+    // theta = [w], the wind along the axis (docs/autopilot.md "Wind in the model"); rho covers
+    // the declared estimate error, not the box.
+    base.theta_min = Vec({-c.wind_max_mps});
+    base.theta_max = Vec({c.wind_max_mps});
+    base.gamma = Vec({c.gamma_wind});
+    base.robust_cover = Vec({std::min(c.wind_error_cover_mps, 2.0 * c.wind_max_mps)});
+    base.input_gain_cover_ratio = c.mass_error_cover;
+  } else {
+    base.theta_min = Vec({c.c2_min_per_m});
+    base.theta_max = Vec({c.c2_max_per_m});
+    base.gamma = Vec({c.gamma_c2});
+  }
   base.input_gain_uncertain = true;  // c1 = 1/m on g_u = -T (errata 18)
   base.theta_u_min = 1.0 / c.mass_max_kg;
   base.theta_u_max = 1.0 / c.mass_min_kg;
@@ -151,10 +161,14 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
                 config.east.mass_max_kg, "kg");
   RequireInside("c_h = k_u / m", nominal_model.k_u_kg_per_m / m, config.altitude.c_h_min_per_m,
                 config.altitude.c_h_max_per_m, "1/m");
-  RequireInside("c2 = k_s / m (north)", nominal_model.k_s_kg_per_m / m, config.north.c2_min_per_m,
-                config.north.c2_max_per_m, "1/m");
-  RequireInside("c2 = k_s / m (east)", nominal_model.k_s_kg_per_m / m, config.east.c2_min_per_m,
-                config.east.c2_max_per_m, "1/m");
+  if (!(config.north.wind_max_mps > 0.0)) {
+    RequireInside("c2 = k_s / m (north)", nominal_model.k_s_kg_per_m / m,
+                  config.north.c2_min_per_m, config.north.c2_max_per_m, "1/m");
+  }
+  if (!(config.east.wind_max_mps > 0.0)) {
+    RequireInside("c2 = k_s / m (east)", nominal_model.k_s_kg_per_m / m, config.east.c2_min_per_m,
+                  config.east.c2_max_per_m, "1/m");
+  }
 
   Autopilot ap;
   ap.config_ = config;
@@ -230,7 +244,9 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
   st.estimates[kAltitude].theta_hat = Vec({nominal_model.k_u_kg_per_m / m});
   st.estimates[kAltitude].theta_u_hat = 1.0 / m;
   for (int ch : {kNorth, kEast}) {
-    st.estimates[ch].theta_hat = Vec({nominal_model.k_s_kg_per_m / m});
+    // The wind starts unknown (0); without the wind estimate c2 starts at the nominal k_s / m.
+    const bool wind = (ch == kNorth ? config.north : config.east).wind_max_mps > 0.0;
+    st.estimates[ch].theta_hat = Vec({wind ? 0.0 : nominal_model.k_s_kg_per_m / m});
     st.estimates[ch].theta_u_hat = 1.0 / m;
   }
   for (int ch = 0; ch < kChannelCount; ++ch) {
@@ -314,17 +330,45 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   // --- Position (3.62)-(3.74), errata 18: z2_dot = c1 (-T u2) + c2 (-Ndot|Ndot|) + Delta_N.
   // Only the end of the law needs g_u = -T, so N and E begin (and take their robust terms)
   // alongside the altitude channel: three independent tanh at once instead of two in a row.
+  // With the wind estimate (docs/autopilot.md "Wind in the model"): the drag on the
+  // air-relative velocity v - w_hat with c2_hat = k_s_nominal c1_hat is known given the
+  // estimates (f_known), theta = [w] enters through the drag's sensitivity
+  // d(-c2 g(v - w))/dw = 2 c2 |v - w| (g(x) = x |x|), floored, and Delta covers the
+  // linearisation remainder c2 w_tilde^2 and the error of c2.
   for (int ch : {kNorth, kEast}) {
     const int k = ch == kNorth ? 0 : 1;
+    const PositionChannelConfig& pc = ch == kNorth ? config_.north : config_.east;
     const double v = meas.v_N_mps(k);
     control::ArcChannelInput& a = in[ch];
     a.z1 = meas.p_N_m(k) - ref.p_d_N_m(k);
     a.z2 = v - ref.v_d_N_mps(k);
     a.xdd_d = ref.a_d_N_mps2(k);
-    a.f_known = 0.0;
-    a.phi_model(0) = -v * std::abs(v);
-    a.phi_adapt(0) = a.phi_model(0);
-    a.delta = (ch == kNorth ? config_.north : config_.east).delta_mps2;
+    if (pc.wind_max_mps > 0.0) {
+      if (pc.mass_error_cover > 0.0) {  // 1/m shared with the altitude channel (errata 18)
+        est[ch].theta_u_hat = std::clamp(est[kAltitude].theta_u_hat, cfg[ch].config.theta_u_min,
+                                         cfg[ch].config.theta_u_max);
+      }
+      const double c2_hat = model_.k_s_kg_per_m * est[ch].theta_u_hat;
+      const double v_air = v - est[ch].theta_hat(0);
+      const double cover = cfg[ch].config.robust_cover(0);
+      // The drag is compensated at the reference velocity, not the measured one: the rest,
+      // -c2 (g(v - w) - g(v_d - w)), opposes z2 (g is increasing), i.e. it is the air's own
+      // damping of the error, which compensating it at v would cancel (2 c2 |v - w| = 2.5 1/s
+      // at 7 m/s). Delta covers it: |g(a) - g(b)| <= (|a| + |b|) |a - b|.
+      const double v_ref_air = ref.v_d_N_mps(k) - est[ch].theta_hat(0);
+      a.f_known = -c2_hat * v_ref_air * std::abs(v_ref_air);
+      a.phi_model(0) = 0.0;
+      a.phi_adapt(0) = 2.0 * c2_hat * std::max(std::abs(v_air), pc.wind_sensitivity_floor_mps);
+      a.delta = pc.delta_mps2 +
+                c2_hat * (pc.drag_coefficient_cover * v_air * v_air +
+                          (1.0 + pc.drag_coefficient_cover) * cover * cover);
+      a.delta += c2_hat * (std::abs(v_air) + std::abs(v_ref_air)) * std::abs(a.z2);
+    } else {
+      a.f_known = 0.0;
+      a.phi_model(0) = -v * std::abs(v);
+      a.phi_adapt(0) = a.phi_model(0);
+      a.delta = pc.delta_mps2;
+    }
   }
   for (int ch : {kAltitude, kNorth, kEast}) {
     control::ArcChannelFixedBegin<1>(cfg[ch].config, est[ch], in[ch], &out[ch]);
@@ -339,6 +383,8 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   for (int ch : {kNorth, kEast}) {
     in[ch].g_u = -thrust_for_position;
     control::ArcChannelFixedEnd<1>(cfg[ch].config, est[ch], in[ch], &out[ch]);
+    const PositionChannelConfig& pc = ch == kNorth ? config_.north : config_.east;
+    if (pc.wind_max_mps > 0.0 && pc.mass_error_cover > 0.0) out[ch].theta_u_hat_dot = 0.0;
   }
   // --- The limits of the horizontal demand (docs/autopilot.md "At the tilt and thrust limits").
   // |(u2, u4)| is the sine of the tilt asked for. It is scaled, its direction kept, to the

@@ -84,6 +84,13 @@ void CheckPosition(const std::string& name, const PositionChannelConfig& c) {
   CheckRange(name + ".c2_min_per_m", c.c2_min_per_m, 0.0, 1e3, false, "1/m");
   CheckRange(name + ".c2_max_per_m", c.c2_max_per_m, c.c2_min_per_m, 1e3, false, "1/m");
   CheckRange(name + ".gamma_c2", c.gamma_c2, 0.0, 1e9, true, "-");
+  CheckRange(name + ".wind_max_mps", c.wind_max_mps, 0.0, 100.0, false, "m/s");
+  CheckRange(name + ".gamma_wind", c.gamma_wind, 0.0, 1e9, true, "-");
+  CheckRange(name + ".wind_error_cover_mps", c.wind_error_cover_mps, 0.0, 100.0, false, "m/s");
+  CheckRange(name + ".wind_sensitivity_floor_mps", c.wind_sensitivity_floor_mps, 0.0, 100.0, true,
+             "m/s");
+  CheckRange(name + ".drag_coefficient_cover", c.drag_coefficient_cover, 0.0, 1.0, false, "-");
+  CheckRange(name + ".mass_error_cover", c.mass_error_cover, 0.0, 0.9, false, "-");
 }
 
 }  // namespace

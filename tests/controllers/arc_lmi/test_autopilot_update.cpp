@@ -181,7 +181,7 @@ TEST(AutopilotLimits, AltitudeBeforePositionAtTheThrustLimit) {
   const vehicle::QuadrotorParams model = vehicle::IrisTable31();
   Autopilot ap = Autopilot::Build(DefaultAutopilotConfig(), model);
   const Measurement m = HoverMeasurement(model);
-  const Command c = ap.Update(m, HoldReference({20.0, 0.0, -40.0}), kDt);
+  const Command c = ap.Update(m, HoldReference({100.0, 0.0, -40.0}), kDt);
   ASSERT_TRUE(c.valid);
   const double max_thrust = 4.0 * model.k_t_ns2 * model.omega_max_radps * model.omega_max_radps;
   ASSERT_GT(c.thrust_newton, max_thrust);

@@ -91,7 +91,26 @@ struct PositionChannelConfig {
   double gamma_c1 = 2.0;       ///< [-] Gamma of c1
   double c2_min_per_m = 0.05;  ///< [1/m] lower bound of c2 = k_s / m
   double c2_max_per_m = 0.35;  ///< [1/m] upper bound of c2
-  double gamma_c2 = 2.0;       ///< [-] Gamma of c2
+  double gamma_c2 = 2.0;       ///< [-] Gamma of c2 (only without the wind estimate)
+  /// [m/s] the steady wind along this axis is adapted inside +-wind_max_mps and the drag taken
+  /// on the air-relative velocity, c2 = k_s_nominal c1_hat (docs/autopilot.md "Wind in the
+  /// model"); 0: the thesis's drag on the ground velocity with c2 adapted in [c2_min, c2_max].
+  double wind_max_mps = 12.0;
+  double gamma_wind = 20.0;  ///< [-] Gamma of the wind estimate
+  /// [m/s] the wind-estimate error the robust term covers (the wind's varying part): the
+  /// transient bound assumes |w - w_hat| <= it, not the whole +-wind_max_mps box.
+  double wind_error_cover_mps = 1.0;
+  /// [m/s] floor on the air speed in the wind's regressor 2 c2_hat max(|v - w_hat|, floor):
+  /// the drag's sensitivity to the wind vanishes at zero air speed, which would make
+  /// w_hat = v a rest point of the adaptation with the error not zero.
+  double wind_sensitivity_floor_mps = 1.0;
+  /// [-] relative error of c2 = k_s_nominal c1_hat that Delta covers (the package changes k_s
+  /// by 10 %, Table 3.2).
+  double drag_coefficient_cover = 0.2;
+  /// [-] with the wind estimate, 1/m is the altitude channel's estimate (errata 18: one
+  /// estimate, not three; gamma_c1 unused) and the robust term covers this relative error of
+  /// it instead of the [1/mass_max, 1/mass_min] box; 0: the channel adapts its own c1.
+  double mass_error_cover = 0.1;
   /// Add the -z1 term of standard backstepping to (3.70) (errata 18; the thesis omits it).
   bool backstepping_z1_term = true;
 };
