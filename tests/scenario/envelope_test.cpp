@@ -138,6 +138,24 @@ TEST(Envelope, SteadyWindLeavesNoSteadyErrorAfterTheStart) {
   }
 }
 
+// The shipped delivery (1 m/s from the north-west) in light Dryden turbulence (MIL-F-8785C
+// defaults), seeds 54 and 59 (the sweeps fly 1-50): 0.114 and 0.118 m with the drag on the
+// ground velocity (23 of seeds 1-50 above 0.10 m), 0.054 and 0.038 m with the wind adapted
+// (0 of 1-50 above 0.10 m).
+TEST(Envelope, DeliveryInLightTurbulenceWithinATenthOfAMetre) {
+  for (int seed : {54, 59}) {
+    SCOPED_TRACE("Dryden seed " + std::to_string(seed));
+    const std::vector<FlightResult> r = Fly(Replaced(
+        Scenario("package-delivery.yaml"), "constant: {speed_mps: 1.0, from_deg: 315}",
+        "constant: {speed_mps: 1.0, from_deg: 315}\n  turbulence: {model: dryden, seed: " +
+            std::to_string(seed) + "}"));
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_EQ(r[0].metrics.status, FlightStatus::kOk) << r[0].metrics.reason;
+    EXPECT_TRUE(r[0].metrics.completed) << r[0].metrics.reason;
+    EXPECT_LT(r[0].metrics.max_position_error_m, 0.10);
+  }
+}
+
 // A 7 m/s crosswind with the 0.5 kg package (35 deg of tilt holds station): the tilt went past
 // 90 deg at 9.7 s (the per-angle clip of (3.79) let the tilt reach 60 deg and turned the force;
 // the estimates adapted on torque and thrust never delivered). Now the tilt cap is on the total
