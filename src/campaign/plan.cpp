@@ -89,8 +89,16 @@ YAML::Node Draw(const Distribution& d, DrawStream s) {
   return {};
 }
 
+// Whether a key path goes below `controller.model` (controller.model.mass_kg).
+bool UnderControllerModel(const KeyPath& path) {
+  const auto& s = path.steps();
+  return s.size() > 2 && s[0].key == "controller" && s[1].key == "model" && !s[1].index;
+}
+
 // Writes the assignments and the controller into a copy of `base`, expanding a named vehicle
-// first when a key path goes under `vehicle.`.
+// first when a key path goes under `vehicle.`, and a named controller model (`controller.model:
+// iris`) when one goes under `controller.model.` (without a model nothing is expanded: the
+// model's mapping gives keys over the flown vehicle).
 YAML::Node Compose(const YAML::Node& base, const std::vector<Assignment>& assigned,
                    const std::string& controller) {
   YAML::Node tree = YAML::Clone(base);
@@ -103,6 +111,15 @@ YAML::Node Compose(const YAML::Node& base, const std::vector<Assignment>& assign
                                                          : config::NamedVehicleNames().front();
     if (const auto params = config::NamedVehicle(name))
       tree["vehicle"] = config::VehicleYaml(name, *params);
+  }
+  const bool under_model = std::any_of(assigned.begin(), assigned.end(),
+                                       [](const auto& a) { return UnderControllerModel(*a.path); });
+  const YAML::Node model =
+      under_model && view["controller"].IsMap() ? view["controller"]["model"] : YAML::Node();
+  if (model.IsDefined() && model.IsScalar()) {
+    const std::string name = model.Scalar();
+    if (const auto params = config::NamedVehicle(name))
+      tree["controller"]["model"] = config::VehicleYaml(name, *params);
   }
   for (const Assignment& a : assigned) {
     try {

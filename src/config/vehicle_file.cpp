@@ -82,23 +82,23 @@ Payload ReadPayload(const YamlView& node) {
   return payload;
 }
 
-}  // namespace
-
-VehicleFile ReadVehicle(const YamlView& node) {
-  std::vector<std::string> keys = {"name"};
-  for (const NumberField& f : NumberFields()) keys.emplace_back(f.key);
-  for (const char* k : {"drag_frame", "rotor_reaction_torque", "payload"}) keys.emplace_back(k);
-  RejectKeysWithoutUnit(node, keys);
-  node.CheckKeys(keys);
-  VehicleFile out;
-  out.name = node.String("name");
-  QuadrotorParams& p = out.params;
-  for (const NumberField& f : NumberFields()) p.*f.member = node.Double(f.key, f.range);
+// The number keys and the modelling options of `node` over `p` (each key optional when
+// `base_given`, else the numbers required), then the relations between the fields.
+void ReadParams(const YamlView& node, bool base_given, QuadrotorParams& p,
+                const std::vector<std::pair<const char*, std::vector<double*>>>& factors = {}) {
+  for (const NumberField& f : NumberFields()) {
+    p.*f.member =
+        base_given ? node.Double(f.key, p.*f.member, f.range) : node.Double(f.key, f.range);
+  }
   if (const auto frame = node.OptionalChild("drag_frame")) {
     p.drag_frame =
         frame->AsEnum({"inertial", "body"}) == "body" ? DragFrame::kBody : DragFrame::kInertial;
   }
-  p.rotor_reaction_torque = node.Bool("rotor_reaction_torque", false);
+  p.rotor_reaction_torque = node.Bool("rotor_reaction_torque", p.rotor_reaction_torque);
+  for (const auto& [key, members] : factors) {
+    const double factor = node.Double(key, 1.0, {0.0, 10.0, true, false, ""});
+    for (double* m : members) *m *= factor;
+  }
 
   // Relations between fields (inertia positive definite and physical, omega_min < omega_max):
   // report them at the key they concern.
@@ -113,6 +113,25 @@ VehicleFile ReadVehicle(const YamlView& node) {
     }
     throw node.Error(what);
   }
+}
+
+std::vector<std::string> VehicleKeys() {
+  std::vector<std::string> keys = {"name"};
+  for (const NumberField& f : NumberFields()) keys.emplace_back(f.key);
+  for (const char* k : {"drag_frame", "rotor_reaction_torque"}) keys.emplace_back(k);
+  return keys;
+}
+
+}  // namespace
+
+VehicleFile ReadVehicle(const YamlView& node) {
+  std::vector<std::string> keys = VehicleKeys();
+  keys.emplace_back("payload");
+  RejectKeysWithoutUnit(node, keys);
+  node.CheckKeys(keys);
+  VehicleFile out;
+  out.name = node.String("name");
+  ReadParams(node, false, out.params);
 
   if (const auto payload = node.OptionalChild("payload")) {
     out.payload = ReadPayload(*payload);
@@ -123,6 +142,20 @@ VehicleFile ReadVehicle(const YamlView& node) {
     }
   }
   return out;
+}
+
+QuadrotorParams ReadVehicleOver(const YamlView& node, const QuadrotorParams& base) {
+  std::vector<std::string> keys = VehicleKeys();
+  for (const char* k : {"mass_factor", "inertia_factor", "drag_factor"}) keys.emplace_back(k);
+  RejectKeysWithoutUnit(node, keys);
+  node.CheckKeys(keys);
+  (void)node.String("name", "");
+  QuadrotorParams p = base;
+  ReadParams(node, true, p,
+             {{"mass_factor", {&p.mass_kg}},
+              {"inertia_factor", {&p.ixx_kgm2, &p.iyy_kgm2, &p.izz_kgm2, &p.ixz_kgm2}},
+              {"drag_factor", {&p.k_s_kg_per_m, &p.k_u_kg_per_m}}});
+  return p;
 }
 
 VehicleFile LoadVehicleFile(const std::filesystem::path& path) {

@@ -44,7 +44,8 @@ const controllers::ControllerEntry& ReadControllerName(const YamlView& v) {
 // of numbers, each checked against the first listed schema that has it.
 controllers::DesignValues ReadDesignValues(
     const YamlView& c, const std::vector<const controllers::ControllerEntry*>& listed) {
-  std::vector<std::string> sections = {"type"};
+  // "type" and "model" are read elsewhere: the sections of design values follow them.
+  std::vector<std::string> sections = {"type", "model"};
   for (const controllers::ControllerEntry* e : listed) {
     for (const controllers::DesignValueSpec& v : e->design_values) {
       if (std::find(sections.begin(), sections.end(), v.section) == sections.end())
@@ -53,7 +54,7 @@ controllers::DesignValues ReadDesignValues(
   }
   c.CheckKeys(sections);
   controllers::DesignValues values;
-  for (std::size_t i = 1; i < sections.size(); ++i) {
+  for (std::size_t i = 2; i < sections.size(); ++i) {
     const std::optional<YamlView> section = c.OptionalChild(sections[i]);
     if (!section) continue;
     section->RequireMap();
@@ -110,8 +111,9 @@ namespace {
 std::pair<std::vector<std::string>, controllers::DesignValues> ReadController(const YamlView& c) {
   c.RequireMap();
   std::vector<const controllers::ControllerEntry*> listed;
-  const YamlView type = c.Child("type");
-  if (type.node().IsSequence()) {
+  if (!c.Has("type")) {
+    listed.push_back(&controllers::Registry().front());  // `controller: {model: ...}` alone
+  } else if (const YamlView type = c.Child("type"); type.node().IsSequence()) {
     for (const YamlView& t : type.Elements()) {
       const controllers::ControllerEntry* e = &ReadControllerName(t);
       if (std::find(listed.begin(), listed.end(), e) != listed.end())
@@ -143,6 +145,14 @@ vehicle::QuadrotorParams ReadVehicleEntry(const YamlView& v,
   VehicleFile f = ReadVehicle(v);
   payload = f.payload;
   return f.params;
+}
+
+// controller.model: a named vehicle, or a mapping of vehicle-file keys and factors over the
+// flown vehicle without its payload (config::ReadVehicleOver).
+vehicle::QuadrotorParams ReadControllerModel(const YamlView& m,
+                                             const vehicle::QuadrotorParams& flown) {
+  if (m.node().IsScalar()) return *NamedVehicle(m.AsEnum(NamedVehicleNames()));
+  return ReadVehicleOver(m, flown);
 }
 
 vehicle::Payload ReadPayload(const YamlView& p) {
@@ -227,8 +237,13 @@ MissionFile ReadMissionFile(const YamlView& root) {
   std::optional<vehicle::Payload> vehicle_payload;
   c.plant = root.Has("vehicle") ? ReadVehicleEntry(root.Child("vehicle"), vehicle_payload)
                                 : *NamedVehicle(NamedVehicleNames().front());
-  // The controller's model is the bare vehicle: the estimates start without the package.
+  // The controller's model: by default the flown vehicle without the package (the estimates
+  // start without it); `controller.model` replaces it.
   c.controller_model = c.plant;
+  if (auto ctl = root.OptionalChild("controller")) {
+    if (ctl->node().IsMap() && ctl->Has("model"))
+      c.controller_model = ReadControllerModel(ctl->Child("model"), c.plant);
+  }
   c.payload = vehicle_payload;
   if (auto p = root.OptionalChild("payload")) c.payload = ReadPayload(*p);
   if (auto w = root.OptionalChild("wind")) c.wind = ParseWindSection(*w);

@@ -7,4 +7,5 @@ add_library(arclmi_runner STATIC
 target_include_directories(arclmi_runner PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arclmi_runner
   PUBLIC arclmi_scenario arclmi_report nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE arclmi_warnings)
+  # summary.json states the controller's model as the keys of a vehicle file (VehicleYaml)
+  PRIVATE arclmi_config arclmi_warnings)

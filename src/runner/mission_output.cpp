@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "arclmi/config/vehicle_file.hpp"
 #include "arclmi/report/gnuplot.hpp"
 #include "arclmi/report/html_report.hpp"
 #include "arclmi/report/output_directory.hpp"
@@ -18,6 +19,24 @@ namespace fs = std::filesystem;
 
 nlohmann::json NumberOrNull(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+// The controller's model as summary.json states it: the keys of a vehicle file (without the
+// name), numbers as numbers. Its rotor limits are the plant's (MakeController).
+nlohmann::json ModelJson(const vehicle::QuadrotorParams& model) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& kv : config::VehicleYaml("model", model)) {
+    const std::string key = kv.first.Scalar(), text = kv.second.Scalar();
+    if (key == "name") continue;
+    if (key == "drag_frame") {
+      out[key] = text;
+    } else if (key == "rotor_reaction_torque") {
+      out[key] = text == "true";
+    } else {
+      out[key] = std::stod(text);
+    }
+  }
+  return out;
 }
 
 std::string LateKey(double start_s) {
@@ -326,6 +345,9 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   };
   j["mission"] = f.config.name;
   j["controller"] = f.config.controller;
+  // What the controller was designed for (controller.model; by default the flown vehicle
+  // without the payload), with the plant's rotor limits as the controller is given them.
+  j["controller_model"] = ModelJson(ControllerModel(f.config));
   metric("max_position_error_m", m.max_position_error_m);
   metric("rms_position_error_m", m.rms_position_error_m);
   metric("max_altitude_error_m", m.max_altitude_error_m);

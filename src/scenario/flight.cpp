@@ -306,11 +306,16 @@ std::vector<std::string> EstimationLogColumns() {
           "gps_rejected"};
 }
 
-std::unique_ptr<controllers::FlightController> MakeController(const FlightConfig& config) {
+vehicle::QuadrotorParams ControllerModel(const FlightConfig& config) {
   // The controller knows the plant's rotor limits: it allocates where the motors clamp.
   vehicle::QuadrotorParams model = config.controller_model;
   model.omega_min_radps = config.plant.omega_min_radps;
   model.omega_max_radps = config.plant.omega_max_radps;
+  return model;
+}
+
+std::unique_ptr<controllers::FlightController> MakeController(const FlightConfig& config) {
+  const vehicle::QuadrotorParams model = ControllerModel(config);
   const double period_s =
       sim::LoopTiming::FromRates(config.plant_dt_s, config.controller_rate_hz).ControlPeriodS();
   return controllers::RequireController(config.controller)

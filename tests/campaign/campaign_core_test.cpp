@@ -26,6 +26,7 @@
 #include "arclmi/controllers/registry.hpp"
 #include "arclmi/controllers/registry.hpp"
 #include "arclmi/runner/mission_runs.hpp"
+#include "arclmi/vehicle/quadrotor_params.hpp"
 
 namespace arclmi::campaign {
 namespace {
@@ -270,6 +271,48 @@ TEST(CampaignPlan, MissionTreeReadsBackAsTheSameFlight) {
     j->erase("cpu_time_s");
   }
   EXPECT_EQ(ja, jb);
+}
+
+// controller.model.* key paths (the controller's own model, docs/missions.md): without a model
+// they give keys over the flown vehicle; a named model is expanded first; each is validated
+// by the mission-file parser and located in the campaign file.
+TEST(CampaignPlan, ControllerModelKeyPathsSetTheModelNotTheVehicle) {
+  const std::string head = "campaign:\n  mission: package-delivery\n  seed: 1\n  runs: 1\n";
+  const CampaignPlan plan = Plan(head +
+                                 "  grid:\n    controller.model.mass_kg: [1.0, 1.6]\n"
+                                 "    controller.model.drag_factor: [0.7, 1.3]\n");
+  ASSERT_EQ(plan.run_count(), 4u);
+  const scenario::FlightConfig f = plan.Flight(plan.Values(3));
+  EXPECT_EQ(f.controller_model.mass_kg, 1.6);
+  EXPECT_EQ(f.controller_model.k_s_kg_per_m, 0.25 * 1.3);
+  EXPECT_EQ(f.plant.mass_kg, vehicle::IrisTable31().mass_kg);  // the flown vehicle unchanged
+  EXPECT_EQ(f.plant.k_s_kg_per_m, 0.25);
+  EXPECT_EQ(f.controller_model.ixx_kgm2, f.plant.ixx_kgm2);
+
+  // A named model (controller.model: iris) is expanded before a key is written under it.
+  const BaseMission named{"m.yaml", "m",
+                          "vehicle: {name: v, mass_kg: 1.0, g_mps2: 9.81, ixx_kgm2: 4.856e-3, "
+                          "iyy_kgm2: 4.856e-3, izz_kgm2: 8.801e-3, ixz_kgm2: 2.428e-4, "
+                          "i_r_kgm2: 8.801e-5, k_t_ns2: 1.733e-5, b_nms2: 1.140e-7, "
+                          "l_phi_f_m: 0.222, l_phi_b_m: 0.206, l_theta_f_m: 0.130, "
+                          "l_theta_b_m: 0.136, k_s_kg_per_m: 0.2, k_u_kg_per_m: 0.25, "
+                          "k_m_per_s: 20, omega_min_radps: 0, omega_max_radps: 750}\n"
+                          "controller: {model: iris}\n"
+                          "waypoints:\n  - {n_m: 1, e_m: 0, h_m: 10}\n"};
+  const CampaignPlan p2 = Plan(head + "  grid:\n    controller.model.inertia_factor: [1.3]\n", named);
+  const scenario::FlightConfig g = p2.Flight(p2.Values(0));
+  EXPECT_EQ(g.controller_model.mass_kg, vehicle::IrisTable31().mass_kg);  // iris's, not v's
+  EXPECT_EQ(g.controller_model.k_s_kg_per_m, 0.25);
+  EXPECT_EQ(g.controller_model.ixx_kgm2, vehicle::IrisTable31().ixx_kgm2 * 1.3);
+  EXPECT_EQ(g.plant.mass_kg, 1.0);
+
+  // Validated like every key path: located at the value, with the parser's words.
+  std::string e = ErrorOf(head + "  grid:\n    controller.model.mas_kg: [1.0]\n");
+  EXPECT_NE(e.find("c.yaml:6:31"), std::string::npos) << e;
+  EXPECT_NE(e.find("mass_kg"), std::string::npos) << e;
+  e = ErrorOf(head + "  vary:\n    controller.model.mass_factor: {uniform: [0.5, 11]}\n");
+  EXPECT_NE(e.find("controller.model.mass_factor"), std::string::npos) << e;
+  EXPECT_NE(e.find("0 < value <= 10"), std::string::npos) << e;
 }
 
 TEST(CampaignPlan, BuiltInMissionsHaveTheirFiles) {

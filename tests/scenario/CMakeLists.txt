@@ -19,3 +19,6 @@ arclmi_add_test(sensors_in_loop_test SOURCES sensors_in_loop_test.cpp LIBS arclm
 arclmi_add_test(baseline_missions_test SOURCES baseline_missions_test.cpp
   LIBS arclmi_mission_file)
 arclmi_add_test(envelope_test SOURCES envelope_test.cpp LIBS arclmi_mission_file)
+# The controller's own model (controller.model) and flights with the model off the vehicle.
+arclmi_add_test(controller_model_test SOURCES controller_model_test.cpp
+  LIBS arclmi_runner arclmi_mission_file)

@@ -38,6 +38,13 @@ struct VehicleFile {
 /// Reads a vehicle from a mapping node (e.g. the `vehicle:` section of a scenario).
 /// Throws ConfigError.
 [[nodiscard]] VehicleFile ReadVehicle(const YamlView& node);
+/// Reads a controller's model (a mission file's `controller.model:` mapping): the keys of a
+/// vehicle file, every one optional, over `base` (the flown vehicle without its payload), and
+/// the factors `mass_factor` (mass_kg), `inertia_factor` (ixx, iyy, izz, ixz: the body's, not the
+/// rotors' i_r) and `drag_factor` (k_s, k_u), each in (0, 10], applied after the keys. No
+/// payload, no name required. Validated like a vehicle. Throws ConfigError.
+[[nodiscard]] vehicle::QuadrotorParams ReadVehicleOver(const YamlView& node,
+                                                       const vehicle::QuadrotorParams& base);
 /// Loads and reads a vehicle file. Throws ConfigError (also for a missing or unreadable file).
 [[nodiscard]] VehicleFile LoadVehicleFile(const std::filesystem::path& path);
 

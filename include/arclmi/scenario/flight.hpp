@@ -61,8 +61,10 @@ struct FlightConfig {
   std::string name;                         ///< mission name, for reports
   vehicle::QuadrotorParams plant;           ///< base plant parameters (Table 3.1 + rotor limits)
   std::optional<vehicle::Payload> payload;  ///< carried from t = 0 (none: bare vehicle)
-  /// Controller model: the estimates start from it (Table 3.1, bare: m_hat = 1.282 kg). Its rotor
-  /// limits are overwritten with the plant's so the autopilot clamps where the motors do.
+  /// The controller's model (mission files: `controller.model`, by default the flown vehicle
+  /// without the payload): every controller is built for it, not for the plant, and the
+  /// estimates start from it (Table 3.1, bare: m_hat = 1.282 kg). Its rotor limits are replaced
+  /// by the plant's (ControllerModel()) so the controller allocates where the motors clamp.
   vehicle::QuadrotorParams controller_model;
   /// The controller: a registered name (controllers/registry.hpp).
   std::string controller = "arc-lmi";
@@ -234,6 +236,10 @@ struct FlightResult {
 using FlightMonitor = std::function<bool(double t_s)>;
 /// [s] simulated time between two FlightMonitor calls.
 inline constexpr double kFlightMonitorPeriodS = 0.05;
+
+/// The model a flight's controller is built for: config.controller_model with the plant's rotor
+/// limits (the controller allocates where the motors clamp).
+[[nodiscard]] vehicle::QuadrotorParams ControllerModel(const FlightConfig& config);
 
 /// The controller of a flight: the registry's factory for config.controller with the controller
 /// model (its rotor limits the plant's), config.design_values and the controller period. Throws
