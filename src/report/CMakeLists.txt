@@ -8,6 +8,7 @@ add_library(arclmi_report
   html_page.cpp
   report_columns.cpp
   report_scene.cpp
+  plot_data.cpp
   report_figures.cpp
   report_tables.cpp
   html_report.cpp

@@ -306,7 +306,7 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
   o << "<section id=\"columns\"><h2>Columns</h2><details open><summary class=\"note\">every column "
        "of log.csv</summary>"
     << ColumnStatsTable(log, c) << "</details></section>\n";
-  o << FiguresScript(figs.figures) << "</body></html>\n";
+  o << FiguresScript(figs.figures, c.t) << "</body></html>\n";
   return o.str();
 }
 

@@ -8,6 +8,7 @@
 
 #include "arclmi/report/html_report.hpp"
 #include "html_page.hpp"
+#include "plot_data.hpp"
 
 namespace arclmi::report::internal {
 namespace {
@@ -20,15 +21,6 @@ double Round7(double v) {
   double out = v;
   std::from_chars(buf, r.ptr, out);
   return out;
-}
-
-json Values(const std::vector<double>& v, const std::vector<std::size_t>& idx) {
-  json a = json::array();
-  for (std::size_t i : idx) {
-    const double x = v[i];
-    a.push_back(std::isfinite(x) ? json(Round7(x)) : json(nullptr));  // null: a gap in the line
-  }
-  return a;
 }
 
 const char* kLimitColor = "#d62728";
@@ -68,14 +60,12 @@ void PanelTraces(Figure& f, const Panel& panel, const std::string& sfx,
                  const std::vector<double>& t, std::size_t max_points) {
   for (const auto& tr : panel.traces) {
     const auto idx = MinMaxDecimate(tr.y, max_points);
-    f.data.push_back({{"type", "scatter"},
-                      {"mode", "lines"},
-                      {"name", tr.label},
-                      {"x", Values(t, idx)},
-                      {"y", Values(tr.y, idx)},
-                      {"xaxis", "x" + sfx},
-                      {"yaxis", "y" + sfx},
-                      {"line", Line(tr.style)}});
+    json trace = {{"type", "scatter"},          {"mode", "lines"},    {"name", tr.label},
+                  {"y", TypedArray(tr.y, idx)}, {"xaxis", "x" + sfx}, {"yaxis", "y" + sfx},
+                  {"line", Line(tr.style)}};
+    // x: the shared time column at the kept rows (every row if the trace keeps them all).
+    if (idx.size() != t.size()) trace["x_row_steps"] = RowSteps(idx);
+    f.data.push_back(std::move(trace));
   }
 }
 
@@ -211,11 +201,25 @@ std::vector<std::size_t> PathIndices(const std::vector<double>& a, const std::ve
   return std::vector<std::size_t>(s.begin(), s.end());
 }
 
+// The smallest box holding every point the scene draws (x = E, y = N, z = h).
+struct Bounds {
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  void Add(double x, double y, double z) {
+    const double p[3] = {x, y, z};
+    for (int a = 0; a < 3; ++a) {
+      if (!std::isfinite(p[a])) continue;
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  }
+};
+
 json PathLine(const char* name, const std::vector<double>& n, const std::vector<double>& e,
-              const std::vector<double>& h, std::size_t max_points, json line) {
+              const std::vector<double>& h, std::size_t max_points, json line, Bounds& bounds) {
   const auto idx = PathIndices(n, e, h, max_points);
-  return {{"type", "scatter3d"},    {"mode", "lines"},     {"name", name},
-          {"x", Values(e, idx)},    {"y", Values(n, idx)}, {"z", Values(h, idx)},
+  for (std::size_t i : idx) bounds.Add(e[i], n[i], h[i]);
+  return {{"type", "scatter3d"},     {"mode", "lines"},         {"name", name},
+          {"x", TypedArray(e, idx)}, {"y", TypedArray(n, idx)}, {"z", TypedArray(h, idx)},
           {"line", std::move(line)}};
 }
 
@@ -258,18 +262,21 @@ void ReleaseTraces(Figure& f, const std::vector<Marker>& releases) {
 
 // Equal scale on every axis, except that an axis the path barely uses (a climb straight up, a
 // flight along one line) still gets a third of the widest span, so the scene never collapses.
-void SceneLayout(Figure& f) {
-  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  const char* names[3] = {"x", "y", "z"};
+void SceneLayout(Figure& f, Bounds bounds) {
+  // The scene's markers and shapes are plain JSON arrays.
   for (const auto& tr : f.data) {
-    for (int a = 0; a < 3; ++a) {
-      for (const auto& v : tr[names[a]]) {
-        if (!v.is_number()) continue;
-        lo[a] = std::min(lo[a], v.get<double>());
-        hi[a] = std::max(hi[a], v.get<double>());
-      }
+    if (!tr["x"].is_array()) continue;
+    for (std::size_t k = 0; k < tr["x"].size(); ++k) {
+      const auto at = [&](const char* axis) {
+        const json& v = tr[axis][k];
+        return v.is_number() ? v.get<double>() : std::nan("");
+      };
+      bounds.Add(at("x"), at("y"), at("z"));
     }
   }
+  double* lo = bounds.lo;
+  double* hi = bounds.hi;
+  const char* names[3] = {"x", "y", "z"};
   double span[3], widest = 0;
   for (int a = 0; a < 3; ++a) {
     if (lo[a] > hi[a]) lo[a] = hi[a] = 0;
@@ -302,10 +309,33 @@ void SceneLayout(Figure& f) {
         {"camera", {{"eye", {{"x", -1.0}, {"y", -1.2}, {"z", 0.65}}}}}}}};
 }
 
+// Decodes the time column and puts it under every time-series trace (at the rows given by the
+// steps between them, or every row) before Plotly draws; Plotly decodes the other typed arrays.
 constexpr const char* kRenderJs = R"js(
 (function () {
   var root = document.documentElement;
   var figures = JSON.parse(document.getElementById('arclmi-figures').textContent);
+  var types = {u1: Uint8Array, u2: Uint16Array, u4: Uint32Array, f4: Float32Array,
+               f8: Float64Array};
+  function decode(spec) {
+    var text = atob(spec.bdata), bytes = new Uint8Array(text.length);
+    for (var i = 0; i < text.length; ++i) bytes[i] = text.charCodeAt(i);
+    return new types[spec.dtype](bytes.buffer);
+  }
+  var t = decode(JSON.parse(document.getElementById('arclmi-time').textContent));
+  figures.forEach(function (f) {
+    f.data.forEach(function (trace) {
+      if (trace.type !== 'scatter') return;
+      if (trace.x_row_steps) {
+        var steps = decode(trace.x_row_steps), x = new t.constructor(steps.length), row = 0;
+        for (var k = 0; k < steps.length; ++k) { row += steps[k]; x[k] = t[row]; }
+        trace.x = x;
+        delete trace.x_row_steps;
+      } else {
+        trace.x = t;
+      }
+    });
+  });
   var config = {responsive: true, displaylogo: false,
                 toImageButtonOptions: {format: 'png', scale: 2}};
   Promise.all(figures.map(function (f) {
@@ -328,26 +358,30 @@ Figure PathFigure(const PositionSeries& actual, const PositionSeries& desired,
   const auto h = *HeightSeries(actual);
   const auto& n = actual.at('n');
   const auto& e = actual.at('e');
-  f.data.push_back(PathLine("actual", n, e, h, max_points, {{"width", 5}, {"color", "#1f77b4"}}));
+  Bounds bounds;
+  f.data.push_back(
+      PathLine("actual", n, e, h, max_points, {{"width", 5}, {"color", "#1f77b4"}}, bounds));
   if (desired.count('n') != 0 && desired.count('e') != 0 && HeightSeries(desired)) {
     f.data.push_back(PathLine("desired", desired.at('n'), desired.at('e'), *HeightSeries(desired),
-                              max_points, {{"width", 3}, {"color", "#222222"}, {"dash", "dash"}}));
+                              max_points, {{"width", 3}, {"color", "#222222"}, {"dash", "dash"}},
+                              bounds));
   }
   EndMarkers(f, n, e, h, scene.status);
   if (!scene.waypoints.empty())
     f.data.push_back(Markers3d(scene.waypoints, "waypoints", "diamond-open", "#9467bd", 6, true));
   ReleaseTraces(f, scene.releases);
   if (scene.building) f.data.push_back(Box3d(*scene.building));
-  SceneLayout(f);
+  SceneLayout(f, bounds);
   return f;
 }
 
-std::string FiguresScript(const std::vector<Figure>& figures) {
+std::string FiguresScript(const std::vector<Figure>& figures, const std::vector<double>& t) {
   json figs = json::array();
   for (const auto& f : figures)
     figs.push_back({{"id", f.id}, {"data", f.data}, {"layout", f.layout}});
-  return "<script type=\"application/json\" id=\"arclmi-figures\">" + ScriptSafe(figs.dump()) +
-         "</script>\n<script>" + kRenderJs + "</script>\n";
+  return "<script type=\"application/json\" id=\"arclmi-time\">" + TypedArray(t).dump() +
+         "</script>\n<script type=\"application/json\" id=\"arclmi-figures\">" +
+         ScriptSafe(figs.dump()) + "</script>\n<script>" + kRenderJs + "</script>\n";
 }
 
 }  // namespace arclmi::report::internal

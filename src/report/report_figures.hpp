@@ -44,8 +44,11 @@ struct PathScene {
 [[nodiscard]] Figure PathFigure(const PositionSeries& actual, const PositionSeries& desired,
                                 const PathScene& scene, std::size_t max_points);
 
-/// The figures as the page's data element and the script that draws them (it sets the root's
-/// data-plots-rendered to their count, or data-plot-error).
-[[nodiscard]] std::string FiguresScript(const std::vector<Figure>& figures);
+/// The figures and the time column `t` they share as the page's data elements, and the script that
+/// draws them (it sets the root's data-plots-rendered to their count, or data-plot-error).
+/// A time-series trace has no x of its own: its x is `t` at the rows `x_row_steps` gives
+/// (plot_data.hpp RowSteps), or every row of `t` if it has no x_row_steps.
+[[nodiscard]] std::string FiguresScript(const std::vector<Figure>& figures,
+                                        const std::vector<double>& t);
 
 }  // namespace arclmi::report::internal

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,18 +19,20 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <boost/archive/iterators/binary_from_base64.hpp>
+#include <boost/archive/iterators/transform_width.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../support/render_check.hpp"
 #include "arclmi/report/html_report.hpp"
 #include "arclmi/report/output_directory.hpp"
 #include "arclmi/report/time_series_log.hpp"
-#include "../support/render_check.hpp"
 
 namespace fs = std::filesystem;
 using arclmi::report::MinMaxDecimate;
 using arclmi::report::TimeSeriesLog;
-using nlohmann::json;
 using arclmi::testing::RenderInChromium;
+using nlohmann::json;
 
 namespace {
 
@@ -165,13 +169,81 @@ TimeSeriesLog ManipulatorLog() {
   return log;
 }
 
-json FiguresOf(const std::string& html) {
-  const std::string open = "<script type=\"application/json\" id=\"arclmi-figures\">";
+// The JSON of the page's data element `id`; null if the page has none.
+json ScriptJson(const std::string& html, const std::string& id) {
+  const std::string open = "<script type=\"application/json\" id=\"" + id + "\">";
   const auto a = html.find(open);
-  EXPECT_NE(a, std::string::npos);
-  if (a == std::string::npos) return json::array();
+  if (a == std::string::npos) return nullptr;
   const auto b = html.find("</script>", a);
   return json::parse(html.substr(a + open.size(), b - a - open.size()));
+}
+
+// A Plotly typed array {dtype, bdata} decoded here, independently of the report's encoder (base64
+// by Boost, the bytes little-endian); NaN as null. Throws on a dtype the report does not write.
+std::vector<double> DecodeTypedArray(const json& spec) {
+  namespace it = boost::archive::iterators;
+  using Decoder = it::transform_width<it::binary_from_base64<std::string::const_iterator>, 8, 6>;
+  std::string text = spec.at("bdata").get<std::string>();
+  const std::size_t pad = text.size() - text.find_last_not_of('=') - 1;
+  text.resize(text.size() - pad);
+  std::string bytes(Decoder(text.begin()), Decoder(text.end()));
+  const std::string dtype = spec.at("dtype");
+  const std::size_t width = dtype == "f8"                    ? 8
+                            : dtype == "f4" || dtype == "u4" ? 4
+                            : dtype == "u2"                  ? 2
+                            : dtype == "u1"                  ? 1
+                                                             : 0;
+  if (width == 0) throw std::runtime_error("unexpected dtype " + dtype);
+  EXPECT_EQ(bytes.size() % width, 0u) << dtype;
+  std::vector<double> out(bytes.size() / width);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    std::uint64_t u = 0;
+    for (std::size_t b = 0; b < width; ++b)
+      u |= std::uint64_t{static_cast<unsigned char>(bytes[k * width + b])} << (8 * b);
+    if (dtype == "f8") out[k] = std::bit_cast<double>(u);
+    if (dtype == "f4") out[k] = std::bit_cast<float>(static_cast<std::uint32_t>(u));
+    if (dtype[0] == 'u') out[k] = static_cast<double>(u);
+  }
+  return out;
+}
+
+json AsJsonArray(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(std::isnan(x) ? json(nullptr) : json(x));
+  return a;
+}
+
+// The page's figures with every typed array decoded into a plain JSON array, and each time-series
+// trace's x looked up in the shared time column (at the rows its steps give, or every row), as the
+// page's script does before Plotly draws. Each trace also gets "rows": the log.csv rows it shows.
+json FiguresOf(const std::string& html) {
+  json figs = ScriptJson(html, "arclmi-figures");
+  EXPECT_FALSE(figs.is_null());
+  if (figs.is_null()) return json::array();
+  const json time = ScriptJson(html, "arclmi-time");
+  const std::vector<double> t = time.is_null() ? std::vector<double>{} : DecodeTypedArray(time);
+  for (auto& f : figs) {
+    for (auto& tr : f["data"]) {
+      for (const char* axis : {"x", "y", "z"}) {
+        if (tr.contains(axis) && tr[axis].is_object())
+          tr[axis] = AsJsonArray(DecodeTypedArray(tr[axis]));
+      }
+      if (tr["type"] != "scatter" || tr.contains("x")) continue;
+      std::vector<std::size_t> rows(t.size());
+      for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
+      if (tr.contains("x_row_steps")) {
+        rows.clear();
+        std::size_t row = 0;
+        for (double step : DecodeTypedArray(tr["x_row_steps"]))
+          rows.push_back(row += static_cast<std::size_t>(step));
+        tr.erase("x_row_steps");
+      }
+      tr["x"] = json::array();
+      for (std::size_t r : rows) tr["x"].push_back(t.at(r));
+      tr["rows"] = rows;
+    }
+  }
+  return figs;
 }
 
 const json* FigureById(const json& figs, const std::string& id) {
@@ -448,6 +520,56 @@ TEST(HtmlReport, CrashedRunShowsItsStatusAndStillRenders) {
       << "NaN is written as null (a gap), not as invalid JSON";
 }
 
+TEST(HtmlReport, TracesAreTypedArraysOfTheLoggedValuesAtTheirRows) {
+  const TimeSeriesLog log = QuadrotorLog();
+  const std::string html = arclmi::report::RenderHtmlReport(log, nullptr, nullptr);
+  const json raw = ScriptJson(html, "arclmi-figures");
+  const json figs = FiguresOf(html);
+  std::size_t checked = 0;
+  for (const char* name : {"omega_1_radps", "n_m", "mass_hat_kg", "phi_cmd_rad", "battery_soc"}) {
+    const json* tr = TraceByName(raw, name);
+    ASSERT_NE(tr, nullptr) << name;
+    EXPECT_EQ(tr->at("y").value("dtype", ""), "f4") << name << ": float32 keeps these columns";
+    EXPECT_FALSE(tr->contains("x")) << "x is the shared time column";
+    const json* decoded = TraceByName(figs, name);
+    const std::vector<double> y = log.Column(name);
+    const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
+    const double tolerance = arclmi::report::kF4RangeTolerance * (*hi - *lo);
+    ASSERT_EQ(decoded->at("rows").size(), decoded->at("y").size()) << name;
+    ASSERT_EQ(decoded->at("x").size(), decoded->at("y").size()) << name;
+    for (std::size_t k = 0; k < decoded->at("y").size(); ++k) {
+      const std::size_t row = decoded->at("rows")[k];
+      EXPECT_NEAR(decoded->at("y")[k].get<double>(), y[row], tolerance) << name << " row " << row;
+      EXPECT_NEAR(decoded->at("x")[k].get<double>(), log.Row(row)[0], 60.0 * 1e-6) << name;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 5u);
+  // A decimated trace gives its rows as steps; a short one shares every row of the time column.
+  EXPECT_TRUE(TraceByName(raw, "omega_1_radps")->contains("x_row_steps"));
+  const json manip = ScriptJson(
+      arclmi::report::RenderHtmlReport(ManipulatorLog(), nullptr, nullptr), "arclmi-figures");
+  EXPECT_FALSE(TraceByName(manip, "z1_rad")->contains("x_row_steps")) << "2001 rows, all drawn";
+}
+
+TEST(HtmlReport, AColumnFloat32WouldBlurIsStoredAsFloat64) {
+  // 1e6 Hz + 1 mHz wiggles: float32's step at 1e6 is 0.0625, more than the whole range.
+  TimeSeriesLog log({"t_s", "carrier_Hz", "level_m"});
+  for (int i = 0; i < 300; ++i) {
+    log.Append({0.01 * i, 1e6 + 1e-3 * std::sin(0.1 * i), std::cos(0.1 * i)});
+  }
+  const std::string html = arclmi::report::RenderHtmlReport(log, nullptr, nullptr);
+  const json raw = ScriptJson(html, "arclmi-figures");
+  EXPECT_EQ(TraceByName(raw, "carrier_Hz")->at("y").value("dtype", ""), "f8");
+  EXPECT_EQ(TraceByName(raw, "level_m")->at("y").value("dtype", ""), "f4");
+  const json figs = FiguresOf(html);
+  const json* carrier = TraceByName(figs, "carrier_Hz");
+  const std::vector<double> want = log.Column("carrier_Hz");
+  ASSERT_EQ(carrier->at("y").size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i)
+    EXPECT_EQ(carrier->at("y")[i].get<double>(), want[i]) << "f8 is exact, row " << i;
+}
+
 TEST(HtmlReport, ReadsTheMissionRunnersWaypointAndEventFiles) {
   // As `arclmi run package-delivery` writes them: waypoints.csv, events.csv (with strings), and the
   // release time also in summary.json (it must give one marker, not two).
@@ -612,8 +734,11 @@ namespace {
 // A comparison directory as `arclmi compare --seeds 1,7` writes it: no log.csv of its own,
 // comparison.json (scenario/comparison.hpp's format) and one directory per seed with a log.
 json ComparisonTable() {
-  json metric = {{"key", "max_position_error_m"}, {"label", "max |xi_e|"}, {"unit", "m"},
-                 {"lower_is_better", true}, {"ranked", true}};
+  json metric = {{"key", "max_position_error_m"},
+                 {"label", "max |xi_e|"},
+                 {"unit", "m"},
+                 {"lower_is_better", true},
+                 {"ranked", true}};
   auto row = [](const char* c, int seed, double v, bool best, bool completed) {
     return json{{"controller", c},
                 {"seed", seed},
@@ -632,10 +757,16 @@ json ComparisonTable() {
            {row("arc-lmi", 1, 0.11, true, true), row("drc", 1, 0.25, false, true),
             row("arc-lmi", 7, 0.0778, true, true), row("drc", 7, 9.5, false, false)}},
           {"aggregate",
-           {{{"controller", "arc-lmi"}, {"flights", 2}, {"ran_to_end", 2}, {"completed", 2},
+           {{{"controller", "arc-lmi"},
+             {"flights", 2},
+             {"ran_to_end", 2},
+             {"completed", 2},
              {"mean", {{"max_position_error_m", 0.0939}}},
              {"worst", {{"max_position_error_m", 0.11}}}},
-            {{"controller", "drc"}, {"flights", 2}, {"ran_to_end", 1}, {"completed", 1},
+            {{"controller", "drc"},
+             {"flights", 2},
+             {"ran_to_end", 1},
+             {"completed", 1},
              {"mean", {{"max_position_error_m", 0.25}}},
              {"worst", {{"max_position_error_m", 0.25}}}}}}};
 }
@@ -644,7 +775,8 @@ fs::path WriteComparisonDir(const std::string& name) {
   const fs::path dir = FreshDir(name);
   arclmi::report::WriteJsonFile(dir / "comparison.json", ComparisonTable());
   arclmi::report::WriteJsonFile(dir / "summary.json",
-                                {{"mission", "inspection"}, {"status", "crashed"},
+                                {{"mission", "inspection"},
+                                 {"status", "crashed"},
                                  {"reason", "seed 7 drc: ground contact at 3 s"}});
   for (const char* seed : {"seed-1", "seed-7"}) {
     fs::create_directories(dir / seed);
@@ -668,8 +800,7 @@ TEST(HtmlReport, ComparisonIndexLinksEveryFlightAndBoldsTheBest) {
   EXPECT_NE(html.find("href=\"seed-1/arc-lmi/report.html\""), std::string::npos);
   EXPECT_NE(html.find("<b>0.11</b>"), std::string::npos);  // best of seed 1
   EXPECT_EQ(html.find("<b>0.25</b>"), std::string::npos);  // not best
-  EXPECT_NE(html.find("class=\"bad\" title=\"ground contact at 3 s\">crashed"),
-            std::string::npos);
+  EXPECT_NE(html.find("class=\"bad\" title=\"ground contact at 3 s\">crashed"), std::string::npos);
   EXPECT_NE(html.find("0.0939 (0.11)"), std::string::npos);  // mean (worst) over the seeds
   EXPECT_NE(html.find("max |xi_e| [m]"), std::string::npos);
   EXPECT_EQ(FiguresOf(html).size(), 0u);  // an index draws no plot of its own
@@ -690,7 +821,51 @@ TEST(HtmlReport, ComparisonIndexLinksEveryFlightAndBoldsTheBest) {
 
 namespace {
 
-void ExpectCleanRender(const fs::path& run_dir, const std::string& name, bool expect_3d) {
+// Within float32 of `want` (the report stores most traces as f4: kF4RangeTolerance of the range).
+void ExpectLogged(const json& got, double want, double range, const std::string& what) {
+  ASSERT_TRUE(got.is_number()) << what << ": " << got;
+  EXPECT_NEAR(got.get<double>(), want, 1e-6 * range + 1e-12) << what;
+}
+
+// What Plotly drew in the browser is the log: for every trace named after a column, its first,
+// last and largest samples and their times (the typed arrays and the time steps as the browser
+// decoded them, so a wrong dtype, byte order or step would show).
+void ExpectBrowserDrewTheLog(const json& r, const TimeSeriesLog& log) {
+  const std::vector<double> t = log.Column(log.columns().front());
+  std::size_t checked = 0;
+  for (const auto& p : r["plots"]) {
+    for (const auto& tr : p["samples"]) {
+      const std::string name = tr.value("name", "");
+      const auto& cols = log.columns();
+      if (tr["type"] != "scatter" || std::find(cols.begin(), cols.end(), name) == cols.end())
+        continue;
+      const std::vector<double> y = log.Column(name);
+      const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
+      const double range = std::max(*hi - *lo, std::abs(*hi));
+      const double t_range = t.back() - t.front();
+      EXPECT_TRUE(tr["typed"].get<bool>()) << name << ": y reached Plotly as a typed array";
+      ExpectLogged(tr["x0"], t.front(), t_range, name + " first t");
+      ExpectLogged(tr["xLast"], t.back(), t_range, name + " last t");
+      ExpectLogged(tr["y0"], y.front(), range, name + " first value");
+      ExpectLogged(tr["yLast"], y.back(), range, name + " last value");
+      ExpectLogged(tr["yMax"], *hi, range, name + " largest value");
+      // The log at the time the browser has for its largest value holds that value (a periodic
+      // column has several maxima, equal in float32).
+      ASSERT_TRUE(tr["xAtMax"].is_number()) << name;
+      const auto at =
+          std::lower_bound(t.begin(), t.end(), tr["xAtMax"].get<double>() - 1e-6 * t_range);
+      ASSERT_NE(at, t.end()) << name;
+      ExpectLogged(tr["xAtMax"], *at, t_range, name + " time of the largest value");
+      ExpectLogged(tr["yMax"], y[static_cast<std::size_t>(at - t.begin())], range,
+                   name + " the log at the time of the largest value");
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 10u) << "traces compared with the log";
+}
+
+void ExpectCleanRender(const fs::path& run_dir, const std::string& name, bool expect_3d,
+                       const TimeSeriesLog* log = nullptr) {
   const fs::path html = arclmi::report::WriteHtmlReport(run_dir);
   const std::size_t figures = FiguresOf(ReadFile(html)).size();
   const fs::path png = ArtefactDir() / (name + ".png");
@@ -722,6 +897,7 @@ void ExpectCleanRender(const fs::path& run_dir, const std::string& name, bool ex
     }
   }
   EXPECT_EQ(saw_3d, expect_3d);
+  if (log != nullptr) ExpectBrowserDrewTheLog(r, *log);
   EXPECT_TRUE(fs::exists(png));
   EXPECT_GT(fs::file_size(png), 20000u) << "a blank screenshot is tiny";
   std::cout << "screenshot: " << png.string() << "\n";
@@ -730,14 +906,16 @@ void ExpectCleanRender(const fs::path& run_dir, const std::string& name, bool ex
 }  // namespace
 
 TEST(HtmlReportInChromium, QuadrotorReportRendersWithoutConsoleErrors) {
-  ExpectCleanRender(WriteRun("browser_quad", QuadrotorLog(), QuadrotorSummary()),
-                    "report_quadrotor", true);
+  const TimeSeriesLog log = QuadrotorLog();
+  ExpectCleanRender(WriteRun("browser_quad", log, QuadrotorSummary()), "report_quadrotor", true,
+                    &log);
 }
 
 TEST(HtmlReportInChromium, ManipulatorReportRendersWithoutConsoleErrors) {
-  ExpectCleanRender(WriteRun("browser_manip", ManipulatorLog(),
-                             {{"scenario", "manipulator"}, {"status", "completed"}}),
-                    "report_manipulator", false);
+  const TimeSeriesLog log = ManipulatorLog();
+  ExpectCleanRender(
+      WriteRun("browser_manip", log, {{"scenario", "manipulator"}, {"status", "completed"}}),
+      "report_manipulator", false, &log);
 }
 
 TEST(HtmlReportInChromium, ComparisonIndexRendersWithoutConsoleErrors) {

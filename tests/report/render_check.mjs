@@ -123,7 +123,18 @@ async function main() {
     await sleep(200);
   }
   await sleep(800);  // let WebGL draw its first frame before the screenshot
+  // What Plotly drew from, per trace (after it decoded the typed arrays): the number of points,
+  // the first and last (x, y), and the largest finite y with its x.
+  const samples = `((t) => {
+      const x = t.x || [], y = t.y || [], n = Math.min(x.length, y.length);
+      let k = -1;
+      for (let i = 0; i < n; ++i) if (Number.isFinite(y[i]) && (k < 0 || y[i] > y[k])) k = i;
+      return {name: t.name, type: t.type, n, typed: ArrayBuffer.isView(y),
+              x0: x[0], y0: y[0], xLast: x[n - 1], yLast: y[n - 1],
+              yMax: k < 0 ? null : y[k], xAtMax: k < 0 ? null : x[k]};
+    })`;
   result.plots = await evaluate(`Array.from(document.querySelectorAll('div.plot')).map((d) => ({
+      samples: Array.isArray(d._fullData) ? d._fullData.map(${samples}) : [],
       id: d.id,
       plotly: d.classList.contains('js-plotly-plot'),
       traces: Array.isArray(d.data) ? d.data.length : 0,

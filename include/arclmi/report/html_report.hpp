@@ -82,6 +82,13 @@ struct HtmlReportOptions {
   bool empty_log_is_error = true;
 };
 
+/// The page stores a trace's samples as float32 (Plotly typed arrays, base64) when every finite
+/// one is then within this fraction of the trace's range (max - min; max |v| for a constant trace)
+/// of its logged value, else as float64. 1e-6 of the range is a thousandth of a pixel of a panel
+/// 1000 pixels high; a float32 is also within 2^-24 (6e-8) of the value itself, closer than the 7
+/// significant digits of the page's earlier JSON numbers.
+inline constexpr double kF4RangeTolerance = 1e-6;
+
 /// Largest summary.json, comparison.json, mission.json or events.json the report reads [bytes].
 inline constexpr std::uintmax_t kMaxReportJsonBytes = std::uintmax_t{64} << 20;
 
