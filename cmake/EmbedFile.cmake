@@ -1,4 +1,4 @@
-# Embeds a text file (e.g. node_modules/plotly.js-dist-min/plotly.min.js) into a C++ target at
+# Embeds a text file (e.g. node_modules/plotly.js-gl3d-dist-min/plotly-gl3d.min.js) into a C++ target at
 # build time, so the installed binary needs no file beside it.
 #
 #   arclmi_embed_text_file(TARGET <target> FILE <path> FUNCTION <name> [HINT <how to get the file>]

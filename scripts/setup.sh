@@ -25,9 +25,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# report.html inlines Plotly from the npm package locked in package.json / package-lock.json; the
-# build embeds node_modules/plotly.js-dist-min/plotly.min.js. Node.js and npm come from Debian
-# unless some node and npm are already on PATH; npm ci runs only when node_modules is not in sync.
+# report.html inlines Plotly from the npm packages locked in package.json / package-lock.json; the
+# build embeds their partial bundles node_modules/plotly.js-{gl3d,cartesian}-dist-min/*.min.js.
+# Node.js and npm come from Debian unless some node and npm are already on PATH; npm ci runs only
+# when node_modules is not in sync.
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
   SUDO=""
   [ "$(id -u)" -ne 0 ] && SUDO="sudo"
@@ -36,7 +37,8 @@ if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends nodejs npm
 fi
 repo="$(cd "$(dirname "$0")/.." && pwd)"
-if [ ! -f "$repo/node_modules/plotly.js-dist-min/plotly.min.js" ] ||
+if [ ! -f "$repo/node_modules/plotly.js-gl3d-dist-min/plotly-gl3d.min.js" ] ||
+   [ ! -f "$repo/node_modules/plotly.js-cartesian-dist-min/plotly-cartesian.min.js" ] ||
    ! (cd "$repo" && npm ls --all >/dev/null 2>&1); then
   echo "setup: installing the npm packages (node_modules/)"
   if [ -f "$repo/package-lock.json" ]; then

@@ -15,8 +15,13 @@ add_library(arclmi_report
   campaign_report.cpp)
 target_include_directories(arclmi_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arclmi_report PUBLIC nlohmann_json::nlohmann_json PRIVATE matio::matio arclmi_warnings)
-# report.html inlines Plotly: embed the npm package's bundle into the library (cmake/EmbedFile.cmake).
+# report.html inlines Plotly: embed the npm packages' partial bundles into the library
+# (cmake/EmbedFile.cmake): gl3d (scatter, scatter3d, mesh3d) for a run's report, cartesian
+# (scatter, heatmap) for a campaign's.
 include(EmbedFile)
-arclmi_embed_text_file(TARGET arclmi_report FUNCTION PlotlyJs
-  FILE "${PROJECT_SOURCE_DIR}/node_modules/plotly.js-dist-min/plotly.min.js"
+arclmi_embed_text_file(TARGET arclmi_report FUNCTION PlotlyGl3dJs
+  FILE "${PROJECT_SOURCE_DIR}/node_modules/plotly.js-gl3d-dist-min/plotly-gl3d.min.js"
+  HINT "Install it with `npm ci` in ${PROJECT_SOURCE_DIR} (scripts/setup.sh does this).")
+arclmi_embed_text_file(TARGET arclmi_report FUNCTION PlotlyCartesianJs
+  FILE "${PROJECT_SOURCE_DIR}/node_modules/plotly.js-cartesian-dist-min/plotly-cartesian.min.js"
   HINT "Install it with `npm ci` in ${PROJECT_SOURCE_DIR} (scripts/setup.sh does this).")

@@ -287,7 +287,7 @@ std::string CampaignHeading(const json& s) {
 std::string RenderCampaignReport(const json& s, const json& data) {
   const std::string name = s.value("campaign", std::string("campaign"));
   std::ostringstream o;
-  o << internal::PageHead("arclmi campaign: " + name, kExtraCss);
+  o << internal::PageHead("arclmi campaign: " + name, internal::PlotlyCartesianJs(), kExtraCss);
   o << CampaignHeading(s);
   const bool any_heatmap = !data.at("heatmaps").empty(), any_x = !data.at("x_keys").empty();
   o << "<nav><a href=\"#outcomes\">outcomes</a>"

@@ -84,7 +84,8 @@ std::string ScriptSafe(const std::string& s) {
   return out;
 }
 
-std::string PageHead(const std::string& title, std::string_view extra_css) {
+std::string PageHead(const std::string& title, std::span<const std::string_view> plotly,
+                     std::string_view extra_css) {
   std::string o =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
@@ -94,7 +95,7 @@ std::string PageHead(const std::string& title, std::string_view extra_css) {
   o += kCss;
   o += extra_css;
   o += "</style>\n<script>";
-  for (std::string_view chunk : PlotlyJs()) o += chunk;
+  for (std::string_view chunk : plotly) o += chunk;
   o += "</script>\n</head>\n<body>\n";
   return o;
 }

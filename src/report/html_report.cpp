@@ -298,7 +298,7 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
   const FigureSections figs = BuildFigures(c, marks, max_points);
   const std::string title = options.title.empty() ? TitleFor(summary, "run") : options.title;
   std::ostringstream o;
-  o << PageHead("arclmi report: " + title);
+  o << PageHead("arclmi report: " + title, PlotlyGl3dJs());
   o << "<h1>" << HtmlEscape(title) << "</h1>\n";
   o << MetaLine(log, c, scene, max_points) << StatusBanner(summary, marks.path.status);
   o << Nav(scene, marks.has_path, figs) << TopSections(summary, marks.has_path, figs.path_html);

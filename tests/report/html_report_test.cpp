@@ -361,7 +361,8 @@ TEST(HtmlReport, QuadrotorPageCarriesTheDataTheSceneAndUnits) {
   const json figs = FiguresOf(html);
 
   // Plotly is inlined and nothing is loaded from elsewhere.
-  EXPECT_NE(html.find("plotly.js v"), std::string::npos);
+  EXPECT_NE(html.find("plotly.js (gl3d - minified) v"), std::string::npos)
+      << "the partial bundle with scatter, scatter3d and mesh3d";
   EXPECT_EQ(html.find("<script src"), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
 
