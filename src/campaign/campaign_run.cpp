@@ -359,30 +359,48 @@ std::string NextJournalPrefix(const fs::path& dir) {
 
 // Flies run `run` with full outputs into options.out_dir (replaced as a whole) from the mission
 // file it writes there (mission.yaml), and returns the runner's report and the run's row. A run
-// whose drawn values the mission rejects gets its mission.yaml and the reason, no flight.
+// whose drawn values the mission rejects, or whose controller cannot be built, gets its
+// mission.yaml and the reason, no flight.
 struct FlownWithOutputs {
   scenario::MissionRunReport report;
   std::string row;
 };
 
+// A run that cannot fly: its directory under the output contract as any other (staged,
+// committed, replaceable) with its mission.yaml and the reason, and its row.
+FlownWithOutputs Unflown(const CampaignPlan& plan, std::uint64_t run, const RunValues& values,
+                         const std::string& text, const scenario::MissionRunOptions& options,
+                         const RunFailure& failure) {
+  FlownWithOutputs out;
+  report::StagedDirectory staged(options.out_dir);
+  report::WriteTextFile(staged.path() / "mission.yaml", text);
+  out.report.status = failure.status;
+  out.report.message = "run " + std::to_string(run) + " cannot fly: " + failure.reason + "\n";
+  out.report.out_dir = staged.Commit();
+  out.report.committed = true;
+  out.row = FormatRow(plan, values, failure);
+  return out;
+}
+
 FlownWithOutputs FlyWithOutputs(const CampaignPlan& plan, std::uint64_t run,
                                 const scenario::MissionRunOptions& options) {
   const RunValues values = plan.Values(run);
   const std::string text = RunMissionText(plan, run);
-  FlownWithOutputs out;
+  scenario::FlightConfig flight;
   try {
-    (void)plan.Flight(values);
+    flight = plan.Flight(values);
   } catch (const config::ConfigError& e) {
-    // Its directory under the output contract as any other: staged, committed, replaceable.
-    report::StagedDirectory staged(options.out_dir);
-    report::WriteTextFile(staged.path() / "mission.yaml", text);
-    out.report.status = "invalid";
-    out.report.message = "run " + std::to_string(run) + " cannot fly: " + e.message() + "\n";
-    out.report.out_dir = staged.Commit();
-    out.report.committed = true;
-    out.row = FormatRow(plan, values, RunFailure{"invalid", e.message()});
-    return out;
+    return Unflown(plan, run, values, text, options, RunFailure{"invalid", e.message()});
   }
+  // A controller that cannot be built is the row FlyRun writes (status error), not an
+  // exception that would end the campaign when the run is kept, or the replay.
+  try {
+    (void)scenario::MakeController(flight);
+  } catch (const std::exception& e) {
+    return Unflown(plan, run, values, text, options,
+                   RunFailure{"error", std::string("the flight threw: ") + e.what()});
+  }
+  FlownWithOutputs out;
   // The flight is read back from the text written, so the file alone reproduces it.
   const config::MissionFile mission = config::ReadMissionFile(
       config::YamlView::LoadString(text, (options.out_dir / "mission.yaml").string()));

@@ -289,6 +289,39 @@ TEST_F(CampaignCli, ReplayReproducesRowsToTheLastDigit) {
       2);
 }
 
+// A run whose controller cannot be built (a model 10 times lighter than the vehicle) is a row
+// with its status and reason: the campaign goes on, keeps the run (mission.yaml and the reason)
+// and finishes; the replay reproduces the row.
+TEST_F(CampaignCli, ARunWhoseControllerCannotBeBuiltIsARowAndTheCampaignGoesOn) {
+  std::ofstream(file_) << R"(campaign:
+  name: cli-model
+  mission: package-delivery
+  seed: 5
+  runs: 1
+  grid:
+    controller.model.mass_factor: [1.0, 0.1]
+)";
+  const auto r = Run("c", "--jobs 1 --keep-worst 0");
+  ASSERT_TRUE(fs::exists(root_ / "c" / "campaign.json")) << r.out;
+  ASSERT_TRUE(fs::exists(root_ / "c" / "report.html")) << r.out;
+  const auto flown = RowOf(root_ / "c" / "runs.csv", 0);
+  const auto failed = RowOf(root_ / "c" / "runs.csv", 1);
+  ASSERT_FALSE(failed.empty());
+  EXPECT_EQ(flown.at("status"), "completed") << r.out;
+  EXPECT_TRUE(failed.at("status") == "error" || failed.at("status") == "invalid")
+      << failed.at("status");
+  EXPECT_NE(failed.at("reason").find("mass"), std::string::npos) << failed.at("reason");
+  bool kept = false;
+  for (const auto& e : fs::recursive_directory_iterator(root_ / "c" / "runs")) {
+    kept = kept || e.path().filename() == "mission.yaml";
+  }
+  EXPECT_TRUE(kept) << "the failed run is kept with its mission file";
+  const auto rep = RunCli("campaign replay " + Q(root_ / "c") + " --run 1 --out " +
+                          Q(root_ / "replay") + " --no-plots");
+  EXPECT_NE(rep.out.find("reproduced"), std::string::npos) << rep.out;
+  EXPECT_TRUE(fs::exists(root_ / "replay" / "mission.yaml")) << rep.out;
+}
+
 TEST_F(CampaignCli, BrokenCampaignFilesAreRefusedBeforeAnythingFlies) {
   const std::string head = "campaign:\n  mission: package-delivery\n  seed: 1\n  runs: 1\n";
   const std::pair<std::string, std::string> cases[] = {
