@@ -5,8 +5,11 @@
 /// parser must either throw config::ConfigError whose one-line message starts with a location
 /// ("fuzz.yaml:LINE:COLUMN: ", or "fuzz.yaml: the file is empty"), or return a MissionFile whose
 /// every flight passes FlightConfig::Validate(), whose numbers are finite (the documented "never"
-/// times may be +inf), and which the runner's constructors accept (wind field, waypoint guidance,
-/// loop timing). Anything else (another exception, a crash, a sanitizer report, a hang) is a
+/// times may be +inf), whose sensors and estimator values lie inside their documented ranges
+/// (sensors::BoundedValues, estimation::BoundedValues: docs/sensors.md "Allowed values") with every
+/// sensor at most at the plant rate, and which the
+/// runner's constructors accept (wind field, waypoint guidance, loop timing, the filter's
+/// configuration). Anything else (another exception, a crash, a sanitizer report, a hang) is a
 /// finding. Header-only so the fuzzer and the test need no extra library.
 
 #include <cmath>
@@ -17,9 +20,11 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "arclmi/mission_file/mission_file.hpp"
 #include "arclmi/env/wind_field.hpp"
+#include "arclmi/estimation/navigation_system.hpp"
 #include "arclmi/guidance/waypoints.hpp"
 #include "arclmi/scenario/flight.hpp"
 #include "arclmi/sim/multi_rate_loop.hpp"
@@ -128,6 +133,38 @@ inline std::optional<std::string> NonFinite(const scenario::FlightConfig& c) {
   return f.bad();
 }
 
+}  // namespace oracle_detail
+
+/// The first sensors or estimator value of an accepted flight outside its documented range, or a
+/// rule the runner relies on broken (each sensor at most once a plant step, the filter's
+/// configuration valid); std::nullopt if none (always for the ideal profile, which has no
+/// sensors). The alignment's bound (estimator.alignment_s <= 60 s) bounds the plant steps it costs
+/// before the flight to 60 / plant_dt_s.
+inline std::optional<std::string> SensorsOutOfBounds(const scenario::FlightConfig& c) {
+  const estimation::NavigationSpec& n = c.navigation;
+  if (n.Ideal()) return std::nullopt;
+  std::vector<sensors::SpecValue> values = sensors::BoundedValues(n.sensors);
+  for (sensors::SpecValue& v : estimation::BoundedValues(n.estimator)) values.push_back(v);
+  for (const sensors::SpecValue& v : values) {
+    if (!(std::isfinite(v.value) && v.value >= v.limit.min && v.value <= v.limit.max))
+      return "sensors." + v.key + " = " + std::to_string(v.value) + " outside [" +
+             std::to_string(v.limit.min) + ", " + std::to_string(v.limit.max) + "] " + v.limit.unit;
+  }
+  const sensors::SensorSuiteSpec& s = n.sensors;
+  for (const double rate_hz : {s.imu.rate_hz, s.baro.rate_hz, s.mag.rate_hz, s.gps.rate_hz}) {
+    if (rate_hz * c.plant_dt_s > 1.0 + 1e-9)
+      return "a sensor at " + std::to_string(rate_hz) + " Hz above the plant rate";
+  }
+  try {
+    (void)estimation::FilterConfigForFlight(n, c.plant.g_mps2, c.initial_p_N_m, c.initial_v_N_mps);
+  } catch (const std::exception& e) {
+    return std::string("a filter configuration the runner rejects: ") + e.what();
+  }
+  return std::nullopt;
+}
+
+namespace oracle_detail {
+
 // "fuzz.yaml:L:C: " with L, C >= 1; only the whole-file "empty" error has no position.
 inline bool StartsWithLocation(std::string_view what) {
   const std::string prefix = std::string(kFuzzSourceName) + ":";
@@ -170,6 +207,7 @@ inline std::optional<std::string> CheckMissionText(const std::string& text) {
       return std::string("accepted, but FlightConfig::Validate throws: ") + e.what();
     }
     if (const auto bad = oracle_detail::NonFinite(f)) return "accepted a non-finite " + *bad;
+    if (const auto bad = SensorsOutOfBounds(f)) return "accepted " + *bad;
     // What the runner builds before it flies (FlyMission): each must accept the accepted file.
     try {
       const env::WindField wind(f.wind);

@@ -336,13 +336,19 @@ MissionFile ReadMissionFile(const YamlView& root) {
   }
   if (auto s = root.OptionalChild("sensors")) {
     c.navigation = ParseSensorsSection(*s);
-    // With the flight's own step: the IMU samples at most once a plant step.
+    // With the flight's own step: each sensor samples at most once a plant step.
     if (!c.navigation.Ideal()) {
       try {
-        estimation::RequireImuWithinPlantRate(c.navigation.sensors, c.plant_dt_s);
+        estimation::RequireSensorsWithinPlantRate(c.navigation.sensors, c.plant_dt_s);
       } catch (const std::invalid_argument& e) {
-        const bool set = s->Has("imu") && s->Child("imu").Has("rate_hz");
-        throw(set ? s->Child("imu").Child("rate_hz") : *s).Error(e.what());
+        const std::string what = e.what();
+        // Located at the rate the message names if the file sets it, else at the section.
+        for (const std::string sensor : {"imu", "baro", "mag", "gps"}) {
+          if (what.starts_with("sensors." + sensor + ".rate_hz") && s->Has(sensor) &&
+              s->Child(sensor).Has("rate_hz"))
+            throw s->Child(sensor).Child("rate_hz").Error(what);
+        }
+        throw s->Error(what);
       }
     }
   }

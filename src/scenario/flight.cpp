@@ -239,7 +239,7 @@ void FlightConfig::Validate() const {
     if (!navigation.Ideal()) {
       (void)estimation::FilterConfigForFlight(navigation, plant.g_mps2, initial_p_N_m,
                                               initial_v_N_mps);
-      estimation::RequireImuWithinPlantRate(navigation.sensors, plant_dt_s);
+      estimation::RequireSensorsWithinPlantRate(navigation.sensors, plant_dt_s);
     }
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("flight.") + e.what());

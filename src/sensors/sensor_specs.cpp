@@ -1,5 +1,7 @@
 #include "arclmi/sensors/sensor_specs.hpp"
 
+#include "arclmi/sensors/sensor_models.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -19,94 +21,186 @@ constexpr double kR50PerSigma = 0.6744897501960817;
 constexpr double kMetresPerDegreeLatitude = 111034.0;
 const double kCosLatitude = std::cos(40.4 * kDeg);
 
-[[noreturn]] void Fail(const std::string& field, double value, const std::string& allowed,
-                       const std::string& unit) {
-  std::ostringstream msg;
-  msg << "sensors." << field << " = " << value << ": allowed " << allowed << " [" << unit << "]";
-  throw std::invalid_argument(msg.str());
-}
+// One bounded key: its limit and how to read it (component i of a vector, 0 for a number).
+struct LimitEntry {
+  const char* key;
+  SpecLimit limit;
+  int components;
+  double (*get)(const SensorSuiteSpec&, int);
+};
 
-void RequirePositive(const std::string& field, double v, const std::string& unit) {
-  if (!std::isfinite(v) || v <= 0.0) Fail(field, v, "(0, inf)", unit);
-}
-
-void RequireNonNegative(const std::string& field, double v, const std::string& unit) {
-  if (!std::isfinite(v) || v < 0.0) Fail(field, v, "[0, inf)", unit);
-}
-
-void ValidateTriad(const std::string& name, const TriadSpec& t, const std::string& unit) {
-  RequirePositive(name + ".range", t.range, unit);
-  RequireNonNegative(name + ".resolution", t.resolution, unit);
-  RequireNonNegative(name + ".noise_density", t.noise_density, unit + "/sqrt(Hz)");
-  RequireNonNegative(name + ".bias_random_walk", t.bias_random_walk, unit + "/s/sqrt(Hz)");
-  RequireNonNegative(name + ".bias_instability_sigma", t.bias_instability_sigma, unit);
-  RequirePositive(name + ".bias_correlation_time_s", t.bias_correlation_time_s, "s");
-  for (int i = 0; i < 3; ++i) {
-    RequireNonNegative(name + ".turn_on_bias_sigma[" + std::to_string(i) + "]",
-                       t.turn_on_bias_sigma(i), unit);
-  }
-}
-
-void ValidateRate(const std::string& name, double rate_hz, double latency_s) {
-  RequirePositive(name + ".rate_hz", rate_hz, "Hz");
-  if (!std::isfinite(latency_s) || latency_s < 0.0 || latency_s > 1.0)
-    Fail(name + ".latency_s", latency_s, "[0, 1]", "s");
+// The allowed values (docs/sensors.md "Allowed values"). Rates: an IMU of 100 Hz to 10 kHz (the
+// filter predicts every 10 ms, MEMS gyros sample up to 8-32 kHz), a barometer and a magnetometer
+// of 1-200 Hz, a GNSS receiver of 1-50 Hz; latencies up to a few of their periods; densities,
+// sigmas and resolutions from zero to about 100 times the profiles' parts; ranges covering the
+// consumer and tactical parts (gyros 115-4000 deg/s, accelerometers 2-200 g).
+const std::vector<LimitEntry>& Limits() {
+  using S = const SensorSuiteSpec&;
+  static const std::vector<LimitEntry> kLimits = {
+      {"imu.rate_hz", {100.0, 10000.0, "Hz"}, 1, [](S s, int) { return s.imu.rate_hz; }},
+      {"imu.latency_s", {0.0, 0.05, "s"}, 1, [](S s, int) { return s.imu.latency_s; }},
+      {"imu.bias_update_period_s", {1e-4, 1.0, "s"}, 1,
+       [](S s, int) { return s.imu.bias_update_period_s; }},
+      {"imu.gyro.range_radps", {2.0, 70.0, "rad/s"}, 1, [](S s, int) { return s.imu.gyro.range; }},
+      {"imu.gyro.resolution_radps", {0.0, 0.01, "rad/s"}, 1,
+       [](S s, int) { return s.imu.gyro.resolution; }},
+      {"imu.gyro.noise_density_radps_per_rthz", {0.0, 0.01, "rad/s/sqrt(Hz)"}, 1,
+       [](S s, int) { return s.imu.gyro.noise_density; }},
+      {"imu.gyro.bias_random_walk_radps2_per_rthz", {0.0, 1e-3, "rad/s^2/sqrt(Hz)"}, 1,
+       [](S s, int) { return s.imu.gyro.bias_random_walk; }},
+      {"imu.gyro.bias_instability_radps", {0.0, 0.05, "rad/s"}, 1,
+       [](S s, int) { return s.imu.gyro.bias_instability_sigma; }},
+      {"imu.gyro.bias_correlation_time_s", {1.0, 1e5, "s"}, 1,
+       [](S s, int) { return s.imu.gyro.bias_correlation_time_s; }},
+      {"imu.gyro.turn_on_bias_radps", {0.0, 0.5, "rad/s"}, 3,
+       [](S s, int i) { return s.imu.gyro.turn_on_bias_sigma(i); }},
+      {"imu.accel.range_mps2", {19.6, 2000.0, "m/s^2"}, 1,
+       [](S s, int) { return s.imu.accel.range; }},
+      {"imu.accel.resolution_mps2", {0.0, 0.1, "m/s^2"}, 1,
+       [](S s, int) { return s.imu.accel.resolution; }},
+      {"imu.accel.noise_density_mps2_per_rthz", {0.0, 0.05, "m/s^2/sqrt(Hz)"}, 1,
+       [](S s, int) { return s.imu.accel.noise_density; }},
+      {"imu.accel.bias_random_walk_mps3_per_rthz", {0.0, 0.01, "m/s^3/sqrt(Hz)"}, 1,
+       [](S s, int) { return s.imu.accel.bias_random_walk; }},
+      {"imu.accel.bias_instability_mps2", {0.0, 0.5, "m/s^2"}, 1,
+       [](S s, int) { return s.imu.accel.bias_instability_sigma; }},
+      {"imu.accel.bias_correlation_time_s", {1.0, 1e5, "s"}, 1,
+       [](S s, int) { return s.imu.accel.bias_correlation_time_s; }},
+      {"imu.accel.turn_on_bias_mps2", {0.0, 1.0, "m/s^2"}, 3,
+       [](S s, int i) { return s.imu.accel.turn_on_bias_sigma(i); }},
+      {"baro.rate_hz", {1.0, 200.0, "Hz"}, 1, [](S s, int) { return s.baro.rate_hz; }},
+      {"baro.latency_s", {0.0, 0.3, "s"}, 1, [](S s, int) { return s.baro.latency_s; }},
+      {"baro.noise_pa", {0.0, 100.0, "Pa"}, 1, [](S s, int) { return s.baro.noise_pa; }},
+      {"baro.resolution_pa", {0.0, 100.0, "Pa"}, 1, [](S s, int) { return s.baro.resolution_pa; }},
+      {"baro.range_min_pa", {100.0, 100000.0, "Pa"}, 1,
+       [](S s, int) { return s.baro.range_min_pa; }},
+      {"baro.range_max_pa", {50000.0, 200000.0, "Pa"}, 1,
+       [](S s, int) { return s.baro.range_max_pa; }},
+      {"baro.turn_on_offset_sigma_pa", {0.0, 1000.0, "Pa"}, 1,
+       [](S s, int) { return s.baro.turn_on_offset_sigma_pa; }},
+      {"baro.offset_random_walk_pa_per_sqrt_s", {0.0, 50.0, "Pa/sqrt(s)"}, 1,
+       [](S s, int) { return s.baro.offset_random_walk_pa_per_sqrt_s; }},
+      {"baro.home_altitude_msl_m", {-500.0, 10000.0, "m"}, 1,
+       [](S s, int) { return s.baro.home_altitude_msl_m; }},
+      {"mag.rate_hz", {1.0, 200.0, "Hz"}, 1, [](S s, int) { return s.mag.rate_hz; }},
+      {"mag.latency_s", {0.0, 0.3, "s"}, 1, [](S s, int) { return s.mag.latency_s; }},
+      {"mag.noise_gauss", {0.0, 0.1, "G"}, 1, [](S s, int) { return s.mag.noise_gauss; }},
+      {"mag.resolution_gauss", {0.0, 0.01, "G"}, 1,
+       [](S s, int) { return s.mag.resolution_gauss; }},
+      {"mag.range_gauss", {0.5, 50.0, "G"}, 1, [](S s, int) { return s.mag.range_gauss; }},
+      {"mag.hard_iron_sigma_gauss", {0.0, 1.0, "G"}, 1,
+       [](S s, int) { return s.mag.hard_iron_sigma_gauss; }},
+      {"mag.field_ned_gauss", {-1.0, 1.0, "G"}, 3,
+       [](S s, int i) { return s.mag.field_N_gauss(i); }},
+      {"gps.rate_hz", {1.0, 50.0, "Hz"}, 1, [](S s, int) { return s.gps.rate_hz; }},
+      {"gps.latency_s", {0.0, 0.5, "s"}, 1, [](S s, int) { return s.gps.latency_s; }},
+      {"gps.horizontal_white_m", {0.0, 100.0, "m"}, 1,
+       [](S s, int) { return s.gps.horizontal_white_m; }},
+      {"gps.vertical_white_m", {0.0, 100.0, "m"}, 1,
+       [](S s, int) { return s.gps.vertical_white_m; }},
+      {"gps.horizontal_gm_sigma_m", {0.0, 100.0, "m"}, 1,
+       [](S s, int) { return s.gps.horizontal_gm_sigma_m; }},
+      {"gps.vertical_gm_sigma_m", {0.0, 100.0, "m"}, 1,
+       [](S s, int) { return s.gps.vertical_gm_sigma_m; }},
+      {"gps.gm_correlation_time_s", {1.0, 1e5, "s"}, 1,
+       [](S s, int) { return s.gps.gm_correlation_time_s; }},
+      {"gps.horizontal_velocity_sigma_mps", {0.0, 10.0, "m/s"}, 1,
+       [](S s, int) { return s.gps.horizontal_velocity_sigma_mps; }},
+      {"gps.vertical_velocity_sigma_mps", {0.0, 10.0, "m/s"}, 1,
+       [](S s, int) { return s.gps.vertical_velocity_sigma_mps; }},
+      {"gps.north_resolution_m", {0.0, 1.0, "m"}, 1,
+       [](S s, int) { return s.gps.north_resolution_m; }},
+      {"gps.east_resolution_m", {0.0, 1.0, "m"}, 1,
+       [](S s, int) { return s.gps.east_resolution_m; }},
+      {"gps.down_resolution_m", {0.0, 1.0, "m"}, 1,
+       [](S s, int) { return s.gps.down_resolution_m; }},
+      {"gps.velocity_resolution_mps", {0.0, 1.0, "m/s"}, 1,
+       [](S s, int) { return s.gps.velocity_resolution_mps; }},
+      {"gps.outages_s", {0.0, 1e7, "s"}, 0, nullptr},  // both ends of each interval
+  };
+  return kLimits;
 }
 
 }  // namespace
+
+void ThrowNotAllowed(const std::string& key, double value, const std::string& allowed,
+                     const std::string& unit) {
+  std::ostringstream msg;
+  msg << "sensors." << key << " = " << value << ": allowed " << allowed << " [" << unit << "]";
+  throw std::invalid_argument(msg.str());
+}
+
+void RequireWithinLimit(const SpecValue& v) {
+  if (v.limit.Contains(v.value)) return;
+  std::ostringstream range;
+  range << "[" << v.limit.min << ", " << v.limit.max << "]";
+  ThrowNotAllowed(v.key, v.value, range.str(), v.limit.unit);
+}
+
+std::vector<SpecValue> BoundedValues(const SensorSuiteSpec& spec) {
+  std::vector<SpecValue> out;
+  if (spec.Ideal()) return out;
+  for (const LimitEntry& e : Limits()) {
+    if (e.get == nullptr) continue;
+    if (e.components == 1) {
+      out.push_back({e.key, e.get(spec, 0), e.limit});
+      continue;
+    }
+    for (int i = 0; i < e.components; ++i)
+      out.push_back({std::string(e.key) + "[" + std::to_string(i) + "]", e.get(spec, i), e.limit});
+  }
+  const SpecLimit outage = LimitOf("gps.outages_s");
+  for (std::size_t i = 0; i < spec.gps.outages_s.size(); ++i) {
+    const std::string k = "gps.outages_s[" + std::to_string(i) + "]";
+    out.push_back({k + "[0]", spec.gps.outages_s[i].first, outage});
+    out.push_back({k + "[1]", spec.gps.outages_s[i].second, outage});
+  }
+  return out;
+}
+
+SpecLimit LimitOf(std::string_view key) {
+  for (const LimitEntry& e : Limits()) {
+    if (key == e.key) return e.limit;
+  }
+  throw std::out_of_range("sensors." + std::string(key) + ": no such bounded key");
+}
+
+std::vector<std::string> BoundedKeys() {
+  std::vector<std::string> out;
+  for (const LimitEntry& e : Limits()) out.emplace_back(e.key);
+  return out;
+}
 
 void SensorSuiteSpec::Validate() const {
   if (profile != "ideal" && profile != "rtk" && profile != "gps")
     throw std::invalid_argument("sensors.profile = '" + profile + "': allowed ideal, rtk, gps");
   if (Ideal()) return;
-  ValidateRate("imu", imu.rate_hz, imu.latency_s);
-  RequirePositive("imu.bias_update_period_s", imu.bias_update_period_s, "s");
+  for (const SpecValue& v : BoundedValues(*this)) RequireWithinLimit(v);
   const double n = imu.bias_update_period_s * imu.rate_hz;
   if (n < 1.0 - 1e-9 || std::abs(n - std::round(n)) > 1e-6)
-    Fail("imu.bias_update_period_s", imu.bias_update_period_s,
+    ThrowNotAllowed("imu.bias_update_period_s", imu.bias_update_period_s,
          "a whole number of IMU periods (1 / rate_hz)", "s");
-  ValidateTriad("imu.gyro", imu.gyro, "rad/s");
-  ValidateTriad("imu.accel", imu.accel, "m/s^2");
-
-  ValidateRate("baro", baro.rate_hz, baro.latency_s);
-  RequireNonNegative("baro.noise_pa", baro.noise_pa, "Pa");
-  RequireNonNegative("baro.resolution_pa", baro.resolution_pa, "Pa");
-  RequireNonNegative("baro.turn_on_offset_sigma_pa", baro.turn_on_offset_sigma_pa, "Pa");
-  RequireNonNegative("baro.offset_random_walk_pa_per_sqrt_s", baro.offset_random_walk_pa_per_sqrt_s,
-                     "Pa/sqrt(s)");
-  RequirePositive("baro.range_min_pa", baro.range_min_pa, "Pa");
   if (!(baro.range_max_pa > baro.range_min_pa))
-    Fail("baro.range_max_pa", baro.range_max_pa, "> range_min_pa", "Pa");
-  if (!std::isfinite(baro.home_altitude_msl_m) || baro.home_altitude_msl_m < -500.0 ||
-      baro.home_altitude_msl_m > 10000.0)
-    Fail("baro.home_altitude_msl_m", baro.home_altitude_msl_m, "[-500, 10000]", "m");
-
-  ValidateRate("mag", mag.rate_hz, mag.latency_s);
-  RequireNonNegative("mag.noise_gauss", mag.noise_gauss, "G");
-  RequireNonNegative("mag.resolution_gauss", mag.resolution_gauss, "G");
-  RequirePositive("mag.range_gauss", mag.range_gauss, "G");
-  RequireNonNegative("mag.hard_iron_sigma_gauss", mag.hard_iron_sigma_gauss, "G");
-  if (!mag.field_N_gauss.allFinite() || mag.field_N_gauss.head<2>().norm() < 1e-3)
+    ThrowNotAllowed("baro.range_max_pa", baro.range_max_pa, "> range_min_pa", "Pa");
+  const double p_home_pa = IsaPressurePa(baro.home_altitude_msl_m);
+  if (p_home_pa < baro.range_min_pa || p_home_pa > baro.range_max_pa)
+    ThrowNotAllowed("baro.home_altitude_msl_m", baro.home_altitude_msl_m,
+         "an altitude whose ISA pressure (" + std::to_string(p_home_pa) +
+             " Pa) lies within [range_min_pa, range_max_pa]",
+         "m");
+  if (mag.field_N_gauss.cwiseAbs().maxCoeff() >= mag.range_gauss)
+    ThrowNotAllowed("mag.range_gauss", mag.range_gauss,
+         "> every component of field_ned_gauss (" +
+             std::to_string(mag.field_N_gauss.cwiseAbs().maxCoeff()) + " G)",
+         "G");
+  if (mag.field_N_gauss.head<2>().norm() < 1e-3)
     throw std::invalid_argument(
-        "sensors.mag.field_N_gauss: needs a finite field with a horizontal component >= 0.001 G "
-        "(the heading is taken from it)");
-
-  ValidateRate("gps", gps.rate_hz, gps.latency_s);
-  RequireNonNegative("gps.horizontal_white_m", gps.horizontal_white_m, "m");
-  RequireNonNegative("gps.vertical_white_m", gps.vertical_white_m, "m");
-  RequireNonNegative("gps.horizontal_gm_sigma_m", gps.horizontal_gm_sigma_m, "m");
-  RequireNonNegative("gps.vertical_gm_sigma_m", gps.vertical_gm_sigma_m, "m");
-  RequirePositive("gps.gm_correlation_time_s", gps.gm_correlation_time_s, "s");
-  RequireNonNegative("gps.horizontal_velocity_sigma_mps", gps.horizontal_velocity_sigma_mps, "m/s");
-  RequireNonNegative("gps.vertical_velocity_sigma_mps", gps.vertical_velocity_sigma_mps, "m/s");
-  RequireNonNegative("gps.north_resolution_m", gps.north_resolution_m, "m");
-  RequireNonNegative("gps.east_resolution_m", gps.east_resolution_m, "m");
-  RequireNonNegative("gps.down_resolution_m", gps.down_resolution_m, "m");
-  RequireNonNegative("gps.velocity_resolution_mps", gps.velocity_resolution_mps, "m/s");
+        "sensors.mag.field_ned_gauss: needs a horizontal component >= 0.001 G (the heading is "
+        "taken from it)");
   for (std::size_t i = 0; i < gps.outages_s.size(); ++i) {
     const auto& [a, b] = gps.outages_s[i];
-    if (!std::isfinite(a) || !std::isfinite(b) || !(b > a))
-      Fail("gps.outages[" + std::to_string(i) + "].end_s", b, "> start_s and finite", "s");
+    if (!(b > a))
+      ThrowNotAllowed("gps.outages_s[" + std::to_string(i) + "][1]", b, "> its start", "s");
   }
 }
 

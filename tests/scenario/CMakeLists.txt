@@ -22,3 +22,4 @@ arclmi_add_test(envelope_test SOURCES envelope_test.cpp LIBS arclmi_mission_file
 # The controller's own model (controller.model) and flights with the model off the vehicle.
 arclmi_add_test(controller_model_test SOURCES controller_model_test.cpp
   LIBS arclmi_runner arclmi_mission_file)
+arclmi_add_test(sensors_bounds_test SOURCES sensors_bounds_test.cpp LIBS arclmi_mission_file)

@@ -24,8 +24,9 @@
 ///                 gps_position_gate_sd, gps_velocity_gate_sd, baro_gate_sd, mag_gate_sd,
 ///                 output_velocity_tau_s, output_position_tau_s}
 ///
-/// Every value overrides the profile's (sensors::SensorProfile); with `profile: ideal` no other
-/// key is allowed (there are no sensors to set).
+/// Every value overrides the profile's (sensors::SensorProfile) inside its allowed range
+/// (sensors::LimitOf, estimation::EstimatorLimitOf; docs/sensors.md "Allowed values"); with
+/// `profile: ideal` no other key is allowed (there are no sensors to set).
 
 #include "arclmi/config/yaml_view.hpp"
 #include "arclmi/estimation/navigation_system.hpp"

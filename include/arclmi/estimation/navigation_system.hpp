@@ -7,6 +7,8 @@
 
 #include <cstdint>
 #include <optional>
+#include <string_view>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -46,9 +48,16 @@ struct NavigationSpec {
                                                  const Eigen::Vector3d& start_p_N_m,
                                                  const Eigen::Vector3d& start_v_N_mps);
 
-/// Throws std::invalid_argument (naming sensors.imu.rate_hz, its value, the allowed range and the
-/// unit) unless the IMU samples at most once a plant step of plant_dt_s.
-void RequireImuWithinPlantRate(const sensors::SensorSuiteSpec& sensors, double plant_dt_s);
+/// Every number of `options` by its mission-file key under `sensors.` ("estimator.alignment_s"; the
+/// GPS delay only if set) with its allowed range (docs/estimation.md "Allowed values").
+[[nodiscard]] std::vector<sensors::SpecValue> BoundedValues(const EstimatorOptions& options);
+/// The allowed range of a key under `sensors.` that starts with "estimator." (e.g.
+/// "estimator.alignment_s"). Throws std::out_of_range for a key without one.
+[[nodiscard]] sensors::SpecLimit EstimatorLimitOf(std::string_view key);
+
+/// Throws std::invalid_argument (naming sensors.<sensor>.rate_hz, its value, the allowed range and
+/// the unit) unless every sensor samples at most once a plant step of plant_dt_s.
+void RequireSensorsWithinPlantRate(const sensors::SensorSuiteSpec& sensors, double plant_dt_s);
 
 /// Estimation errors against the truth, accumulated over the controller steps of a flight.
 struct EstimationErrors {

@@ -15,6 +15,7 @@
 /// scale-factor error), and no vibration model is declared, so the IMU sees none.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -112,9 +113,44 @@ struct SensorSuiteSpec {
 
   /// True for the `ideal` profile: no sensors, the true state is measured.
   [[nodiscard]] bool Ideal() const { return profile == "ideal"; }
-  /// Throws std::invalid_argument naming field, value, allowed range and unit.
+  /// Throws std::invalid_argument naming the key (as in a mission file, e.g. sensors.gps.rate_hz),
+  /// value, allowed range and unit: every number inside its SpecLimit (BoundedValues), the IMU's
+  /// bias_update_period_s a whole number of its periods, baro.range_max_pa > range_min_pa with the
+  /// home altitude's ISA pressure between them, the magnetometer's range above every component of
+  /// the field and the field's horizontal part >= 0.001 G, each GPS outage ending after it starts.
   void Validate() const;
 };
+
+/// The allowed range [min, max] (closed) of one number of a sensor spec, in `unit`: physically
+/// sensible values (docs/sensors.md "Allowed values" gives the reason for each).
+struct SpecLimit {
+  double min = 0.0;
+  double max = 0.0;
+  const char* unit = "";
+  [[nodiscard]] bool Contains(double v) const { return v >= min && v <= max; }  // false for NaN
+};
+
+/// One number of a SensorSuiteSpec by its mission-file key under `sensors.` ("gps.rate_hz",
+/// "imu.gyro.noise_density_radps_per_rthz"; a vector component as "mag.field_ned_gauss[2]").
+struct SpecValue {
+  std::string key;
+  double value = 0.0;
+  SpecLimit limit;
+};
+
+/// Throws std::invalid_argument "sensors.<key> = <value>: allowed <allowed> [<unit>]".
+[[noreturn]] void ThrowNotAllowed(const std::string& key, double value, const std::string& allowed,
+                                  const std::string& unit);
+/// ThrowNotAllowed ("allowed [min, max]") unless v.limit contains v.value.
+void RequireWithinLimit(const SpecValue& v);
+
+/// Every bounded number of `spec` (not the ideal profile's: it has none), in the order of the docs.
+[[nodiscard]] std::vector<SpecValue> BoundedValues(const SensorSuiteSpec& spec);
+/// The allowed range of a mission-file key under `sensors.` (without a vector index, e.g.
+/// "imu.accel.turn_on_bias_mps2"). Throws std::out_of_range for a key without one.
+[[nodiscard]] SpecLimit LimitOf(std::string_view key);
+/// The mission-file keys under `sensors.` that have a SpecLimit, in the order of the docs.
+[[nodiscard]] std::vector<std::string> BoundedKeys();
 
 /// InvenSense MPU-6000 at +-2000 deg/s and +-16 g, 1 kHz (the Pixhawk 1's primary IMU).
 [[nodiscard]] ImuSpec Mpu6000();
