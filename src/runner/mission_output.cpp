@@ -251,23 +251,31 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
   gp << "\n";
   scripts.push_back(gp.str());
 
-  // Figure 3.12 / 3.20: roll, pitch, yaw and their commands.
+  // Figure 3.12 / 3.20: roll, pitch, yaw (the truth) and their commands; with sensors also the
+  // navigation filter's estimate the controller flew on.
   gp.str("");
+  const auto& columns = f.log.columns();
+  const bool estimated = std::find(columns.begin(), columns.end(), "phi_est_rad") != columns.end();
   gp << report::GnuplotPngPreamble("angles.png", 1000, 900) << "set multiplot layout 3,1 title '"
      << f.config.name
-     << ": attitude (solid) and command "
-        "(dashed)' noenhanced\nset key inside right top\nd = 180/pi\n";
-  const char* names[3][3] = {{"phi_rad", "phi_cmd_rad", "{/Symbol f} [deg]"},
-                             {"theta_rad", "theta_cmd_rad", "{/Symbol q} [deg]"},
-                             {"psi_rad", "psi_cmd_rad", "{/Symbol y} [deg]"}};
+     << ": attitude (solid), command (dashed)"
+     << (estimated ? ", estimate (orange)" : "")
+     << "' noenhanced\nset key inside right top\nd = 180/pi\n";
+  const char* names[3][4] = {{"phi_rad", "phi_cmd_rad", "phi_est_rad", "{/Symbol f} [deg]"},
+                             {"theta_rad", "theta_cmd_rad", "theta_est_rad", "{/Symbol q} [deg]"},
+                             {"psi_rad", "psi_cmd_rad", "psi_est_rad", "{/Symbol y} [deg]"}};
   for (int a = 0; a < 3; ++a) {
     const char* const* col = names[a];
     AppendSeriesBlock(gp, col[0], f.log, t, col[0], kWidthPx);
     AppendSeriesBlock(gp, col[1], f.log, t, col[1], kWidthPx);
-    gp << "set ylabel '" << col[2] << "'\n"
+    if (estimated) AppendSeriesBlock(gp, col[2], f.log, t, col[2], kWidthPx);
+    gp << "set ylabel '" << col[3] << "'\n"
        << (a == 2 ? "set xlabel 't [s]'\n" : "unset xlabel\n") << "plot $" << col[0]
        << " using 1:($2*d) with lines lw 2 lc rgb '#1f4e9c' title 'flown', $" << col[1]
-       << " using 1:($2*d) with lines dt 2 lc rgb 'black' title 'command'\n";
+       << " using 1:($2*d) with lines dt 2 lc rgb 'black' title 'command'";
+    if (estimated)
+      gp << ", $" << col[2] << " using 1:($2*d) with lines lc rgb '#ff7f0e' title 'estimate'";
+    gp << "\n";
   }
   gp << "unset multiplot\n";
   scripts.push_back(gp.str());

@@ -246,6 +246,8 @@ void FlightConfig::Validate() const {
   }
 }
 
+// The plant's columns are the truth, with sensors too (phi_rad, theta_rad, psi_rad: the ZYX Euler
+// angles of B in N); the estimate the controller flew on is in EstimationLogColumns' *_est_*.
 std::vector<std::string> FlightLogColumns() {
   return {"t_s",
           "n_m",
@@ -562,7 +564,12 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
       row[c++] = s.v_N.x();
       row[c++] = s.v_N.y();
       row[c++] = -s.v_N.z();
-      for (int i = 0; i < 3; ++i) row[c++] = meas.euler_rad[i];
+      // The true attitude, as the ideal measurement computes it (with sensors the controller's
+      // is the estimate: phi_est_rad, ...).
+      const vehicle::EulerAngles euler = vehicle::EulerFromQuaternion(s.q_NB);
+      row[c++] = euler.phi_rad;
+      row[c++] = euler.theta_rad;
+      row[c++] = euler.psi_rad;
       for (int i = 0; i < 3; ++i) row[c++] = cmd.euler_cmd_rad[i];
       for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i];
       for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i] / omega_max;

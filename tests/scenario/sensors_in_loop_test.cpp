@@ -5,12 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../../src/report/report_columns.hpp"
 #include "../support/mission_text.hpp"
 #include "arclmi/mission_file/mission_file.hpp"
 #include "arclmi/controllers/registry.hpp"
@@ -128,6 +131,58 @@ TEST(SensorsInTheLoop, RtkKeepsThePackageDeliveryClaim) {
     const auto& err = f.log.Column("position_estimate_error_m");
     EXPECT_GT(*std::max_element(err.begin(), err.end()), 0.0);
     EXPECT_FALSE(f.log.Column("n_3sigma_m").empty());
+  }
+}
+
+// The log holds the true attitude (phi_rad, theta_rad, psi_rad, as without sensors) and beside it
+// the estimate the controller flew on (phi_est_rad, ...): the rotation between the two is the
+// logged attitude estimate error, row for row, and the report draws the estimate in the truth's
+// attitude panels.
+TEST(SensorsInTheLoop, TheLogShowsTheTrueAttitudeBesideTheEstimate) {
+  FlightConfig c = WithSensors(PackageDeliveryConfig(), "gps", 3);
+  c.duration_s = 25.0;  // through the release at 20 s
+  const FlightResult f = FlyMission(c);
+  const auto rotation = [](double phi, double theta, double psi) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()));
+  };
+  const auto phi = f.log.Column("phi_rad"), theta = f.log.Column("theta_rad"),
+             psi = f.log.Column("psi_rad");
+  const auto phi_est = f.log.Column("phi_est_rad"), theta_est = f.log.Column("theta_est_rad"),
+             psi_est = f.log.Column("psi_est_rad");
+  const auto error_deg = f.log.Column("attitude_estimate_error_deg");
+  ASSERT_GT(phi.size(), 2000u);
+  double largest_deg = 0.0;
+  for (std::size_t i = 0; i < phi.size(); ++i) {
+    const Eigen::Matrix3d r_true = rotation(phi[i], theta[i], psi[i]);
+    const Eigen::Matrix3d r_est = rotation(phi_est[i], theta_est[i], psi_est[i]);
+    const double angle_deg = Eigen::AngleAxisd(r_true * r_est.transpose()).angle() * 180.0 / std::numbers::pi;
+    ASSERT_NEAR(angle_deg, error_deg[i], 1e-5) << "row " << i;
+    largest_deg = std::max(largest_deg, angle_deg);
+  }
+  EXPECT_GT(largest_deg, 0.1);  // the two differ: the estimate is not the truth
+  // The truth matches the true-state measurement's convention: an ideal flight logs the same
+  // attitude columns, and no estimate.
+  FlightConfig ideal = PackageDeliveryConfig();
+  ideal.duration_s = 1.0;
+  const FlightResult fi = FlyMission(ideal);
+  EXPECT_EQ(fi.log.columns(), FlightLogColumns());
+  // The report's attitude panels hold truth, command and estimate together.
+  const report::internal::ClassifiedLog classified = report::internal::ClassifyColumns(f.log);
+  const auto& panels = classified.sections.at(report::internal::Kind::kAttitude);
+  for (const std::string axis : {"phi", "theta", "psi"}) {
+    bool together = false;
+    for (const report::internal::Panel& p : panels) {
+      std::vector<std::string> labels;
+      for (const report::internal::Trace& t : p.traces) labels.push_back(t.label);
+      const auto has = [&](const std::string& l) {
+        return std::find(labels.begin(), labels.end(), l) != labels.end();
+      };
+      together = together ||
+                 (has(axis + "_rad") && has(axis + "_est_rad") && has(axis + "_cmd_rad"));
+    }
+    EXPECT_TRUE(together) << axis;
   }
 }
 
