@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,6 +11,7 @@
 
 #include "arclmi/control/channel_design.hpp"
 #include "arclmi/sim/integrators.hpp"
+#include "arclmi/sim/multi_rate_loop.hpp"
 
 namespace arclmi::scenario {
 
@@ -50,6 +52,124 @@ using State = Eigen::Vector2d;  // [x1 rad, x2 rad/s]
 State PlantDerivative(const ManipulatorOptions& o, const State& x, double u, double d) {
   return State(x(1), o.theta(0) * std::sin(x(0)) - o.theta(1) * x(1) * std::abs(x(1)) + d + u);
 }
+
+// The state of the closed loop: the plant's and the channel's estimates.
+struct LoopState {
+  State x = State::Zero();
+  control::ArcChannelState est;
+};
+
+// The manipulator's steps on sim::RunZeroOrderHoldLoop: the channel sampled at t (the summary's
+// running values and the log row), and the plant and the estimates advanced over a held step.
+class ManipulatorLoop {
+ public:
+  ManipulatorLoop(const ManipulatorOptions& options, const control::ArcChannelConfig& config,
+                  ManipulatorResult& result, long n_steps)
+      : o_(options), config_(config), result_(result), n_steps_(n_steps) {
+    in_.phi_model.resize(2);
+    in_.phi_adapt.resize(2);
+    in_.delta = options.delta_Nm;
+    in_.g_u = 1.0;  // J = 1 kg m^2 known
+    in_.f_known = 0.0;
+  }
+
+  // The channel at sample k (time t): its output, recorded in the summary and the log.
+  control::ArcChannelOutput Sample(long k, double t, const LoopState& st) {
+    const Reference ref = DesiredTrajectory(o_, t);
+    in_.z1 = st.x(0) - ref.x_d;
+    in_.z2 = st.x(1) - ref.xdot_d;
+    in_.xdd_d = ref.xddot_d;
+    // (2.50): u_m uses the measured sin x1; (2.55): the adaptation and rho use sin x_d, the
+    // remainder theta1_tilde (sin x1 - sin x_d) is the polytopic term psi1 z1 that u_s handles.
+    in_.phi_model << std::sin(st.x(0)), -st.x(1) * std::abs(st.x(1));
+    in_.phi_adapt << std::sin(ref.x_d), -st.x(1) * std::abs(st.x(1));
+    const control::ArcChannelOutput out = control::EvaluateArcChannel(config_, st.est, in_);
+    const Eigen::Vector2d z(in_.z1, in_.z2);
+    const double bound = control::ErrorBound(config_, t);
+    const double zPz = z.dot(config_.P * z);
+    const double zPz_bound = control::LyapunovLevelBound(config_, t);
+    Record(t, z.norm(), bound, zPz, zPz_bound, out, st.est);
+    if (k % o_.log_every_steps == 0 || k == n_steps_) {
+      result_.log.Append({t, st.x(0), st.x(1), ref.x_d, ref.xdot_d, in_.z1, in_.z2, z.norm(),
+                          bound, zPz, zPz_bound, out.u, out.u_m, out.u_s, out.u_r, out.rho,
+                          out.eta, st.est.theta_hat(0), st.est.theta_hat(1),
+                          ManipulatorDisturbance(o_, t)});
+    }
+    return out;
+  }
+
+  // A non-finite state or control ends the run ("diverged").
+  bool Diverged(double t, const LoopState& st, const control::ArcChannelOutput& out) {
+    if (st.x.allFinite() && std::isfinite(out.u)) return false;
+    result_.status = "diverged";
+    result_.reason = "non-finite state or control at t = " + std::to_string(t) + " s";
+    return true;
+  }
+
+  // The plant over [t, t + h] with u held (ZOH), then the estimates.
+  LoopState Step(const LoopState& st, double t, double h, const control::ArcChannelOutput& out) {
+    LoopState next = st;
+    // t + h is the loop's t_{k+1} exactly: h = t_{k+1} - t_k is exact (Sterbenz, t_k <= t_{k+1}
+    // <= 2 t_k, or t_k = 0), so the sum is the representable t_{k+1}.
+    const double t_next = t + h;
+    const double u = out.u;
+    if (o_.locate_disturbance_switches) {
+      std::vector<double> cuts = DisturbanceSwitchTimes(o_, t, t_next);
+      if (!cuts.empty()) ++result_.summary.located_switches;
+      cuts.push_back(t_next);
+      double a = t;
+      for (const double b : cuts) {
+        // d is constant on (a, b): take it at the midpoint.
+        const double d_piece = ManipulatorDisturbance(o_, 0.5 * (a + b));
+        const auto f = [&](const State& xs, State& dxdt, double) {
+          dxdt = PlantDerivative(o_, xs, u, d_piece);
+        };
+        next.x = sim::Rk4Step(f, next.x, a, b - a);
+        a = b;
+      }
+    } else {
+      const auto f = [&](const State& xs, State& dxdt, double ts) {
+        dxdt = PlantDerivative(o_, xs, u, ManipulatorDisturbance(o_, ts));
+      };
+      next.x = sim::Rk4Step(f, next.x, t, h);
+    }
+    next.est = control::AdvanceEstimates(config_, st.est, out, h);
+    ++result_.summary.steps;
+    return next;
+  }
+
+ private:
+  // The summary's running maxima at one sample.
+  void Record(double t, double norm_z, double bound, double zPz, double zPz_bound,
+              const control::ArcChannelOutput& out, const control::ArcChannelState& est) {
+    ManipulatorSummary& s = result_.summary;
+    s.all_outputs_valid = s.all_outputs_valid && out.valid;
+    s.max_error_norm = std::max(s.max_error_norm, norm_z);
+    if (t > 0.0) {
+      s.max_error_to_bound_ratio = std::max(s.max_error_to_bound_ratio, norm_z / bound);
+      s.max_lyapunov_to_bound_ratio = std::max(s.max_lyapunov_to_bound_ratio, zPz / zPz_bound);
+    }
+    s.max_abs_z1_rad = std::max(s.max_abs_z1_rad, std::abs(in_.z1));
+    if (t >= o_.settle_window_start_s) {
+      s.max_abs_z1_after_disturbance_rad =
+          std::max(s.max_abs_z1_after_disturbance_rad, std::abs(in_.z1));
+    }
+    s.max_abs_u_Nm = std::max(s.max_abs_u_Nm, std::abs(out.u));
+    if (config_.robust_term) {
+      s.max_robust_gain_dt =
+          std::max(s.max_robust_gain_dt, config_.kappa * out.rho * out.rho * config_.P(1, 1) /
+                                             config_.epsilon * o_.dt_s);
+    }
+    s.theta_hat_min_seen = s.theta_hat_min_seen.cwiseMin(est.theta_hat);
+    s.theta_hat_max_seen = s.theta_hat_max_seen.cwiseMax(est.theta_hat);
+  }
+
+  const ManipulatorOptions& o_;
+  const control::ArcChannelConfig& config_;
+  ManipulatorResult& result_;
+  long n_steps_;
+  control::ArcChannelInput in_;
+};
 
 }  // namespace
 
@@ -162,105 +282,39 @@ ManipulatorResult SimulateManipulator(const ManipulatorOptions& options,
   if (options.settle_window_start_s > options.duration_s) {
     s.max_abs_z1_after_disturbance_rad = std::nan("");  // empty window: no value (null in JSON)
   }
-
-  const double dt = options.dt_s;
-  const long n_steps = static_cast<long>(std::ceil(options.duration_s / dt - 1e-9));
+  // The control period is the plant step; the last step ends exactly at duration_s.
+  const sim::LoopTiming timing{options.dt_s, 1, sim::LoopEnd::kExactEnd};
+  const long n_steps = static_cast<long>(timing.StepCount(0.0, options.duration_s));
   result.log.Reserve(static_cast<std::size_t>(n_steps / options.log_every_steps + 2));
 
-  State x = State::Zero();  // x(0) = [0, 0] = [x_d(0), xdot_d(0)]
-  control::ArcChannelState est;
-  est.theta_hat = options.theta_hat0;
-  s.theta_hat_min_seen = s.theta_hat_max_seen = est.theta_hat;
+  LoopState start;  // x(0) = [0, 0] = [x_d(0), xdot_d(0)]
+  start.est.theta_hat = options.theta_hat0;
+  s.theta_hat_min_seen = s.theta_hat_max_seen = start.est.theta_hat;
 
-  control::ArcChannelInput in;
-  in.phi_model.resize(2);
-  in.phi_adapt.resize(2);
-  in.delta = options.delta_Nm;
-  in.g_u = 1.0;  // J = 1 kg m^2 known
-  in.f_known = 0.0;
-
-  for (long k = 0; k <= n_steps; ++k) {
-    const double t = std::min(static_cast<double>(k) * dt, options.duration_s);
-    const Reference ref = DesiredTrajectory(options, t);
-    in.z1 = x(0) - ref.x_d;
-    in.z2 = x(1) - ref.xdot_d;
-    in.xdd_d = ref.xddot_d;
-    // (2.50): u_m uses the measured sin x1; (2.55): the adaptation and rho use sin x_d, the
-    // remainder theta1_tilde (sin x1 - sin x_d) is the polytopic term psi1 z1 that u_s handles.
-    in.phi_model << std::sin(x(0)), -x(1) * std::abs(x(1));
-    in.phi_adapt << std::sin(ref.x_d), -x(1) * std::abs(x(1));
-    const control::ArcChannelOutput out = control::EvaluateArcChannel(config, est, in);
-    s.all_outputs_valid = s.all_outputs_valid && out.valid;
-
-    const Eigen::Vector2d z(in.z1, in.z2);
-    const double norm_z = z.norm();
-    const double bound = control::ErrorBound(config, t);
-    const double zPz = z.dot(config.P * z);
-    const double zPz_bound = control::LyapunovLevelBound(config, t);
-    const double d = ManipulatorDisturbance(options, t);
-
-    s.max_error_norm = std::max(s.max_error_norm, norm_z);
-    if (t > 0.0) {
-      s.max_error_to_bound_ratio = std::max(s.max_error_to_bound_ratio, norm_z / bound);
-      s.max_lyapunov_to_bound_ratio = std::max(s.max_lyapunov_to_bound_ratio, zPz / zPz_bound);
-    }
-    s.max_abs_z1_rad = std::max(s.max_abs_z1_rad, std::abs(in.z1));
-    if (t >= options.settle_window_start_s) {
-      s.max_abs_z1_after_disturbance_rad =
-          std::max(s.max_abs_z1_after_disturbance_rad, std::abs(in.z1));
-    }
-    s.max_abs_u_Nm = std::max(s.max_abs_u_Nm, std::abs(out.u));
-    if (config.robust_term) {
-      s.max_robust_gain_dt = std::max(s.max_robust_gain_dt, config.kappa * out.rho * out.rho *
-                                                                config.P(1, 1) / config.epsilon * dt);
-    }
-    s.theta_hat_min_seen = s.theta_hat_min_seen.cwiseMin(est.theta_hat);
-    s.theta_hat_max_seen = s.theta_hat_max_seen.cwiseMax(est.theta_hat);
-
-    if (k % options.log_every_steps == 0 || k == n_steps) {
-      result.log.Append({t, x(0), x(1), ref.x_d, ref.xdot_d, in.z1, in.z2, norm_z, bound, zPz,
-                         zPz_bound, out.u, out.u_m, out.u_s, out.u_r, out.rho, out.eta,
-                         est.theta_hat(0), est.theta_hat(1), d});
-    }
-    if (!x.allFinite() || !std::isfinite(out.u)) {
-      result.status = "diverged";
-      result.reason = "non-finite state or control at t = " + std::to_string(t) + " s";
-      break;
-    }
-    if (k == n_steps) break;
+  ManipulatorLoop loop(options, config, result, n_steps);
+  long k = 0;
+  auto controller = [&](double t,
+                        const LoopState& st) -> std::optional<control::ArcChannelOutput> {
+    const control::ArcChannelOutput out = loop.Sample(k, t, st);
+    if (loop.Diverged(t, st, out)) return std::nullopt;
     if (monitor && k % kManipulatorMonitorSteps == 0 && !monitor(t)) {
       result.status = "aborted";
       result.reason = "stopped at t = " + std::to_string(t) + " s";
-      break;
+      return std::nullopt;
     }
-
-    // Plant over [t, t + h] with u held (ZOH).
-    const double t_next = std::min(static_cast<double>(k + 1) * dt, options.duration_s);
-    const double u = out.u;
-    if (options.locate_disturbance_switches) {
-      std::vector<double> cuts = DisturbanceSwitchTimes(options, t, t_next);
-      if (!cuts.empty()) ++s.located_switches;
-      cuts.push_back(t_next);
-      double a = t;
-      for (const double b : cuts) {
-        // d is constant on (a, b): take it at the midpoint.
-        const double d_piece = ManipulatorDisturbance(options, 0.5 * (a + b));
-        const auto f = [&](const State& xs, State& dxdt, double) {
-          dxdt = PlantDerivative(options, xs, u, d_piece);
-        };
-        x = sim::Rk4Step(f, x, a, b - a);
-        a = b;
-      }
-    } else {
-      const auto f = [&](const State& xs, State& dxdt, double ts) {
-        dxdt = PlantDerivative(options, xs, u, ManipulatorDisturbance(options, ts));
-      };
-      x = sim::Rk4Step(f, x, t, t_next - t);
-    }
-    est = control::AdvanceEstimates(config, est, out, t_next - t);
-    ++s.steps;
+    ++k;
+    return out;
+  };
+  auto step = [&](const LoopState& st, double t, double h, const control::ArcChannelOutput& out) {
+    return loop.Step(st, t, h, out);
+  };
+  const auto run =
+      sim::RunZeroOrderHoldLoop(start, 0.0, options.duration_s, timing, controller, step);
+  // The sample at the end (logged and checked, never stepped).
+  if (!run.stopped_by_controller) {
+    (void)loop.Diverged(run.t_s, run.state, loop.Sample(k, run.t_s, run.state));
   }
-  s.theta_hat_final = est.theta_hat;
+  s.theta_hat_final = run.state.est.theta_hat;
   return result;
 }
 

@@ -3,6 +3,7 @@
 #include "arclmi/sim/multi_rate_loop.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -104,6 +105,52 @@ TEST(ZeroOrderHoldLoop, DrivesThePlantWithWindSampledPerStep) {
   // Drag pushes it downwind (north), starting at k_s v^2 / m = 0.78 m/s^2.
   EXPECT_GT(r.state.p_N.x(), 0.5);
   EXPECT_LT(r.state.p_N.x(), 0.5 * 0.78 * 4.0);
+}
+
+TEST(ZeroOrderHoldLoop, ExactEndShortensTheLastStepToEndAtT1) {
+  // 0.0105 s in steps of 1 ms: 11 steps, the last 0.5 ms; the nearest-step end takes 10 or 11
+  // whole steps and never a short one.
+  std::vector<double> steps;
+  const LoopTiming exact{1e-3, 1, LoopEnd::kExactEnd};
+  const auto r = RunZeroOrderHoldLoop(
+      0.0, 0.0, 0.0105, exact, [](double, const double&) { return 0; },
+      [&](const double& x, double t, double h, const int&) {
+        steps.push_back(h);
+        EXPECT_GE(t, 0.0);
+        return x + h;
+      });
+  EXPECT_EQ(exact.StepCount(0.0, 0.0105), 11);
+  ASSERT_EQ(steps.size(), 11u);
+  for (std::size_t k = 0; k + 1 < steps.size(); ++k) EXPECT_NEAR(steps[k], 1e-3, 1e-15) << k;
+  EXPECT_NEAR(steps.back(), 0.5e-3, 1e-15);
+  EXPECT_DOUBLE_EQ(r.t_s, 0.0105);  // ends at t1, not on the step grid
+  EXPECT_NEAR(r.state, 0.0105, 1e-15);
+  // A whole number of steps: both ends agree, every step dt.
+  EXPECT_EQ((LoopTiming{1e-3, 1, LoopEnd::kExactEnd}.StepCount(0.0, 0.01)), 10);
+  EXPECT_EQ((LoopTiming{1e-3, 1}.StepCount(0.0, 0.01)), 10);
+  EXPECT_DOUBLE_EQ(exact.TimeAt(0.0, 0.0105, 11), 0.0105);
+  EXPECT_DOUBLE_EQ((LoopTiming{1e-3, 1}.TimeAt(0.0, 0.0105, 11)), 0.011);
+}
+
+TEST(ZeroOrderHoldLoop, AControllerReturningNulloptStopsBeforeTheStep) {
+  int steps = 0;
+  const auto r = RunZeroOrderHoldLoop(
+      0, 0.0, 1.0, LoopTiming{0.01, 2},
+      [](double t, const int& x) -> std::optional<int> {
+        if (t > 0.1 - 1e-12) return std::nullopt;  // the call at t = 0.1 s refuses
+        return x + 1;
+      },
+      [&](const int& x, double, double, const int& u) {
+        ++steps;
+        return x + u;
+      });
+  EXPECT_TRUE(r.stopped_by_controller);
+  EXPECT_FALSE(r.stopped_by_observer);
+  EXPECT_EQ(r.controller_calls, 6);  // t = 0, 0.02, ..., 0.1: the sixth refused
+  EXPECT_EQ(steps, 10);              // no step after the refusal
+  EXPECT_NEAR(r.t_s, 0.1, 1e-12);
+  // u = x + 1 held over two steps: x -> 3 x + 2 per control period, 0 2 8 26 80 242.
+  EXPECT_EQ(r.state, 242);
 }
 
 }  // namespace
