@@ -1,10 +1,12 @@
 // Simulated seconds per wall second of the whole closed loop (plant RK4 at 1 ms, wind, ARC-LMI
 // autopilot, guidance, metrics and the 100 Hz log) on the thesis missions. The iteration time
-// is the simulation loop's own wall time (FlightMetrics::wall_time_s): the LMI design done once
-// in Autopilot::Build() is excluded. On a shared machine sim_s_per_cpu_s (thread CPU time) is the
-// figure to compare. Target (issue 4): >= 2000 on package-delivery at 1 ms.
+// is the simulation loop's own wall time (FlightMetrics::wall_time_s, timed by the runner's
+// FlyMissionTimed): the LMI design done once in Autopilot::Build() is excluded. On a shared
+// machine sim_s_per_cpu_s (thread CPU time) is the figure to compare. Target (issue 4): >= 2000
+// on package-delivery at 1 ms.
 #include <benchmark/benchmark.h>
 
+#include "arclmi/runner/timed_flight.hpp"
 #include "arclmi/scenario/missions.hpp"
 #include "arclmi/sensors/sensor_specs.hpp"
 
@@ -16,7 +18,7 @@ void Fly(benchmark::State& state, FlightConfig config) {
   config.controller_rate_hz = static_cast<double>(state.range(0));
   double sim_s = 0.0, wall_s = 0.0, cpu_s = 0.0;
   for (auto _ : state) {
-    const arclmi::scenario::FlightResult f = arclmi::scenario::FlyMission(config);
+    const arclmi::scenario::FlightResult f = arclmi::scenario::FlyMissionTimed(config);
     benchmark::DoNotOptimize(f.metrics.max_position_error_m);
     if (!f.metrics.completed) state.SkipWithError(f.metrics.reason.c_str());
     state.SetIterationTime(f.metrics.wall_time_s);

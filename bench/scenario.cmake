@@ -1,5 +1,5 @@
 # The whole closed loop (plant RK4 at 1 ms, wind, autopilot, guidance) on the thesis missions.
-arclmi_add_benchmark(bench_missions SOURCES bench_missions.cpp LIBS arclmi_scenario)
+arclmi_add_benchmark(bench_missions SOURCES bench_missions.cpp LIBS arclmi_runner)
 # The flight-envelope sweeps (docs/autopilot.md "Flight envelope"; scripts/envelope-sweeps.sh):
 # a plain program, not a benchmark, that flies campaign files and prints their tables.
 add_executable(envelope_sweep envelope_sweep.cpp)

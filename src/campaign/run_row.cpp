@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "arclmi/runner/mission_runs.hpp"
+#include "arclmi/runner/timed_flight.hpp"
 
 namespace arclmi::campaign {
 namespace {
@@ -159,7 +160,7 @@ FlownRun FlyRun(const CampaignPlan& plan, std::uint64_t run) {
     return {FormatRow(plan, values, RunFailure{"invalid", e.message()}), "invalid"};
   }
   try {
-    const scenario::FlightResult result = scenario::FlyMission(flight);
+    const scenario::FlightResult result = scenario::FlyMissionTimed(flight);
     const json summary = scenario::SummaryJson(result);
     return {FormatRow(plan, values, summary), summary.value("status", "")};
   } catch (const std::exception& e) {

@@ -8,6 +8,7 @@
 #include "arclmi/report/html_report.hpp"
 #include "arclmi/report/mat_file.hpp"
 #include "arclmi/report/output_directory.hpp"
+#include "arclmi/runner/timed_flight.hpp"
 
 namespace arclmi::scenario {
 namespace {
@@ -55,7 +56,7 @@ std::vector<FlightResult> FlyAll(const std::vector<FlightJob>& jobs,
             RunProgress{jobs[i].label, i, jobs.size(), t_s, jobs[i].config.duration_s});
       };
     }
-    flights.push_back(FlyMission(jobs[i].config, monitor));
+    flights.push_back(FlyMissionTimed(jobs[i].config, monitor));
     if (flights.back().metrics.status == FlightStatus::kAborted) {
       aborted = true;
       break;

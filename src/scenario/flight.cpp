@@ -1,9 +1,7 @@
 #include "arclmi/scenario/flight.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -104,12 +102,6 @@ double DistanceToBuilding(const Eigen::Vector3d& p_N, const Building& b) {
   const double de = std::max({b.east_min_m - p_N.y(), 0.0, p_N.y() - b.east_max_m});
   const double dh = std::max({-h, 0.0, h - b.height_m});
   return std::sqrt(dn * dn + de * de + dh * dh);
-}
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 std::string FormatNumber(double v) {
@@ -327,47 +319,45 @@ std::unique_ptr<controllers::FlightController> MakeController(const FlightConfig
 FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor) {
   config.Validate();
   const std::unique_ptr<controllers::FlightController> controller = MakeController(config);
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = ThreadCpuSeconds();
-  FlightResult result = FlyMission(config, *controller, monitor);
-  result.metrics.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  result.metrics.cpu_time_s = ThreadCpuSeconds() - cpu_start;
-  return result;
+  return FlyMission(config, *controller, monitor);
 }
 
-FlightResult FlyMission(const FlightConfig& config, controllers::FlightController& ap,
-                        const FlightMonitor& monitor) {
-  config.Validate();
-  FlightResult result;
-  result.config = config;
-  std::vector<std::string> columns = FlightLogColumns();
-  if (!config.navigation.Ideal()) {
-    for (std::string& c : EstimationLogColumns()) columns.push_back(std::move(c));
+namespace {
+
+// One flight on sim::RunZeroOrderHoldLoop: what the loop carries between its calls (the plant's
+// parameters, which the payload's release changes, the air, the guidance, the navigation, the
+// running metrics and the log row) and the loop's three steps (Control, Step, Observe).
+struct Flight {
+  Flight(const FlightConfig& c, controllers::FlightController& controller,
+         const FlightMonitor& flight_monitor, FlightResult& flight_result)
+      : config(c),
+        ap(controller),
+        monitor(flight_monitor),
+        result(flight_result),
+        m(flight_result.metrics),
+        base(c.plant),
+        params(c.payload ? vehicle::ParamsWithPayload(base, *c.payload) : base),
+        released_params(c.payload ? vehicle::ParamsAfterRelease(base, *c.payload) : base),
+        payload_on_board(c.payload.has_value() && c.payload->mass_kg > 0.0),
+        derived(vehicle::DeriveParams(params)),
+        omega_max(base.omega_max_radps),
+        wind(c.wind),
+        min_cos_tilt(std::cos(c.max_tilt_deg / kRadToDeg)) {
+    result.config = config;
+    std::vector<std::string> columns = FlightLogColumns();
+    if (!config.navigation.Ideal()) {
+      for (std::string& col : EstimationLogColumns()) columns.push_back(std::move(col));
+    }
+    result.log = report::TimeSeriesLog(columns);
+    result.design = ap.design();
+    m.true_mass_final_kg = params.mass_kg;
+    if (const auto* plan = std::get_if<WaypointPlan>(&config.reference))
+      m.waypoints_total = plan->waypoints.size();
   }
-  result.log = report::TimeSeriesLog(columns);
-  FlightMetrics& m = result.metrics;
 
-  // The plant, with the payload on board from the start (errata 23).
-  const vehicle::QuadrotorParams& base = config.plant;
-  vehicle::QuadrotorParams params =
-      config.payload ? vehicle::ParamsWithPayload(base, *config.payload) : base;
-  const vehicle::QuadrotorParams released_params =
-      config.payload ? vehicle::ParamsAfterRelease(base, *config.payload) : base;
-  bool payload_on_board = config.payload.has_value() && config.payload->mass_kg > 0.0;
-  // The plant's parameter constants, recomputed only when the parameters change (the release).
-  vehicle::QuadrotorDerivedParams derived = vehicle::DeriveParams(params);
-
-  result.design = ap.design();
-  m.true_mass_final_kg = params.mass_kg;
-  if (const auto* plan = std::get_if<WaypointPlan>(&config.reference))
-    m.waypoints_total = plan->waypoints.size();
-  const double omega_max = base.omega_max_radps;
-  const Eigen::Vector4d hover_radps = vehicle::HoverRotorSpeeds(params);
-  m.start_hover_rotor_speed_ratio = hover_radps.maxCoeff() / omega_max;
   // Decided before flying: the metrics of a flight are those of nothing (NaN, null in the
   // summary with the reason), not the zeros of a flight that never moved.
-  auto not_flown = [&](FlightStatus status, std::string reason) {
+  void NotFlown(FlightStatus status, std::string reason) {
     m.status = status;
     m.reason = std::move(reason);
     for (double* x :
@@ -380,134 +370,135 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
       *x = kNaN;
     m.mass_error_before_release = kNaN;
     m.mass_error_5s_after_release = kNaN;
-    return result;
-  };
-  // A start the rotors cannot hold: the loaded vehicle's hover trim beyond the rotor limit (the
-  // plant would start with its rotors above omega_max, and the first step would clamp them).
-  if (m.start_hover_rotor_speed_ratio > 1.0) {
-    std::ostringstream why;
-    why << "the start's hover trim needs a rotor at " << hover_radps.maxCoeff() << " rad/s, "
-        << m.start_hover_rotor_speed_ratio << " of the " << omega_max
-        << " rad/s rotor limit: the " << params.mass_kg << " kg vehicle weighs "
-        << params.mass_kg * params.g_mps2 << " N, the four rotors give at most "
-        << 4.0 * params.k_t_ns2 * omega_max * omega_max << " N; nothing flown";
-    return not_flown(FlightStatus::kHoverBeyondRotorLimit, why.str());
-  }
-  if (!result.design.ok) {
-    m.failed_channel = result.design.failed_part;
-    return not_flown(FlightStatus::kDesignFailed,
-                     "autopilot design failed: " + result.design.reason);
   }
 
-  // The controller's telemetry, and its mass estimate for the mass metrics (NaN without one).
-  std::vector<double> telemetry(ap.telemetry_columns().size());
-  const std::optional<std::size_t> mass_column =
-      controllers::FindTelemetryColumn(ap, controllers::kMassEstimateColumn);
-  auto mass_estimate = [&] {
+  // False (and the metrics say why) when the flight is decided before flying: a start the
+  // rotors cannot hold (the loaded vehicle's hover trim beyond the rotor limit: the plant would
+  // start with its rotors above omega_max, and the first step would clamp them), or a failed
+  // design.
+  bool Feasible() {
+    const Eigen::Vector4d hover_radps = vehicle::HoverRotorSpeeds(params);
+    m.start_hover_rotor_speed_ratio = hover_radps.maxCoeff() / omega_max;
+    if (m.start_hover_rotor_speed_ratio > 1.0) {
+      std::ostringstream why;
+      why << "the start's hover trim needs a rotor at " << hover_radps.maxCoeff() << " rad/s, "
+          << m.start_hover_rotor_speed_ratio << " of the " << omega_max
+          << " rad/s rotor limit: the " << params.mass_kg << " kg vehicle weighs "
+          << params.mass_kg * params.g_mps2 << " N, the four rotors give at most "
+          << 4.0 * params.k_t_ns2 * omega_max * omega_max << " N; nothing flown";
+      NotFlown(FlightStatus::kHoverBeyondRotorLimit, why.str());
+      return false;
+    }
+    if (!result.design.ok) {
+      m.failed_channel = result.design.failed_part;
+      NotFlown(FlightStatus::kDesignFailed, "autopilot design failed: " + result.design.reason);
+      return false;
+    }
+    return true;
+  }
+
+  // The start: the controller's telemetry, the hover state, the guidance, the sensors and the
+  // filter (aligned at the start pose before t = 0: the filter sees the plant at the start of
+  // every plant step, so the controller at t reads the samples up to t - plant_dt_s).
+  void Start() {
+    telemetry.resize(ap.telemetry_columns().size());
+    mass_column = controllers::FindTelemetryColumn(ap, controllers::kMassEstimateColumn);
+    s0 = vehicle::HoverState(config.initial_p_N_m, config.initial_psi_rad, params);
+    s0.v_N = config.initial_v_N_mps;
+    sinusoid = std::get_if<guidance::SinusoidalAltitudeReference>(&config.reference);
+    if (const auto* plan = std::get_if<WaypointPlan>(&config.reference)) {
+      waypoints.emplace(plan->config, plan->waypoints, 0.0, s0.p_N, s0.v_N, config.initial_psi_rad);
+      planned_path = guidance::PlannedPath(s0.p_N, plan->waypoints);
+    }
+    // The start (the log's first row) counts: the observer sees only the states after a step.
+    m.max_rotor_speed_ratio = s0.omega_radps.maxCoeff() / omega_max;
+    if (!config.navigation.Ideal()) {
+      nav.emplace(config.navigation, params.g_mps2, s0.p_N, s0.v_N, s0.q_NB, 0.0,
+                  config.plant_dt_s);
+    }
+    m.mass_error_before_release = kNaN;
+    m.mass_error_5s_after_release = kNaN;
+    row.resize(result.log.columns().size());
+    result.log.Reserve(static_cast<std::size_t>(config.duration_s / config.log_period_s) + 2);
+  }
+
+  // The controller's mass estimate (its telemetry column; NaN without one).
+  double MassEstimate() {
     if (!mass_column) return kNaN;
     ap.Telemetry(telemetry);
     return telemetry[*mass_column];
-  };
-
-  env::WindField wind(config.wind);
-  vehicle::QuadrotorState s0 =
-      vehicle::HoverState(config.initial_p_N_m, config.initial_psi_rad, params);
-  s0.v_N = config.initial_v_N_mps;
-
-  std::optional<guidance::WaypointGuidance> waypoints;
-  guidance::PlannedPath planned_path;
-  const auto* sinusoid = std::get_if<guidance::SinusoidalAltitudeReference>(&config.reference);
-  if (const auto* plan = std::get_if<WaypointPlan>(&config.reference)) {
-    waypoints.emplace(plan->config, plan->waypoints, 0.0, s0.p_N, s0.v_N, config.initial_psi_rad);
-    planned_path = guidance::PlannedPath(s0.p_N, plan->waypoints);
   }
 
-  const sim::LoopTiming timing =
-      sim::LoopTiming::FromRates(config.plant_dt_s, config.controller_rate_hz);
-  // The start (the log's first row) counts: the observer sees only the states after a step.
-  m.max_rotor_speed_ratio = s0.omega_radps.maxCoeff() / omega_max;
-
-  // The sensors and the filter, aligned at the start pose before t = 0. The filter sees the
-  // plant at the start of every plant step, so the controller at t reads the samples up to
-  // t - plant_dt_s.
-  std::optional<estimation::NavigationSystem> nav;
-  if (!config.navigation.Ideal()) {
-    nav.emplace(config.navigation, params.g_mps2, s0.p_N, s0.v_N, s0.q_NB, 0.0,
-                config.plant_dt_s);
-  }
-
-  // Running metrics.
-  double sum_sq_error = 0.0, sum_sq_path = 0.0;
-  std::size_t n_control = 0, n_saturated = 0;
-  double sum_late = 0.0;
-  std::size_t n_late = 0, n_gust = 0;
-  // The closest approach to the active waypoint since it became active (the guidance's
-  // measured position, as it decides "reached").
-  std::size_t closest_for = 0;
-  // When the tracking error first was not a finite number (a reference or state beyond double):
-  // the error metrics are then NaN (null in summary.json, with the reason), never a max over the
-  // finite steps only.
-  std::optional<double> non_finite_error_t_s;
-  double next_log_s = 0.0;
-  bool after_release_recorded = false;
-  Eigen::Vector3d last_wind_N = Eigen::Vector3d::Zero();
-  m.mass_error_before_release = kNaN;
-  m.mass_error_5s_after_release = kNaN;
-
-  auto release = [&](double t_s) {
+  void Release(double t_s) {
     if (!payload_on_board) return;
     payload_on_board = false;
     // The telemetry is the last Update's: the estimate just before the release.
-    m.mass_error_before_release = std::abs(mass_estimate() - params.mass_kg) / params.mass_kg;
+    m.mass_error_before_release = std::abs(MassEstimate() - params.mass_kg) / params.mass_kg;
     params = released_params;
     derived = vehicle::DeriveParams(params);
     m.release_time_s = t_s;
-  };
+  }
 
-  std::vector<double> row(result.log.columns().size());
-  auto controller = [&](double t_s, const vehicle::QuadrotorState& s) {
-    if (payload_on_board && t_s >= config.payload->release_time_s) release(t_s);
+  // The controller's call at t_s: measure, guide, command, record.
+  ControlOutput Control(double t_s, const vehicle::QuadrotorState& s) {
+    if (payload_on_board && t_s >= config.payload->release_time_s) Release(t_s);
     const controllers::Measurement meas =
         nav ? Measure(t_s, nav->Output(), s) : Measure(t_s, s, last_wind_N, params, derived);
     if (nav) nav->AccumulateErrors(TruthMotion(t_s, s));
-    guidance::Reference ref;
-    if (waypoints) {
-      // The guidance knows where the vehicle is from the controller's measurement.
-      std::size_t n_new = 0;
-      ref = waypoints->Update(t_s, meas.p_N_m, meas.v_N_mps, &n_new);
-      const auto& events = waypoints->events();
-      for (std::size_t i = events.size() - n_new; i < events.size(); ++i) {
-        const guidance::GuidanceEvent& e = events[i];
-        if (std::isfinite(e.error_before_restart_m)) {
-          m.max_pre_restart_error_m = std::max(m.max_pre_restart_error_m, e.error_before_restart_m);
-        }
-        if (e.kind == guidance::GuidanceEvent::Kind::kReached) ++m.waypoints_reached;
-        if (e.kind == guidance::GuidanceEvent::Kind::kComplete) m.completion_time_s = e.t_s;
-        if (e.kind == guidance::GuidanceEvent::Kind::kAction &&
-            e.action == guidance::WaypointAction::kReleasePayload) {
-          release(t_s);
-        }
-      }
-      const std::size_t active = waypoints->active_waypoint();
-      if (active != closest_for) {
-        closest_for = active;
-        m.closest_to_active_waypoint_m = kNaN;
-        m.closest_to_active_waypoint_t_s = kNaN;
-      }
-      if (!waypoints->completed() && active < waypoints->waypoints().size()) {
-        const double d = (waypoints->waypoints()[active].PositionNed() - meas.p_N_m).norm();
-        if (std::isfinite(d) && !(d >= m.closest_to_active_waypoint_m)) {
-          m.closest_to_active_waypoint_m = d;
-          m.closest_to_active_waypoint_t_s = t_s;
-        }
-      }
-    } else {
-      ref = sinusoid->Evaluate(t_s);
-    }
+    const guidance::Reference ref = Guide(t_s, meas);
     const controllers::Command cmd = ap.Update(meas, ref);
-
     const double position_error = (ref.p_d_N_m - s.p_N).norm();
     const double altitude_error = std::abs(ref.p_d_N_m.z() - s.p_N.z());
+    Track(t_s, s, position_error, altitude_error);
+    TrackCommand(t_s, cmd, altitude_error);
+    if (t_s + 1e-9 >= next_log_s) Log(t_s, s, meas, ref, cmd, position_error, altitude_error);
+    return ControlOutput{cmd.allocation.omega_cmd_radps};
+  }
+
+  // The reference at t_s: the waypoint guidance (it knows where the vehicle is from the
+  // controller's measurement) or the sinusoid.
+  guidance::Reference Guide(double t_s, const controllers::Measurement& meas) {
+    if (!waypoints) return sinusoid->Evaluate(t_s);
+    std::size_t n_new = 0;
+    const guidance::Reference ref = waypoints->Update(t_s, meas.p_N_m, meas.v_N_mps, &n_new);
+    const auto& events = waypoints->events();
+    for (std::size_t i = events.size() - n_new; i < events.size(); ++i) {
+      const guidance::GuidanceEvent& e = events[i];
+      if (std::isfinite(e.error_before_restart_m)) {
+        m.max_pre_restart_error_m = std::max(m.max_pre_restart_error_m, e.error_before_restart_m);
+      }
+      if (e.kind == guidance::GuidanceEvent::Kind::kReached) ++m.waypoints_reached;
+      if (e.kind == guidance::GuidanceEvent::Kind::kComplete) m.completion_time_s = e.t_s;
+      if (e.kind == guidance::GuidanceEvent::Kind::kAction &&
+          e.action == guidance::WaypointAction::kReleasePayload) {
+        Release(t_s);
+      }
+    }
+    TrackClosestApproach(t_s, meas);
+    return ref;
+  }
+
+  // The closest approach to the active waypoint since it became active (the guidance's
+  // measured position, as it decides "reached").
+  void TrackClosestApproach(double t_s, const controllers::Measurement& meas) {
+    const std::size_t active = waypoints->active_waypoint();
+    if (active != closest_for) {
+      closest_for = active;
+      m.closest_to_active_waypoint_m = kNaN;
+      m.closest_to_active_waypoint_t_s = kNaN;
+    }
+    if (!waypoints->completed() && active < waypoints->waypoints().size()) {
+      const double d = (waypoints->waypoints()[active].PositionNed() - meas.p_N_m).norm();
+      if (std::isfinite(d) && !(d >= m.closest_to_active_waypoint_m)) {
+        m.closest_to_active_waypoint_m = d;
+        m.closest_to_active_waypoint_t_s = t_s;
+      }
+    }
+  }
+
+  // The tracking errors against the truth, the path deviation and the building clearance.
+  void Track(double t_s, const vehicle::QuadrotorState& s, double position_error,
+             double altitude_error) {
     const double path_deviation =
         waypoints ? planned_path.Distance(s.p_N, *waypoints) : position_error;
     if (std::isfinite(path_deviation)) {
@@ -527,6 +518,10 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
       m.min_building_clearance_m =
           std::min(m.min_building_clearance_m, DistanceToBuilding(s.p_N, b));
     }
+  }
+
+  // The rotor clamping, the gust and late windows and the mass error 5 s after the release.
+  void TrackCommand(double t_s, const controllers::Command& cmd, double altitude_error) {
     ++n_control;
     if (cmd.allocation.AnySaturated()) {
       ++n_saturated;
@@ -546,83 +541,105 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
       ++n_late;
     }
     if (m.release_time_s && !after_release_recorded && t_s >= *m.release_time_s + 5.0) {
-      m.mass_error_5s_after_release =
-          std::abs(mass_estimate() - params.mass_kg) / params.mass_kg;
+      m.mass_error_5s_after_release = std::abs(MassEstimate() - params.mass_kg) / params.mass_kg;
       after_release_recorded = true;
     }
+  }
 
-    if (t_s + 1e-9 >= next_log_s) {
-      next_log_s += config.log_period_s;
-      std::size_t c = 0;
-      row[c++] = t_s;
-      row[c++] = s.p_N.x();
-      row[c++] = s.p_N.y();
-      row[c++] = -s.p_N.z();
-      row[c++] = ref.p_d_N_m.x();
-      row[c++] = ref.p_d_N_m.y();
-      row[c++] = -ref.p_d_N_m.z();
-      row[c++] = s.v_N.x();
-      row[c++] = s.v_N.y();
-      row[c++] = -s.v_N.z();
-      // The true attitude, as the ideal measurement computes it (with sensors the controller's
-      // is the estimate: phi_est_rad, ...).
-      const vehicle::EulerAngles euler = vehicle::EulerFromQuaternion(s.q_NB);
-      row[c++] = euler.phi_rad;
-      row[c++] = euler.theta_rad;
-      row[c++] = euler.psi_rad;
-      for (int i = 0; i < 3; ++i) row[c++] = cmd.euler_cmd_rad[i];
-      for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i];
-      for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i] / omega_max;
-      row[c++] = cmd.allocation.thrust_newton;  // the realised collective thrust
-      for (int i = 0; i < 3; ++i) row[c++] = last_wind_N[i];
-      row[c++] = params.mass_kg;
-      row[c++] = mass_estimate();
-      row[c++] = position_error;
-      row[c++] = altitude_error;
-      row[c++] = cmd.allocation.AnySaturated() ? 1.0 : 0.0;
-      row[c++] = waypoints ? static_cast<double>(waypoints->active_waypoint()) : 0.0;
-      row[c++] = payload_on_board ? 1.0 : 0.0;
-      if (nav) {
-        row[c++] = meas.p_N_m.x();
-        row[c++] = meas.p_N_m.y();
-        row[c++] = -meas.p_N_m.z();
-        row[c++] = meas.v_N_mps.x();
-        row[c++] = meas.v_N_mps.y();
-        row[c++] = -meas.v_N_mps.z();
-        for (int i = 0; i < 3; ++i) row[c++] = meas.euler_rad[i];
-        row[c++] = (meas.p_N_m - s.p_N).norm();
-        row[c++] =
-            estimation::AttitudeErrorNed(s.q_NB.normalized(), meas.q_NB).norm() * kRadToDeg;
-        const estimation::ErrorCovariance& P = nav->filter().covariance();
-        for (int i = 0; i < 3; ++i) {
-          const int k = estimation::error_index::kPosition + i;
-          row[c++] = 3.0 * std::sqrt(std::max(P(k, k), 0.0));
-        }
-        const estimation::AidStatistics& gps =
-            nav->filter().Statistics(estimation::Aid::kGpsPosition);
-        const bool fused = gps.last.t_s >= 0.0;
-        for (int i = 0; i < 3; ++i) row[c++] = fused ? gps.last.value(i) : kNaN;
-        row[c++] = fused ? gps.last.test_ratio : kNaN;
-        row[c++] = static_cast<double>(gps.rejected);
-      }
-      result.log.Append(row);
+  // The log's row at t_s (FlightLogColumns, then EstimationLogColumns with sensors).
+  void Log(double t_s, const vehicle::QuadrotorState& s, const controllers::Measurement& meas,
+           const guidance::Reference& ref, const controllers::Command& cmd, double position_error,
+           double altitude_error) {
+    next_log_s += config.log_period_s;
+    std::size_t c = 0;
+    row[c++] = t_s;
+    row[c++] = s.p_N.x();
+    row[c++] = s.p_N.y();
+    row[c++] = -s.p_N.z();
+    row[c++] = ref.p_d_N_m.x();
+    row[c++] = ref.p_d_N_m.y();
+    row[c++] = -ref.p_d_N_m.z();
+    row[c++] = s.v_N.x();
+    row[c++] = s.v_N.y();
+    row[c++] = -s.v_N.z();
+    // The true attitude, as the ideal measurement computes it (with sensors the controller's
+    // is the estimate: phi_est_rad, ...).
+    const vehicle::EulerAngles euler = vehicle::EulerFromQuaternion(s.q_NB);
+    row[c++] = euler.phi_rad;
+    row[c++] = euler.theta_rad;
+    row[c++] = euler.psi_rad;
+    for (int i = 0; i < 3; ++i) row[c++] = cmd.euler_cmd_rad[i];
+    for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i];
+    for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i] / omega_max;
+    row[c++] = cmd.allocation.thrust_newton;  // the realised collective thrust
+    for (int i = 0; i < 3; ++i) row[c++] = last_wind_N[i];
+    row[c++] = params.mass_kg;
+    row[c++] = MassEstimate();
+    row[c++] = position_error;
+    row[c++] = altitude_error;
+    row[c++] = cmd.allocation.AnySaturated() ? 1.0 : 0.0;
+    row[c++] = waypoints ? static_cast<double>(waypoints->active_waypoint()) : 0.0;
+    row[c++] = payload_on_board ? 1.0 : 0.0;
+    if (nav) LogEstimation(c, s, meas);
+    result.log.Append(row);
+  }
+
+  // The estimation columns from row[c] on: the estimate, its errors, the filter's 3-sigma
+  // position bounds and the last GPS innovation.
+  void LogEstimation(std::size_t c, const vehicle::QuadrotorState& s,
+                     const controllers::Measurement& meas) {
+    row[c++] = meas.p_N_m.x();
+    row[c++] = meas.p_N_m.y();
+    row[c++] = -meas.p_N_m.z();
+    row[c++] = meas.v_N_mps.x();
+    row[c++] = meas.v_N_mps.y();
+    row[c++] = -meas.v_N_mps.z();
+    for (int i = 0; i < 3; ++i) row[c++] = meas.euler_rad[i];
+    row[c++] = (meas.p_N_m - s.p_N).norm();
+    row[c++] = estimation::AttitudeErrorNed(s.q_NB.normalized(), meas.q_NB).norm() * kRadToDeg;
+    const estimation::ErrorCovariance& P = nav->filter().covariance();
+    for (int i = 0; i < 3; ++i) {
+      const int k = estimation::error_index::kPosition + i;
+      row[c++] = 3.0 * std::sqrt(std::max(P(k, k), 0.0));
     }
-    return ControlOutput{cmd.allocation.omega_cmd_radps};
-  };
+    const estimation::AidStatistics& gps = nav->filter().Statistics(estimation::Aid::kGpsPosition);
+    const bool fused = gps.last.t_s >= 0.0;
+    for (int i = 0; i < 3; ++i) row[c++] = fused ? gps.last.value(i) : kNaN;
+    row[c++] = fused ? gps.last.test_ratio : kNaN;
+    row[c++] = static_cast<double>(gps.rejected);
+  }
 
-  auto step = [&](const vehicle::QuadrotorState& s, double t_s, double dt_s,
-                  const ControlOutput& out) {
+  // The plant over one step in the air sampled at its start (held over it); the sensors see it.
+  vehicle::QuadrotorState Step(const vehicle::QuadrotorState& s, double t_s, double dt_s,
+                               const ControlOutput& out) {
     const env::WindSample air = wind.Step(t_s, s.p_N, s.v_N, dt_s);
     last_wind_N = air.v_wind_N;
     if (nav) nav->Step(Truth(t_s, s, air.v_wind_N, params, derived));
-    return sim::StepPlantRk4(s, t_s, dt_s, {out.omega_cmd_radps, air.v_wind_N}, params,
-                             derived);
-  };
+    return sim::StepPlantRk4(s, t_s, dt_s, {out.omega_cmd_radps, air.v_wind_N}, params, derived);
+  }
 
   // Runs every plant step: keep it cheap (no streams unless the run stops).
-  const double min_cos_tilt = std::cos(config.max_tilt_deg / kRadToDeg);
-  double lowest_cos_tilt = 1.0;
-  auto stop = [&](FlightStatus status, double t_s, double value) {
+  bool Observe(double t_s, const vehicle::QuadrotorState& s) {
+    if (monitor && t_s >= next_monitor_s) {
+      next_monitor_s += kFlightMonitorPeriodS;
+      if (!monitor(t_s)) return Stop(FlightStatus::kAborted, t_s, kNaN);
+    }
+    if (!StateFinite(s)) return Stop(FlightStatus::kNonFiniteState, t_s, kNaN);
+    if (-s.p_N.z() <= config.ground_altitude_m) {
+      return Stop(FlightStatus::kGroundContact, t_s, -s.p_N.z());
+    }
+    const double cos_tilt = CosTilt(s);
+    lowest_cos_tilt = std::min(lowest_cos_tilt, cos_tilt);
+    if (cos_tilt < min_cos_tilt) {
+      return Stop(FlightStatus::kAttitudeLimit, t_s,
+                  std::acos(std::clamp(cos_tilt, -1.0, 1.0)) * kRadToDeg);
+    }
+    m.max_rotor_speed_ratio =
+        std::max(m.max_rotor_speed_ratio, s.omega_radps.maxCoeff() / omega_max);
+    return true;
+  }
+
+  bool Stop(FlightStatus status, double t_s, double value) {
     std::ostringstream why;
     m.status = status;
     switch (status) {
@@ -642,77 +659,123 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
     }
     m.reason = why.str();
     return false;
-  };
+  }
+
+  // The metrics at the end of the loop (t_s reached).
+  void Finish(double t_s) {
+    m.max_tilt_deg = std::acos(std::clamp(lowest_cos_tilt, -1.0, 1.0)) * kRadToDeg;
+    m.sim_time_s = t_s;
+    m.stop_time_s = t_s;
+    m.rms_position_error_m = n_control > 0 ? std::sqrt(sum_sq_error / n_control) : 0.0;
+    m.rms_path_deviation_m = n_control > 0 ? std::sqrt(sum_sq_path / n_control) : 0.0;
+    m.rotor_saturation_fraction =
+        n_control > 0 ? static_cast<double>(n_saturated) / n_control : 0.0;
+    // A window the flight never reached (it crashed or ended before) has no value.
+    m.mean_altitude_error_after_m =
+        n_late > 0 ? sum_late / n_late : (config.late_window_start_s ? kNaN : 0.0);
+    if (config.gust_window_s && n_gust == 0) m.max_altitude_error_gust_m = kNaN;
+    m.mass_estimate_final_kg = MassEstimate();
+    m.true_mass_final_kg = params.mass_kg;
+    m.max_position_error_m = std::max(m.max_position_error_m, m.max_pre_restart_error_m);
+    if (non_finite_error_t_s) {
+      std::ostringstream why;
+      why << "the tracking error was not a finite number from t = " << *non_finite_error_t_s
+          << " s (a reference or state beyond the range of double)";
+      m.non_finite_error_reason = why.str();
+      for (double* x : {&m.max_position_error_m, &m.rms_position_error_m, &m.max_altitude_error_m,
+                        &m.max_path_deviation_m, &m.rms_path_deviation_m,
+                        &m.max_altitude_error_gust_m, &m.mean_altitude_error_after_m})
+        *x = kNaN;
+    }
+    FinishGuidanceAndNavigation(t_s);
+  }
+
+  // The waypoints' outcome, the navigation's errors and rejections, the controller's checks.
+  void FinishGuidanceAndNavigation(double t_s) {
+    if (waypoints) {
+      result.events = waypoints->events();
+      m.active_waypoint = waypoints->completed() ? m.waypoints_total : waypoints->active_waypoint();
+    }
+    if (nav) {
+      using estimation::Aid;
+      const estimation::NavigationFilter& f = nav->filter();
+      m.estimation_errors = nav->Errors();
+      m.gps_rejected =
+          f.Statistics(Aid::kGpsPosition).rejected + f.Statistics(Aid::kGpsVelocity).rejected;
+      m.baro_rejected = f.Statistics(Aid::kBaro).rejected;
+      m.mag_rejected = f.Statistics(Aid::kMag).rejected;
+    }
+    result.checks = ap.FlightChecks();
+    m.completed = m.status == FlightStatus::kOk && (!waypoints || waypoints->completed());
+    if (!waypoints && m.completed) m.completion_time_s = t_s;
+    if (!m.completed) m.completion_time_s = kNaN;
+    if (m.status == FlightStatus::kOk) {
+      m.reason = waypoints ? WaypointOutcomeReason(m, std::get<WaypointPlan>(config.reference),
+                                                   *waypoints, config.duration_s)
+                           : "ran " + FormatNumber(t_s) + " s";
+    }
+  }
+
+  const FlightConfig& config;
+  controllers::FlightController& ap;
+  const FlightMonitor& monitor;
+  FlightResult& result;
+  FlightMetrics& m;
+  // The plant, with the payload on board from the start (errata 23), and its parameter
+  // constants, recomputed only when the parameters change (the release).
+  const vehicle::QuadrotorParams& base;
+  vehicle::QuadrotorParams params;
+  const vehicle::QuadrotorParams released_params;
+  bool payload_on_board;
+  vehicle::QuadrotorDerivedParams derived;
+  const double omega_max;
+  env::WindField wind;
+  vehicle::QuadrotorState s0;
+  std::optional<guidance::WaypointGuidance> waypoints;
+  guidance::PlannedPath planned_path;
+  const guidance::SinusoidalAltitudeReference* sinusoid = nullptr;
+  std::optional<estimation::NavigationSystem> nav;
+  std::vector<double> telemetry;
+  std::optional<std::size_t> mass_column;
+  // Running metrics.
+  double sum_sq_error = 0.0, sum_sq_path = 0.0;
+  std::size_t n_control = 0, n_saturated = 0;
+  double sum_late = 0.0;
+  std::size_t n_late = 0, n_gust = 0;
+  std::size_t closest_for = 0;
+  // When the tracking error first was not a finite number (a reference or state beyond double):
+  // the error metrics are then NaN (null in summary.json, with the reason), never a max over the
+  // finite steps only.
+  std::optional<double> non_finite_error_t_s;
+  double next_log_s = 0.0;
+  bool after_release_recorded = false;
+  Eigen::Vector3d last_wind_N = Eigen::Vector3d::Zero();
+  std::vector<double> row;
+  const double min_cos_tilt;
+  double lowest_cos_tilt = 1.0;
   double next_monitor_s = kFlightMonitorPeriodS;
-  auto observer = [&](double t_s, const vehicle::QuadrotorState& s, const ControlOutput&) {
-    if (monitor && t_s >= next_monitor_s) {
-      next_monitor_s += kFlightMonitorPeriodS;
-      if (!monitor(t_s)) return stop(FlightStatus::kAborted, t_s, kNaN);
-    }
-    if (!StateFinite(s)) return stop(FlightStatus::kNonFiniteState, t_s, kNaN);
-    if (-s.p_N.z() <= config.ground_altitude_m) {
-      return stop(FlightStatus::kGroundContact, t_s, -s.p_N.z());
-    }
-    const double cos_tilt = CosTilt(s);
-    lowest_cos_tilt = std::min(lowest_cos_tilt, cos_tilt);
-    if (cos_tilt < min_cos_tilt) {
-      return stop(FlightStatus::kAttitudeLimit, t_s,
-                  std::acos(std::clamp(cos_tilt, -1.0, 1.0)) * kRadToDeg);
-    }
-    m.max_rotor_speed_ratio =
-        std::max(m.max_rotor_speed_ratio, s.omega_radps.maxCoeff() / omega_max);
-    return true;
-  };
+};
 
-  result.log.Reserve(static_cast<std::size_t>(config.duration_s / config.log_period_s) + 2);
-  const auto loop =
-      sim::RunZeroOrderHoldLoop(s0, 0.0, config.duration_s, timing, controller, step, observer);
+}  // namespace
 
-  m.max_tilt_deg = std::acos(std::clamp(lowest_cos_tilt, -1.0, 1.0)) * kRadToDeg;
-  m.sim_time_s = loop.t_s;
-  m.stop_time_s = loop.t_s;
-  m.rms_position_error_m = n_control > 0 ? std::sqrt(sum_sq_error / n_control) : 0.0;
-  m.rms_path_deviation_m = n_control > 0 ? std::sqrt(sum_sq_path / n_control) : 0.0;
-  m.rotor_saturation_fraction = n_control > 0 ? static_cast<double>(n_saturated) / n_control : 0.0;
-  // A window the flight never reached (it crashed or ended before) has no value.
-  m.mean_altitude_error_after_m =
-      n_late > 0 ? sum_late / n_late : (config.late_window_start_s ? kNaN : 0.0);
-  if (config.gust_window_s && n_gust == 0) m.max_altitude_error_gust_m = kNaN;
-  m.mass_estimate_final_kg = mass_estimate();
-  m.true_mass_final_kg = params.mass_kg;
-  m.max_position_error_m = std::max(m.max_position_error_m, m.max_pre_restart_error_m);
-  if (non_finite_error_t_s) {
-    std::ostringstream why;
-    why << "the tracking error was not a finite number from t = " << *non_finite_error_t_s
-        << " s (a reference or state beyond the range of double)";
-    m.non_finite_error_reason = why.str();
-    for (double* x : {&m.max_position_error_m, &m.rms_position_error_m, &m.max_altitude_error_m,
-                      &m.max_path_deviation_m, &m.rms_path_deviation_m,
-                      &m.max_altitude_error_gust_m, &m.mean_altitude_error_after_m})
-      *x = kNaN;
-  }
-  if (waypoints) {
-    result.events = waypoints->events();
-    m.active_waypoint = waypoints->completed() ? m.waypoints_total : waypoints->active_waypoint();
-  }
-  if (nav) {
-    using estimation::Aid;
-    const estimation::NavigationFilter& f = nav->filter();
-    m.estimation_errors = nav->Errors();
-    m.gps_rejected =
-        f.Statistics(Aid::kGpsPosition).rejected + f.Statistics(Aid::kGpsVelocity).rejected;
-    m.baro_rejected = f.Statistics(Aid::kBaro).rejected;
-    m.mag_rejected = f.Statistics(Aid::kMag).rejected;
-  }
-  result.checks = ap.FlightChecks();
-  m.completed = m.status == FlightStatus::kOk && (!waypoints || waypoints->completed());
-  if (!waypoints && m.completed) m.completion_time_s = loop.t_s;
-  if (!m.completed) m.completion_time_s = kNaN;
-  if (m.status == FlightStatus::kOk) {
-    m.reason = waypoints ? WaypointOutcomeReason(m, std::get<WaypointPlan>(config.reference),
-                                                 *waypoints, config.duration_s)
-                         : "ran " + FormatNumber(loop.t_s) + " s";
-  }
+FlightResult FlyMission(const FlightConfig& config, controllers::FlightController& ap,
+                        const FlightMonitor& monitor) {
+  config.Validate();
+  FlightResult result;
+  Flight flight(config, ap, monitor, result);
+  if (!flight.Feasible()) return result;
+  flight.Start();
+  const auto loop = sim::RunZeroOrderHoldLoop(
+      flight.s0, 0.0, config.duration_s,
+      sim::LoopTiming::FromRates(config.plant_dt_s, config.controller_rate_hz),
+      [&](double t_s, const vehicle::QuadrotorState& s) { return flight.Control(t_s, s); },
+      [&](const vehicle::QuadrotorState& s, double t_s, double dt_s, const ControlOutput& out) {
+        return flight.Step(s, t_s, dt_s, out);
+      },
+      [&](double t_s, const vehicle::QuadrotorState& s, const ControlOutput&) {
+        return flight.Observe(t_s, s);
+      });
+  flight.Finish(loop.t_s);
   return result;
 }
 

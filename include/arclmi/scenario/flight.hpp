@@ -4,7 +4,8 @@
 /// Dryden + gusts, sampled once per plant step and held over it), the cascaded ARC-LMI autopilot
 /// (called every plant_steps_per_control plant steps, its rotor commands held in between: ZOH),
 /// and the guidance (waypoints with restarts, or the comparison's sinusoidal altitude).
-/// Built on sim::RunZeroOrderHoldLoop. Deterministic; no I/O (outputs: mission_output.hpp).
+/// Built on sim::RunZeroOrderHoldLoop. Deterministic; no clock, no file: the runner times the
+/// flights and writes their outputs (runner/timed_flight.hpp, runner/mission_runs.hpp).
 ///
 /// Payload: carried from the start (ParamsWithPayload, errata 23) and released at
 /// payload.release_time_s or when a waypoint's release action fires (ParamsAfterRelease,
@@ -186,10 +187,11 @@ struct FlightMetrics {
   /// [m] from late_window_start_s (0 without a window; NaN when the flight ended before it)
   double mean_altitude_error_after_m = 0.0;
   double sim_time_s = 0.0;                   ///< [s] simulated
-  /// [s] wall-clock time of the simulation loop (set by the caller that timed it; 0 otherwise)
+  /// [s] wall-clock time of the simulation loop (set by the runner that timed it,
+  /// FlyMissionTimed; 0 otherwise)
   double wall_time_s = 0.0;
   /// [s] CPU time of this thread in the loop (on a shared machine wall time overstates the cost;
-  /// set by the caller that timed it)
+  /// set by the runner that timed it, FlyMissionTimed; 0 otherwise)
   double cpu_time_s = 0.0;
   std::size_t waypoints_reached = 0;
   std::size_t waypoints_total = 0;
@@ -255,7 +257,8 @@ inline constexpr double kFlightMonitorPeriodS = 0.05;
                                       controllers::FlightController& controller,
                                       const FlightMonitor& monitor = {});
 
-/// MakeController(config), then FlyMission, timed (metrics.wall_time_s, cpu_time_s).
+/// MakeController(config), then FlyMission. Untimed (metrics.wall_time_s and cpu_time_s 0): the
+/// runner times its flights (runner/timed_flight.hpp).
 [[nodiscard]] FlightResult FlyMission(const FlightConfig& config,
                                       const FlightMonitor& monitor = {});
 
