@@ -35,16 +35,20 @@ set(ARCLMI_PURE_FOLDERS vehicle env guidance sensors allocation control sim esti
 set(ARCLMI_IO_EDGE_FOLDERS report config mission_file runner campaign apps)
 set(ARCLMI_REPORT_PURE_HEADERS time_series_log.hpp)
 
+# Sets rank_<folder> to the layer of every folder of ARCLMI_LAYERS (a macro: in the caller's scope).
+macro(arclmi_layer_ranks)
+  foreach(_entry IN LISTS ARCLMI_LAYERS)
+    string(REPLACE " " ";" _pair "${_entry}")
+    list(GET _pair 0 _rank)
+    list(GET _pair 1 _folder)
+    set(rank_${_folder} ${_rank})
+  endforeach()
+endmacro()
+
 # Fails the configure if an arclmi_* library links a library of its own layer (another folder)
 # or of a higher one. Call once, after every library is defined.
 function(arclmi_check_layer_links)
-  set(rank_of_folder "")
-  foreach(entry IN LISTS ARCLMI_LAYERS)
-    string(REPLACE " " ";" pair "${entry}")
-    list(GET pair 0 rank)
-    list(GET pair 1 folder)
-    set(rank_${folder} ${rank})
-  endforeach()
+  arclmi_layer_ranks()
   set(targets "")
   set(dirs "${PROJECT_SOURCE_DIR}/src")
   while(dirs)
