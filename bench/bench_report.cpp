@@ -1,6 +1,6 @@
 // The result files of a run: log.csv of the package delivery (6,000 rows at 100 Hz), written by
 // TimeSeriesLog::WriteCsv, per row and per byte. Whole-process figure: `arclmi run
-// package-delivery --no-plots --no-report` (docs/performance.md).
+// package-delivery --no-plots --no-report` (README "Benchmarks").
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
