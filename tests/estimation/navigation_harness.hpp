@@ -173,7 +173,6 @@ struct Harness {
   }
 };
 
-/// Normalised estimation error squared e^T P^-1 e.
 // What the sensors see of a plant state in the air `v_wind_N` (the accelerometer's specific force
 // of the plant's own forces).
 inline sensors::TruthSample TruthOf(double t_s, const vehicle::QuadrotorState& x,
@@ -190,6 +189,7 @@ inline sensors::TruthSample TruthOf(double t_s, const vehicle::QuadrotorState& x
   return truth;
 }
 
+/// Normalised estimation error squared e^T P^-1 e.
 inline double Nees(const ErrorVector& e, const ErrorCovariance& P) {
   return e.dot(P.ldlt().solve(e));
 }
