@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "arclmi/control/channel_design.hpp"
+#include "arclmi/controllers/arc_lmi/position_wind_law.hpp"
 #include "arclmi/vehicle/rotor_geometry.hpp"
 
 namespace arclmi::controllers::arc_lmi {
@@ -273,9 +274,29 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
 
 void Autopilot::Reset() { state_ = initial_state_; }
 
-Command Autopilot::Update(const Measurement& meas, const Reference& ref, double dt_s) {
-  // Every input finite, in one test: x * 0 is NaN exactly when x is NaN or infinite, and a sum
-  // of (signed) zeros is zero, so the sum is finite exactly when every input is.
+/// The measured attitude as the channels use it: Euler angles and rates, body rates, the
+/// relative rotor speed, and the trigonometry the laws share.
+struct Autopilot::AttitudeKinematics {
+  double phi = 0.0, theta = 0.0, psi = 0.0;  ///< [rad]
+  double p = 0.0, q = 0.0, r = 0.0;          ///< [rad/s] body rates
+  double omega_r = 0.0;                      ///< [rad/s] Omega_r (errata 10)
+  double cos_phi = 0.0, cos_theta = 0.0;
+  double phi_dot = 0.0, theta_dot = 0.0, psi_dot = 0.0;  ///< [rad/s] Euler rates (B.2)
+  double cos_psi = 0.0, sin_psi = 0.0;
+};
+
+/// The attitude the inner loop tracks this step and its derivatives (rows phi, theta, psi).
+struct Autopilot::AttitudeReference {
+  Eigen::Vector3d x;      ///< [rad]
+  Eigen::Vector3d xdot;   ///< [rad/s]
+  Eigen::Vector3d xddot;  ///< [rad/s^2]
+};
+
+namespace {
+
+/// Every input finite, in one test: x * 0 is NaN exactly when x is NaN or infinite, and a sum
+/// of (signed) zeros is zero, so the sum is finite exactly when every input is.
+bool InputsFinite(const Measurement& meas, const Reference& ref, double dt_s) {
   double zero_if_finite = 0.0 * meas.t_s + 0.0 * ref.psi_d_rad + 0.0 * ref.psi_dot_d_radps +
                           0.0 * ref.psi_ddot_d_radps2 + 0.0 * dt_s;
   for (int i = 0; i < 3; ++i) {
@@ -284,85 +305,161 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
                       0.0 * ref.a_d_N_mps2(i);
   }
   for (int i = 0; i < 4; ++i) zero_if_finite += 0.0 * meas.omega_radps(i);
-  const bool finite = std::isfinite(zero_if_finite) && dt_s > 0.0;
+  return std::isfinite(zero_if_finite) && dt_s > 0.0;
+}
+
+/// The attitude channels' common inputs: errors, the reference's second derivative, the known
+/// cross term and the Delta bound; g_u = 1 (the torque enters through c4 = theta_u).
+void SetAttitudeInput(double z1, double z2, double xdd_d, double f_known, double delta,
+                      control::ArcChannelInput* a) {
+  a->z1 = z1;
+  a->z2 = z2;
+  a->xdd_d = xdd_d;
+  a->f_known = f_known;
+  a->delta = delta;
+  a->g_u = 1.0;
+}
+
+/// [rad/s] the command filter's bandwidth per row (phi, theta, psi).
+std::array<double, 3> FilterBandwidths(const CommandFilterConfig& fc) {
+  return {fc.omega_roll_pitch_radps, fc.omega_roll_pitch_radps, fc.omega_yaw_radps};
+}
+
+/// The limits of the horizontal demand (docs/autopilot.md "At the tilt and thrust limits").
+/// |(u2, u4)| is the sine of the tilt asked for. It is scaled, its direction kept, to the
+/// smallest of: the tilt cap on the total tilt (the thesis's (3.79) saturates phi_d and
+/// theta_d apart, which lets the tilt reach 60 deg and turns the force when one of them
+/// clips), and altitude before position: the tilt at which the altitude law's vertical force
+/// F_v = T cos(phi) cos(theta) needs the planned thrust kThrustReserve T_max, but at least
+/// kHorizontalMargin of the demand's sine. Beyond that the vehicle keeps its attitude and
+/// altitude and drifts with the wind.
+void LimitHorizontalDemand(double u2, double u4, double vertical_force_newton,
+                           double max_thrust_newton, double max_tilt_rad, Command* cmd) {
+  const double demand = std::hypot(u2, u4);
+  const double cos_min =
+      std::clamp(vertical_force_newton / (kThrustReserve * max_thrust_newton), 0.0, 1.0);
+  const double sin_for_altitude =
+      std::max(std::sqrt(1.0 - cos_min * cos_min), std::min(demand, kHorizontalMargin));
+  const double sin_max = std::min(std::sin(max_tilt_rad), sin_for_altitude);
+  cmd->horizontal_limit = sin_max;
+  cmd->horizontal_limited = demand > sin_max;
+  if (cmd->horizontal_limited) {
+    const double scale = sin_max / demand;
+    u2 *= scale;
+    u4 *= scale;
+  }
+  cmd->horizontal_demand = demand;
+  cmd->u2_u4 << u2, u4;
+}
+
+}  // namespace
+
+Command Autopilot::Update(const Measurement& meas, const Reference& ref, double dt_s) {
   // One Command object on every path, so it is built in the caller's (named return value).
   Command cmd;
-  if (!design_.ok || !finite) {
+  if (!design_.ok || !InputsFinite(meas, ref, dt_s)) {
     cmd = state_.last_command;
     cmd.valid = false;
     return cmd;
   }
-  const auto& cfg = design_.channels;
-  const ChannelCoefficients& c = coefficients_;
-  const double g = model_.g_mps2;
-  const double phi = meas.euler_rad(0), theta = meas.euler_rad(1), psi = meas.euler_rad(2);
-  const double p = meas.w_B_radps(0), q = meas.w_B_radps(1), r = meas.w_B_radps(2);
-  const double omega_r = vehicle::RelativeRotorSpeed(meas.omega_radps);  // errata 10
+  const AttitudeKinematics kin = MeasuredKinematics(meas);
+  SetAltitudeInput(meas, ref, kin);
+  SetPositionInputs(meas, ref);
+  EvaluateOuterLoop(&cmd);
+  LimitHorizontalDemand(outputs_[kNorth].u, outputs_[kEast].u,
+                        cmd.thrust_newton * inputs_[kAltitude].g_u, max_thrust_newton_,
+                        config_.max_tilt_rad, &cmd);
+  const AttitudeReference xd = CommandedAttitude(meas, ref, kin, &cmd);
+  EvaluateAttitudeChannels(kin, xd, &cmd);
+  if (!MixAndReport(&cmd)) {
+    const std::array<ChannelTelemetry, kChannelCount> channels = cmd.channels;
+    cmd = state_.last_command;
+    cmd.valid = false;
+    cmd.channels = channels;
+    return cmd;
+  }
+  HoldUndeliveredEstimates(&cmd);
+  TrackLimitedShare(dt_s, &cmd);
+  Advance(cmd, dt_s);
+  cmd.valid = true;
+  state_.last_command = cmd;
+  state_.has_command = true;
+  return cmd;
+}
+
+Autopilot::AttitudeKinematics Autopilot::MeasuredKinematics(const Measurement& meas) {
+  AttitudeKinematics k;
+  k.phi = meas.euler_rad(0);
+  k.theta = meas.euler_rad(1);
+  k.psi = meas.euler_rad(2);
+  k.p = meas.w_B_radps(0);
+  k.q = meas.w_B_radps(1);
+  k.r = meas.w_B_radps(2);
+  k.omega_r = vehicle::RelativeRotorSpeed(meas.omega_radps);  // errata 10
   // Euler rates (B.2): z2 of the attitude channels is the Euler-rate error, so z1_dot = z2 exactly
   // and the p_dot vs phi_ddot residual sits in Delta (errata 16).
-  const double sf = std::sin(phi), cf = std::cos(phi), ct = std::cos(theta);
-  const double tt = std::tan(theta);
-  const double phi_dot = p + (q * sf + r * cf) * tt;
-  const double theta_dot = q * cf - r * sf;
-  const double psi_dot = (q * sf + r * cf) / ct;
+  const double sf = std::sin(k.phi), cf = std::cos(k.phi), ct = std::cos(k.theta);
+  const double tt = std::tan(k.theta);
+  k.cos_phi = cf;
+  k.cos_theta = ct;
+  k.phi_dot = k.p + (k.q * sf + k.r * cf) * tt;
+  k.theta_dot = k.q * cf - k.r * sf;
+  k.psi_dot = (k.q * sf + k.r * cf) / ct;
   // The heading's sine and cosine for the angle inversion, taken here from the measurement so
   // they are ready when the position channels' outputs arrive.
-  const double cos_psi = std::cos(psi), sin_psi = std::sin(psi);
+  k.cos_psi = std::cos(k.psi);
+  k.sin_psi = std::sin(k.psi);
+  return k;
+}
 
-  auto& out = outputs_;
-  auto& in = inputs_;
-  auto& est = state_.estimates;
+// Altitude (3.56)-(3.61), errata 17: z2_dot = -g + c_h (-hdot|hdot|) + c_m g_u T + Delta_h.
+void Autopilot::SetAltitudeInput(const Measurement& meas, const Reference& ref,
+                                 const AttitudeKinematics& kin) {
+  const double h = -meas.p_N_m.z(), hdot = -meas.v_N_mps.z();
+  control::ArcChannelInput& a = inputs_[kAltitude];
+  a.z1 = h - (-ref.p_d_N_m.z());
+  a.z2 = hdot - (-ref.v_d_N_mps.z());
+  a.xdd_d = -ref.a_d_N_mps2.z();
+  a.f_known = -model_.g_mps2;  // the coefficient 1 on -g is known (errata 17)
+  a.phi_model(0) = -hdot * std::abs(hdot);
+  a.phi_adapt(0) = a.phi_model(0);
+  a.delta = config_.altitude.delta_mps2;
+  a.g_u = std::max(kin.cos_phi * kin.cos_theta, config_.min_thrust_direction);
+}
 
-  // --- Altitude (3.56)-(3.61), errata 17: z2_dot = -g + c_h (-hdot|hdot|) + c_m g_u T + Delta_h.
-  {
-    const double h = -meas.p_N_m.z(), hdot = -meas.v_N_mps.z();
-    control::ArcChannelInput& a = in[kAltitude];
-    a.z1 = h - (-ref.p_d_N_m.z());
-    a.z2 = hdot - (-ref.v_d_N_mps.z());
-    a.xdd_d = -ref.a_d_N_mps2.z();
-    a.f_known = -g;  // the coefficient 1 on -g is known (errata 17)
-    a.phi_model(0) = -hdot * std::abs(hdot);
-    a.phi_adapt(0) = a.phi_model(0);
-    a.delta = config_.altitude.delta_mps2;
-    a.g_u = std::max(cf * ct, config_.min_thrust_direction);
-  }
-
-  // --- Position (3.62)-(3.74), errata 18: z2_dot = c1 (-T u2) + c2 (-Ndot|Ndot|) + Delta_N.
-  // Only the end of the law needs g_u = -T, so N and E begin (and take their robust terms)
-  // alongside the altitude channel: three independent tanh at once instead of two in a row.
-  // With the wind estimate (docs/autopilot.md "Wind in the model"): the drag on the
-  // air-relative velocity v - w_hat with c2_hat = k_s_nominal c1_hat is known given the
-  // estimates (f_known), theta = [w] enters through the drag's sensitivity
-  // d(-c2 g(v - w))/dw = 2 c2 |v - w| (g(x) = x |x|), floored, and Delta covers the
-  // linearisation remainder c2 w_tilde^2 and the error of c2.
+// Position (3.62)-(3.74), errata 18: z2_dot = c1 (-T u2) + c2 (-Ndot|Ndot|) + Delta_N. Only the
+// end of the law needs g_u = -T (EvaluateOuterLoop). With the wind estimate the drag is on the
+// air-relative velocity (PositionWindLaw; docs/autopilot.md "Wind in the model").
+void Autopilot::SetPositionInputs(const Measurement& meas, const Reference& ref) {
   for (int ch : {kNorth, kEast}) {
     const int k = ch == kNorth ? 0 : 1;
     const PositionChannelConfig& pc = ch == kNorth ? config_.north : config_.east;
+    const control::ArcChannelConfig& cfg = design_.channels[ch].config;
+    control::ArcChannelState& est = state_.estimates[ch];
     const double v = meas.v_N_mps(k);
-    control::ArcChannelInput& a = in[ch];
+    control::ArcChannelInput& a = inputs_[ch];
     a.z1 = meas.p_N_m(k) - ref.p_d_N_m(k);
     a.z2 = v - ref.v_d_N_mps(k);
     a.xdd_d = ref.a_d_N_mps2(k);
     if (pc.wind_max_mps > 0.0) {
       if (pc.mass_error_cover > 0.0) {  // 1/m shared with the altitude channel (errata 18)
-        est[ch].theta_u_hat = std::clamp(est[kAltitude].theta_u_hat, cfg[ch].config.theta_u_min,
-                                         cfg[ch].config.theta_u_max);
+        est.theta_u_hat =
+            std::clamp(state_.estimates[kAltitude].theta_u_hat, cfg.theta_u_min, cfg.theta_u_max);
       }
-      const double c2_hat = model_.k_s_kg_per_m * est[ch].theta_u_hat;
-      const double v_air = v - est[ch].theta_hat(0);
-      const double cover = cfg[ch].config.robust_cover(0);
-      // The drag is compensated at the reference velocity, not the measured one: the rest,
-      // -c2 (g(v - w) - g(v_d - w)), opposes z2 (g is increasing), i.e. it is the air's own
-      // damping of the error, which compensating it at v would cancel (2 c2 |v - w| = 2.5 1/s
-      // at 7 m/s). Delta covers it: |g(a) - g(b)| <= (|a| + |b|) |a - b|.
-      const double v_ref_air = ref.v_d_N_mps(k) - est[ch].theta_hat(0);
-      a.f_known = -c2_hat * v_ref_air * std::abs(v_ref_air);
-      a.phi_model(0) = 0.0;
-      a.phi_adapt(0) = 2.0 * c2_hat * std::max(std::abs(v_air), pc.wind_sensitivity_floor_mps);
-      a.delta = pc.delta_mps2 +
-                c2_hat * (pc.drag_coefficient_cover * v_air * v_air +
-                          (1.0 + pc.drag_coefficient_cover) * cover * cover);
-      a.delta += c2_hat * (std::abs(v_air) + std::abs(v_ref_air)) * std::abs(a.z2);
+      const PositionWindLawTerms wind = PositionWindLaw({
+          .v_mps = v,
+          .v_d_mps = ref.v_d_N_mps(k),
+          .w_hat_mps = est.theta_hat(0),
+          .c2_hat_per_m = model_.k_s_kg_per_m * est.theta_u_hat,
+          .delta_mps2 = pc.delta_mps2,
+          .drag_coefficient_cover = pc.drag_coefficient_cover,
+          .wind_error_cover_mps = cfg.robust_cover(0),
+          .wind_sensitivity_floor_mps = pc.wind_sensitivity_floor_mps,
+      });
+      a.f_known = wind.f_known_mps2;
+      a.phi_model(0) = 0.0;  // the model's drag sits in f_known
+      a.phi_adapt(0) = wind.phi_w_per_s;
+      a.delta = wind.delta_mps2;
     } else {
       a.f_known = 0.0;
       a.phi_model(0) = -v * std::abs(v);
@@ -370,6 +467,15 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
       a.delta = pc.delta_mps2;
     }
   }
+}
+
+// Altitude, N and E side by side: three independent tanh at once instead of two in a row; the
+// position laws then end with g_u = -T of this step's thrust.
+void Autopilot::EvaluateOuterLoop(Command* cmd) {
+  const auto& cfg = design_.channels;
+  auto& est = state_.estimates;
+  auto& in = inputs_;
+  auto& out = outputs_;
   for (int ch : {kAltitude, kNorth, kEast}) {
     control::ArcChannelFixedBegin<1>(cfg[ch].config, est[ch], in[ch], &out[ch]);
   }
@@ -377,194 +483,170 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   control::ArcChannelFixedEnd<1>(cfg[kAltitude].config, est[kAltitude], in[kAltitude],
                                  &out[kAltitude]);
   const double thrust = out[kAltitude].u;
-  cmd.thrust_newton = thrust;
+  cmd->thrust_newton = thrust;
   const double thrust_for_position =
-      std::max(thrust, config_.min_thrust_direction * model_.mass_kg * g);
+      std::max(thrust, config_.min_thrust_direction * model_.mass_kg * model_.g_mps2);
   for (int ch : {kNorth, kEast}) {
     in[ch].g_u = -thrust_for_position;
     control::ArcChannelFixedEnd<1>(cfg[ch].config, est[ch], in[ch], &out[ch]);
+    // 1/m is the altitude channel's estimate: the position channels do not adapt their own.
     const PositionChannelConfig& pc = ch == kNorth ? config_.north : config_.east;
     if (pc.wind_max_mps > 0.0 && pc.mass_error_cover > 0.0) out[ch].theta_u_hat_dot = 0.0;
   }
-  // --- The limits of the horizontal demand (docs/autopilot.md "At the tilt and thrust limits").
-  // |(u2, u4)| is the sine of the tilt asked for. It is scaled, its direction kept, to the
-  // smallest of: the tilt cap on the total tilt (the thesis's (3.79) saturates phi_d and
-  // theta_d apart, which lets the tilt reach 60 deg and turns the force when one of them
-  // clips), and altitude before position: the tilt at which the altitude law's vertical force
-  // F_v = T cos(phi) cos(theta) needs the planned thrust kThrustReserve T_max, but at least
-  // kHorizontalMargin of the demand's sine. Beyond that the vehicle keeps its attitude and
-  // altitude and drifts with the wind.
-  double u2 = out[kNorth].u, u4 = out[kEast].u;
-  const double demand = std::hypot(u2, u4);
-  {
-    const double f_v = thrust * in[kAltitude].g_u;
-    const double cos_min = std::clamp(f_v / (kThrustReserve * max_thrust_newton_), 0.0, 1.0);
-    const double sin_for_altitude =
-        std::max(std::sqrt(1.0 - cos_min * cos_min), std::min(demand, kHorizontalMargin));
-    const double sin_max = std::min(std::sin(config_.max_tilt_rad), sin_for_altitude);
-    cmd.horizontal_limit = sin_max;
-    cmd.horizontal_limited = demand > sin_max;
-    if (cmd.horizontal_limited) {
-      const double scale = sin_max / demand;
-      u2 *= scale;
-      u4 *= scale;
-    }
-  }
-  cmd.horizontal_demand = demand;
-  cmd.u2_u4 << u2, u4;
+}
 
-  // --- Angle commands (3.76), (3.77), corrected (3.78) (errata 19), with the measured heading.
-  const AngleCommand angles =
-      InvertAngleCommandsWithHeading(u2, u4, cos_psi, sin_psi, config_.max_tilt_rad);
-  cmd.tilt_saturated = angles.saturated || cmd.horizontal_limited;
-  cmd.euler_raw_cmd_rad << angles.phi_d_rad, angles.theta_d_rad, ref.psi_d_rad;
+// Angle commands (3.76), (3.77), corrected (3.78) (errata 19), with the measured heading; then
+// the command filter (design notes) or the thesis's constant references.
+Autopilot::AttitudeReference Autopilot::CommandedAttitude(const Measurement& meas,
+                                                          const Reference& ref,
+                                                          const AttitudeKinematics& kin,
+                                                          Command* cmd) {
+  const AngleCommand angles = InvertAngleCommandsWithHeading(
+      cmd->u2_u4(0), cmd->u2_u4(1), kin.cos_psi, kin.sin_psi, config_.max_tilt_rad);
+  cmd->tilt_saturated = angles.saturated || cmd->horizontal_limited;
+  cmd->euler_raw_cmd_rad << angles.phi_d_rad, angles.theta_d_rad, ref.psi_d_rad;
 
-  // --- Command filter (design notes) or the thesis's constant references.
-  Eigen::Vector3d xd, xd_dot, xd_ddot;
+  AttitudeReference xd;
   const auto& fc = config_.command_filter;
-  const double w_f[3] = {fc.omega_roll_pitch_radps, fc.omega_roll_pitch_radps, fc.omega_yaw_radps};
   if (fc.enabled) {
     if (!state_.filter_initialized) {
       // Start at the measured attitude and Euler rates: z(0) = 0 in the attitude channels (the
       // trajectory initialisation the bound (2.40) assumes), even when the outer loop asks for
       // a tilt at once (x_ddot_d(0) = D a^2 of (3.84)).
       state_.filter.col(0) = meas.euler_rad;
-      state_.filter.col(1) << phi_dot, theta_dot, psi_dot;
+      state_.filter.col(1) << kin.phi_dot, kin.theta_dot, kin.psi_dot;
       state_.filter_initialized = true;
     }
+    const std::array<double, 3> w_f = FilterBandwidths(fc);
     for (int i = 0; i < 3; ++i) {
       const double x = state_.filter(i, 0), xdot = state_.filter(i, 1);
       // Heading: the filter tracks the wrapped difference, so it turns the short way.
       const double err =
-          i == 2 ? WrapPi(cmd.euler_raw_cmd_rad(i) - x) : cmd.euler_raw_cmd_rad(i) - x;
-      xd(i) = x;
-      xd_dot(i) = xdot;
-      xd_ddot(i) = w_f[i] * w_f[i] * err - 2.0 * w_f[i] * xdot;
+          i == 2 ? WrapPi(cmd->euler_raw_cmd_rad(i) - x) : cmd->euler_raw_cmd_rad(i) - x;
+      xd.x(i) = x;
+      xd.xdot(i) = xdot;
+      xd.xddot(i) = w_f[i] * w_f[i] * err - 2.0 * w_f[i] * xdot;
     }
   } else {
-    xd = cmd.euler_raw_cmd_rad;
-    xd_dot << 0.0, 0.0, ref.psi_dot_d_radps;  // phi_dot_d = theta_dot_d = 0 (thesis)
-    xd_ddot << 0.0, 0.0, ref.psi_ddot_d_radps2;
+    xd.x = cmd->euler_raw_cmd_rad;
+    xd.xdot << 0.0, 0.0, ref.psi_dot_d_radps;  // phi_dot_d = theta_dot_d = 0 (thesis)
+    xd.xddot << 0.0, 0.0, ref.psi_ddot_d_radps2;
   }
-  cmd.euler_cmd_rad = xd;
-  cmd.euler_rate_cmd_radps = xd_dot;
-  cmd.euler_accel_cmd_radps2 = xd_ddot;
+  cmd->euler_cmd_rad = xd.x;
+  cmd->euler_rate_cmd_radps = xd.xdot;
+  cmd->euler_accel_cmd_radps2 = xd.xddot;
+  return xd;
+}
 
-  // --- Roll (3.38)-(3.53), errata 15: c1 polytopic (not adapted), the known Ixz tau_psi / gamma
+void Autopilot::EvaluateAttitudeChannels(const AttitudeKinematics& kin, const AttitudeReference& xd,
+                                         Command* cmd) {
+  const auto& cfg = design_.channels;
+  auto& est = state_.estimates;
+  auto& in = inputs_;
+  auto& out = outputs_;
+  const double p = kin.p, q = kin.q, r = kin.r, omega_r = kin.omega_r;
+  // Roll (3.38)-(3.53), errata 15: c1 polytopic (not adapted), the known Ixz tau_psi / gamma
   // compensated with the previous yaw torque (one step old; the yaw term is tiny).
-  {
-    control::ArcChannelInput& a = in[kRoll];
-    a.z1 = phi - xd(0);
-    a.z2 = phi_dot - xd_dot(0);
-    a.xdd_d = xd_ddot(0);
-    a.f_known = c.cross_per_kgm2 * state_.tau_psi_prev_nm;
-    a.phi_model << p * q, q * r, omega_r * q;
-    a.phi_adapt << 0.0, q * r, omega_r * q;
-    a.delta = config_.roll.delta_radps2;
-    a.g_u = 1.0;
-  }
-  // --- Pitch (3.54): no polytope, all three coefficients adapted (errata 16).
-  {
-    control::ArcChannelInput& a = in[kPitch];
-    a.z1 = theta - xd(1);
-    a.z2 = theta_dot - xd_dot(1);
-    a.xdd_d = xd_ddot(1);
-    a.f_known = 0.0;
-    a.phi_model << p * r, r * r - p * p, -omega_r * p;
-    a.phi_adapt = a.phi_model;
-    a.delta = config_.pitch.delta_radps2;
-    a.g_u = 1.0;
-  }
-  // Roll and pitch are independent: their robust terms side by side, as N and E above.
-  {
-    control::ArcChannelFixedBegin<3>(cfg[kRoll].config, est[kRoll], in[kRoll], &out[kRoll]);
-    control::ArcChannelFixedBegin<3>(cfg[kPitch].config, est[kPitch], in[kPitch], &out[kPitch]);
-    control::ArcChannelRobustTerm(cfg[kRoll].config, &out[kRoll]);
-    control::ArcChannelRobustTerm(cfg[kPitch].config, &out[kPitch]);
-    control::ArcChannelFixedEnd<3>(cfg[kRoll].config, est[kRoll], in[kRoll], &out[kRoll]);
-    control::ArcChannelFixedEnd<3>(cfg[kPitch].config, est[kPitch], in[kPitch], &out[kPitch]);
-  }
-  // --- Yaw (3.55), errata 11, 16: c2r polytopic; Ixz tau_phi / gamma compensated (this step's).
-  {
-    control::ArcChannelInput& a = in[kYaw];
-    a.z1 = WrapPi(psi - xd(2));
-    a.z2 = psi_dot - xd_dot(2);
-    a.xdd_d = xd_ddot(2);
-    a.f_known = c.cross_per_kgm2 * out[kRoll].u;
-    a.phi_model << p * q, q * r, omega_r * q;
-    a.phi_adapt << p * q, 0.0, omega_r * q;
-    a.delta = config_.yaw.delta_radps2;
-    a.g_u = 1.0;
-    control::EvaluateArcChannelFixed<3>(cfg[kYaw].config, est[kYaw], a, &out[kYaw]);
-  }
-  cmd.torque_B_Nm << out[kRoll].u, out[kPitch].u, out[kYaw].u;
+  SetAttitudeInput(kin.phi - xd.x(0), kin.phi_dot - xd.xdot(0), xd.xddot(0),
+                   coefficients_.cross_per_kgm2 * state_.tau_psi_prev_nm, config_.roll.delta_radps2,
+                   &in[kRoll]);
+  in[kRoll].phi_model << p * q, q * r, omega_r * q;
+  in[kRoll].phi_adapt << 0.0, q * r, omega_r * q;
+  // Pitch (3.54): no polytope, all three coefficients adapted (errata 16).
+  SetAttitudeInput(kin.theta - xd.x(1), kin.theta_dot - xd.xdot(1), xd.xddot(1), 0.0,
+                   config_.pitch.delta_radps2, &in[kPitch]);
+  in[kPitch].phi_model << p * r, r * r - p * p, -omega_r * p;
+  in[kPitch].phi_adapt = in[kPitch].phi_model;
+  // Roll and pitch are independent: their robust terms side by side, as N and E.
+  control::ArcChannelFixedBegin<3>(cfg[kRoll].config, est[kRoll], in[kRoll], &out[kRoll]);
+  control::ArcChannelFixedBegin<3>(cfg[kPitch].config, est[kPitch], in[kPitch], &out[kPitch]);
+  control::ArcChannelRobustTerm(cfg[kRoll].config, &out[kRoll]);
+  control::ArcChannelRobustTerm(cfg[kPitch].config, &out[kPitch]);
+  control::ArcChannelFixedEnd<3>(cfg[kRoll].config, est[kRoll], in[kRoll], &out[kRoll]);
+  control::ArcChannelFixedEnd<3>(cfg[kPitch].config, est[kPitch], in[kPitch], &out[kPitch]);
+  // Yaw (3.55), errata 11, 16: c2r polytopic; Ixz tau_phi / gamma compensated (this step's).
+  SetAttitudeInput(WrapPi(kin.psi - xd.x(2)), kin.psi_dot - xd.xdot(2), xd.xddot(2),
+                   coefficients_.cross_per_kgm2 * out[kRoll].u, config_.yaw.delta_radps2,
+                   &in[kYaw]);
+  in[kYaw].phi_model << p * q, q * r, omega_r * q;
+  in[kYaw].phi_adapt << p * q, 0.0, omega_r * q;
+  control::EvaluateArcChannelFixed<3>(cfg[kYaw].config, est[kYaw], in[kYaw], &out[kYaw]);
+  cmd->torque_B_Nm << out[kRoll].u, out[kPitch].u, out[kYaw].u;
+}
 
-  // --- Motor mixing (3.19), yaw de-prioritised at the rotor limits, then clamped (errata 14).
-  const allocation::Allocation rc = allocation::Allocate(thrust, cmd.torque_B_Nm, allocation_);
-  cmd.allocation = rc;
-  cmd.yaw_torque_fraction = rc.axis_fraction(allocation::kYaw);
-  cmd.omega_cmd_radps = rc.omega_cmd_radps;
-  cmd.rotor_saturated = rc.rotor_saturated;
-  cmd.any_rotor_saturated = rc.AnySaturated();
-  cmd.mass_estimate_kg = 1.0 / est[kAltitude].theta_u_hat;
+// Motor mixing (3.19), yaw de-prioritised at the rotor limits, then clamped (errata 14); the
+// channels' telemetry. False when a rotor command or a channel is not finite.
+bool Autopilot::MixAndReport(Command* cmd) const {
+  const allocation::Allocation rc =
+      allocation::Allocate(cmd->thrust_newton, cmd->torque_B_Nm, allocation_);
+  cmd->allocation = rc;
+  cmd->yaw_torque_fraction = rc.axis_fraction(allocation::kYaw);
+  cmd->omega_cmd_radps = rc.omega_cmd_radps;
+  cmd->rotor_saturated = rc.rotor_saturated;
+  cmd->any_rotor_saturated = rc.AnySaturated();
+  cmd->mass_estimate_kg = 1.0 / state_.estimates[kAltitude].theta_u_hat;
 
-  bool all_valid = cmd.omega_cmd_radps.allFinite();
+  bool all_valid = cmd->omega_cmd_radps.allFinite();
   for (int ch = 0; ch < kChannelCount; ++ch) {
     if (ch <= kYaw) {
-      FillTelemetry<3>(in[ch], out[ch], est[ch], &cmd.channels[ch]);
+      FillTelemetry<3>(inputs_[ch], outputs_[ch], state_.estimates[ch], &cmd->channels[ch]);
     } else {
-      FillTelemetry<1>(in[ch], out[ch], est[ch], &cmd.channels[ch]);
+      FillTelemetry<1>(inputs_[ch], outputs_[ch], state_.estimates[ch], &cmd->channels[ch]);
     }
-    all_valid = all_valid && out[ch].valid;
+    all_valid = all_valid && outputs_[ch].valid;
   }
-  if (!all_valid) {
-    const std::array<ChannelTelemetry, kChannelCount> channels = cmd.channels;
-    cmd = state_.last_command;
-    cmd.valid = false;
-    cmd.channels = channels;
-    return cmd;
-  }
+  return all_valid;
+}
 
-  // --- No adaptation on what was not delivered. The rates above were taken with the commanded
-  // input; a channel whose input the allocation did not realise in full (its axis share below
-  // 1: allocation::Allocation::axis_fraction), or whose demand the limits above cut, keeps its
-  // estimates this step: its error then grew from the missing input, not from a wrong estimate
-  // (adapting on it drove the mass estimate to its bound in a gust and the yaw gain to its
-  // bound at the rotor limits). So every estimate adapts on an input that was realised, i.e. on
-  // the realised input. The horizontal force is the thrust times its direction, so a cut in the
-  // collective holds N and E too. The robust terms have no state to wind up.
-  {
-    const Eigen::Vector4d& f = rc.axis_fraction;
-    const bool thrust_cut = f(allocation::kThrust) != 1.0;
-    const bool horizontal_cut = thrust_cut || cmd.tilt_saturated;
-    const bool hold[kChannelCount] = {f(allocation::kRoll) != 1.0, f(allocation::kPitch) != 1.0,
-                                      f(allocation::kYaw) != 1.0,  thrust_cut,
-                                      horizontal_cut,              horizontal_cut};
-    for (int ch = 0; ch < kChannelCount; ++ch) {
-      cmd.estimates_held[ch] = hold[ch];
-      if (!hold[ch]) continue;
-      out[ch].theta_hat_dot.setZero();
-      out[ch].theta_u_hat_dot = 0.0;
-    }
-  }
-  // The share of recent steps with the horizontal demand cut (first order, time constant kLimitedShareTimeConstantS): near
-  // 1 when a wind beyond the tilt authority holds the vehicle at its limits.
-  {
-    const double a = 1.0 - std::exp(-dt_s / kLimitedShareTimeConstantS);
-    state_.horizontal_limited_share +=
-        a * ((cmd.horizontal_limited ? 1.0 : 0.0) - state_.horizontal_limited_share);
-    cmd.horizontal_limited_share = state_.horizontal_limited_share;
-  }
-
-  // --- Advance: estimates (projection + clamp), command filter, cross-term memory.
+// No adaptation on what was not delivered. The rates were taken with the commanded input; a
+// channel whose input the allocation did not realise in full (its axis share below 1:
+// allocation::Allocation::axis_fraction), or whose demand the horizontal limits cut, keeps its
+// estimates this step: its error then grew from the missing input, not from a wrong estimate
+// (adapting on it drove the mass estimate to its bound in a gust and the yaw gain to its bound
+// at the rotor limits). So every estimate adapts on an input that was realised, i.e. on the
+// realised input. The horizontal force is the thrust times its direction, so a cut in the
+// collective holds N and E too. The robust terms have no state to wind up.
+void Autopilot::HoldUndeliveredEstimates(Command* cmd) {
+  const Eigen::Vector4d& f = cmd->allocation.axis_fraction;
+  const bool thrust_cut = f(allocation::kThrust) != 1.0;
+  const bool horizontal_cut = thrust_cut || cmd->tilt_saturated;
+  const bool hold[kChannelCount] = {f(allocation::kRoll) != 1.0,
+                                    f(allocation::kPitch) != 1.0,
+                                    f(allocation::kYaw) != 1.0,
+                                    thrust_cut,
+                                    horizontal_cut,
+                                    horizontal_cut};
   for (int ch = 0; ch < kChannelCount; ++ch) {
+    cmd->estimates_held[ch] = hold[ch];
+    if (!hold[ch]) continue;
+    outputs_[ch].theta_hat_dot.setZero();
+    outputs_[ch].theta_u_hat_dot = 0.0;
+  }
+}
+
+// The share of recent steps with the horizontal demand cut (first order, time constant
+// kLimitedShareTimeConstantS): near 1 when a wind beyond the tilt authority holds the vehicle
+// at its limits.
+void Autopilot::TrackLimitedShare(double dt_s, Command* cmd) {
+  const double a = 1.0 - std::exp(-dt_s / kLimitedShareTimeConstantS);
+  state_.horizontal_limited_share +=
+      a * ((cmd->horizontal_limited ? 1.0 : 0.0) - state_.horizontal_limited_share);
+  cmd->horizontal_limited_share = state_.horizontal_limited_share;
+}
+
+// Advance over dt_s: estimates (projection + clamp), command filter, cross-term memory.
+void Autopilot::Advance(const Command& cmd, double dt_s) {
+  for (int ch = 0; ch < kChannelCount; ++ch) {
+    const control::ArcChannelConfig& cfg = design_.channels[ch].config;
     if (ch <= kYaw) {
-      control::AdvanceEstimatesFixed<3>(cfg[ch].config, out[ch], dt_s, &est[ch]);
+      control::AdvanceEstimatesFixed<3>(cfg, outputs_[ch], dt_s, &state_.estimates[ch]);
     } else {
-      control::AdvanceEstimatesFixed<1>(cfg[ch].config, out[ch], dt_s, &est[ch]);
+      control::AdvanceEstimatesFixed<1>(cfg, outputs_[ch], dt_s, &state_.estimates[ch]);
     }
   }
+  const auto& fc = config_.command_filter;
   if (fc.enabled) {
+    const std::array<double, 3> w_f = FilterBandwidths(fc);
     if (dt_s != state_.filter_dt_s) {  // the step is constant in a mission: one exp per change
       state_.filter_dt_s = dt_s;
       state_.filter_decay_roll_pitch = std::exp(-w_f[0] * dt_s);
@@ -578,12 +660,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
                     &state_.filter(i, 0), &state_.filter(i, 1));
     }
   }
-  state_.tau_psi_prev_nm =
-      cmd.yaw_torque_fraction * out[kYaw].u;  // the yaw torque the rotors realise
-  cmd.valid = true;
-  state_.last_command = cmd;
-  state_.has_command = true;
-  return cmd;
+  state_.tau_psi_prev_nm = cmd.yaw_torque_fraction * outputs_[kYaw].u;  // the realised yaw torque
 }
 
 }  // namespace arclmi::controllers::arc_lmi

@@ -9,3 +9,6 @@ arclmi_add_test(test_no_allocation SOURCES test_no_allocation.cpp
 # The certified bound (2.40) checked over a flight.
 arclmi_add_test(test_certified_bound SOURCES test_certified_bound.cpp
   LIBS arclmi_arc_lmi arclmi_sim arclmi_vehicle)
+# The position channels' wind law against the plant's drag.
+arclmi_add_test(test_position_wind_law SOURCES test_position_wind_law.cpp
+  LIBS arclmi_arc_lmi arclmi_vehicle)

@@ -314,6 +314,23 @@ class Autopilot {
  private:
   Autopilot() = default;
 
+  // The steps of Update(), in order.
+  struct AttitudeKinematics;
+  struct AttitudeReference;
+  static AttitudeKinematics MeasuredKinematics(const Measurement& measurement);
+  void SetAltitudeInput(const Measurement& measurement, const Reference& reference,
+                        const AttitudeKinematics& kinematics);
+  void SetPositionInputs(const Measurement& measurement, const Reference& reference);
+  void EvaluateOuterLoop(Command* cmd);
+  AttitudeReference CommandedAttitude(const Measurement& measurement, const Reference& reference,
+                                      const AttitudeKinematics& kinematics, Command* cmd);
+  void EvaluateAttitudeChannels(const AttitudeKinematics& kinematics,
+                                const AttitudeReference& attitude_ref, Command* cmd);
+  bool MixAndReport(Command* cmd) const;
+  void HoldUndeliveredEstimates(Command* cmd);
+  void TrackLimitedShare(double dt_s, Command* cmd);
+  void Advance(const Command& cmd, double dt_s);
+
   AutopilotConfig config_;
   vehicle::QuadrotorParams model_;
   ChannelCoefficients coefficients_;
