@@ -409,6 +409,10 @@ nlohmann::json SummaryJson(const FlightResult& f) {
     j["active_waypoint"] = m.active_waypoint;
     j["closest_to_active_waypoint_m"] = NumberOrNull(m.closest_to_active_waypoint_m);
   }
+  // When the controller was first held at its tilt authority (null: never, or a controller
+  // that does not say) and the horizontal wind at the vehicle then.
+  j["beyond_tilt_authority_t_s"] = NumberOrNull(m.beyond_tilt_authority_t_s);
+  j["beyond_tilt_authority_wind_mps"] = NumberOrNull(m.beyond_tilt_authority_wind_mps);
   j["waypoints_reached"] = m.waypoints_reached;
   j["waypoints_total"] = m.waypoints_total;
   j["sim_time_s"] = m.sim_time_s;

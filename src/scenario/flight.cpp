@@ -122,6 +122,17 @@ std::string WaypointOutcomeReason(const FlightMetrics& m, const WaypointPlan& pl
         << m.completion_time_s << " s";
     return why.str();
   }
+  if (std::isfinite(m.beyond_tilt_authority_t_s)) {
+    // Held at its limits: the horizontal demand cut to the tilt authority on nearly every step.
+    why << (m.beyond_tilt_authority_wind_mps > 0.0 ? "wind" : "horizontal demand")
+        << " beyond the tilt authority at t = " << m.beyond_tilt_authority_t_s << " s (";
+    if (m.beyond_tilt_authority_wind_mps > 0.0) {
+      why << m.beyond_tilt_authority_wind_mps << " m/s horizontal wind at the vehicle; ";
+    }
+    why << "the horizontal demand cut to the limit on at least "
+        << controllers::kBeyondAuthorityShare * 100
+        << " % of the controller's steps over 5 s); ";
+  }
   const std::size_t k = g.active_waypoint();
   if (g.holding()) {
     const auto& events = g.events();
@@ -403,6 +414,8 @@ struct Flight {
   void Start() {
     telemetry.resize(ap.telemetry_columns().size());
     mass_column = controllers::FindTelemetryColumn(ap, controllers::kMassEstimateColumn);
+    limited_share_column =
+        controllers::FindTelemetryColumn(ap, controllers::kHorizontalLimitedShareColumn);
     s0 = vehicle::HoverState(config.initial_p_N_m, config.initial_psi_rad, params);
     s0.v_N = config.initial_v_N_mps;
     sinusoid = std::get_if<guidance::SinusoidalAltitudeReference>(&config.reference);
@@ -540,9 +553,21 @@ struct Flight {
       sum_late += altitude_error;
       ++n_late;
     }
+    TrackAuthority(t_s);
     if (m.release_time_s && !after_release_recorded && t_s >= *m.release_time_s + 5.0) {
       m.mass_error_5s_after_release = std::abs(MassEstimate() - params.mass_kg) / params.mass_kg;
       after_release_recorded = true;
+    }
+  }
+
+  // When the controller was first held at its tilt authority (its limited share reached
+  // kBeyondAuthorityShare) and the horizontal wind at the vehicle then.
+  void TrackAuthority(double t_s) {
+    if (!limited_share_column || std::isfinite(m.beyond_tilt_authority_t_s)) return;
+    ap.Telemetry(telemetry);
+    if (telemetry[*limited_share_column] >= controllers::kBeyondAuthorityShare) {
+      m.beyond_tilt_authority_t_s = t_s;
+      m.beyond_tilt_authority_wind_mps = last_wind_N.head<2>().norm();
     }
   }
 
@@ -737,6 +762,7 @@ struct Flight {
   std::optional<estimation::NavigationSystem> nav;
   std::vector<double> telemetry;
   std::optional<std::size_t> mass_column;
+  std::optional<std::size_t> limited_share_column;
   // Running metrics.
   double sum_sq_error = 0.0, sum_sq_path = 0.0;
   std::size_t n_control = 0, n_saturated = 0;

@@ -3,6 +3,7 @@
 // value changed; each of these flights crashed (tilt past 90 deg) with the per-rotor clamp the
 // sequential desaturation replaced, because every rotor pinned at its upper limit and the
 // realised pitch torque was a fixed nose-down one whatever the controller asked.
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -192,9 +193,22 @@ TEST(Envelope, BeyondTheTiltAuthorityAltitudeIsHeldAndTheVehicleDrifts) {
   EXPECT_LT(r.metrics.max_tilt_deg, 60.0);          // 54.6 deg
   EXPECT_GT(r.metrics.max_position_error_m, 50.0);  // 121 m: blown away, upright
   EXPECT_GT(share, 0.9) << "held at the tilt cap";
-  // The shipped delivery (1 m/s) is never held at its limits at its end.
-  EXPECT_LT(FlyWithTelemetry(Scenario("package-delivery.yaml"), "horizontal_limited_share").second,
-            0.01);
+  // The run says why it is unfinished: the wind, when, and how strong it was then.
+  EXPECT_EQ(std::string(RunStatus(r.metrics)), "unfinished");
+  EXPECT_EQ(r.metrics.reason.rfind("wind beyond the tilt authority at t = ", 0), 0u)
+      << r.metrics.reason;
+  EXPECT_NE(r.metrics.reason.find("waypoint 1 of 4 not reached"), std::string::npos)
+      << r.metrics.reason;
+  // The share reaches 0.9 after ~11.5 s held at the cap (1 - exp(-t / 5 s)) from the start.
+  EXPECT_GT(r.metrics.beyond_tilt_authority_t_s, 11.0);
+  EXPECT_LT(r.metrics.beyond_tilt_authority_t_s, 20.0);
+  EXPECT_NEAR(r.metrics.beyond_tilt_authority_wind_mps, 10.0, 1e-9);  // steady, no turbulence
+  // The shipped delivery (1 m/s) is never held at its limits at its end, nor ever said to be.
+  const auto [shipped, shipped_share] =
+      FlyWithTelemetry(Scenario("package-delivery.yaml"), "horizontal_limited_share");
+  EXPECT_LT(shipped_share, 0.01);
+  EXPECT_TRUE(std::isnan(shipped.metrics.beyond_tilt_authority_t_s));
+  EXPECT_EQ(shipped.metrics.reason.find("authority"), std::string::npos) << shipped.metrics.reason;
 }
 
 }  // namespace

@@ -121,5 +121,12 @@ class FlightController {
 /// The name of the telemetry column with a controller's estimate of the vehicle's total mass
 /// [kg], for the metrics that need one (a controller without it: those metrics are null).
 inline constexpr std::string_view kMassEstimateColumn = "mass_estimate_kg";
+/// The name of the telemetry column with the share [0, 1] of a controller's recent steps on
+/// which it cut its horizontal demand to its tilt (or thrust) authority (the ARC-LMI cascade: a
+/// first-order average over 5 s). A waypoint flight that ends unfinished after it reached
+/// kBeyondAuthorityShare says so in its reason ("wind beyond the tilt authority at t = ...").
+inline constexpr std::string_view kHorizontalLimitedShareColumn = "horizontal_limited_share";
+/// [-] the share of kHorizontalLimitedShareColumn from which the vehicle is held at its limits.
+inline constexpr double kBeyondAuthorityShare = 0.9;
 
 }  // namespace arclmi::controllers

@@ -201,6 +201,12 @@ struct FlightMetrics {
   std::size_t active_waypoint = 0;
   double closest_to_active_waypoint_m = std::numeric_limits<double>::quiet_NaN();
   double closest_to_active_waypoint_t_s = std::numeric_limits<double>::quiet_NaN();
+  /// [s] when the controller's share of horizontally limited steps
+  /// (controllers::kHorizontalLimitedShareColumn) first reached kBeyondAuthorityShare: the
+  /// vehicle held at its tilt authority (a wind it cannot hold station in); NaN if never or for
+  /// a controller without the column. [m/s] the wind's horizontal speed at the vehicle then.
+  double beyond_tilt_authority_t_s = std::numeric_limits<double>::quiet_NaN();
+  double beyond_tilt_authority_wind_mps = std::numeric_limits<double>::quiet_NaN();
   /// With sensors: the estimate the controller was given against the truth, over the controller
   /// steps, and the measurements each innovation gate rejected. Empty with the ideal profile.
   std::optional<estimation::EstimationErrors> estimation_errors;

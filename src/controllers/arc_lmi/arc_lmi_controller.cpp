@@ -137,7 +137,8 @@ const std::vector<TelemetryColumn>& ArcTelemetryColumns() {
   static const std::vector<TelemetryColumn> kColumns = {
       {std::string(kMassEstimateColumn), "1 / c_m_hat of the altitude channel"},
       {"horizontal_limited", "1 when the tilt cap or altitude-first cut the horizontal demand"},
-      {"horizontal_limited_share", "share of recent steps (first order, 5 s) with it cut"},
+      {std::string(kHorizontalLimitedShareColumn),
+       "share of recent steps (first order, 5 s) with it cut"},
   };
   return kColumns;
 }
