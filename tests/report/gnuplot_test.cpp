@@ -1,19 +1,28 @@
-// Figures through gnuplot: one process for several figures draws exactly what each script draws
-// alone (every script starts from gnuplot's defaults), and a failing script is an error.
+// Figures through gnuplot: one process for several figures, or several processes sharing them,
+// draw exactly what each script draws alone (every script starts from gnuplot's defaults); a
+// failing script is an error; a stop signal terminates every process.
 #include "arclmi/report/gnuplot.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
+#include <pthread.h>
 #include <unistd.h>
 
 #include "../support/required_tool.hpp"
+#include "arclmi/report/interrupt.hpp"
 
 namespace fs = std::filesystem;
 
@@ -60,7 +69,7 @@ TEST(Gnuplot, OneProcessDrawsWhatEachScriptDrawsAlone) {
   WriteData(batch);
   arclmi::report::RunGnuplot(StatefulFigure("a.png"), alone);
   arclmi::report::RunGnuplot(PlainFigure("b.png"), alone);
-  arclmi::report::RunGnuplot({StatefulFigure("a.png"), PlainFigure("b.png")}, batch);
+  arclmi::report::RunGnuplot({StatefulFigure("a.png"), PlainFigure("b.png")}, batch, 1);
   for (const char* png : {"a.png", "b.png"}) {
     ASSERT_TRUE(fs::exists(batch / png)) << png;
     EXPECT_GT(fs::file_size(batch / png), 1000u) << png;
@@ -72,6 +81,89 @@ TEST(Gnuplot, OneProcessDrawsWhatEachScriptDrawsAlone) {
   arclmi::report::RunGnuplot(StatefulFigure("a.png") + PlainFigure("b.png"), leftover);
   EXPECT_NE(Bytes(alone / "b.png"), Bytes(leftover / "b.png"));
   EXPECT_FALSE(fs::exists(batch / ".figure.gp"));  // the script file is removed
+}
+
+// Shared by several processes, each drawing several (stateful ones among them), the figures are
+// those each script draws alone, whatever the number of processes.
+TEST(Gnuplot, SeveralProcessesDrawWhatEachScriptDrawsAlone) {
+  ARCLMI_REQUIRE_GNUPLOT();
+  const std::vector<std::string> scripts = {StatefulFigure("a.png"), PlainFigure("b.png"),
+                                            StatefulFigure("c.png"), PlainFigure("d.png"),
+                                            PlainFigure("e.png")};
+  const fs::path alone = FreshDir("alone5");
+  WriteData(alone);
+  for (const std::string& script : scripts) arclmi::report::RunGnuplot(script, alone);
+  for (std::size_t processes : {2u, 3u, 5u}) {
+    const fs::path dir = FreshDir("shared" + std::to_string(processes));
+    WriteData(dir);
+    arclmi::report::RunGnuplot(scripts, dir, processes);
+    for (const char* png : {"a.png", "b.png", "c.png", "d.png", "e.png"}) {
+      ASSERT_TRUE(fs::exists(dir / png)) << png << " with " << processes << " processes";
+      EXPECT_EQ(Bytes(alone / png), Bytes(dir / png)) << png << " with " << processes;
+    }
+  }
+}
+
+TEST(Gnuplot, TheScriptsAreSharedByCostEachOnce) {
+  using arclmi::report::ShareGnuplotScripts;
+  // Two large figures and three small: the large ones go to different processes.
+  const std::string big(200000, '#'), small(100, '#');
+  const std::vector<std::string> scripts = {small, big, small, big, small};
+  const auto shares = ShareGnuplotScripts(scripts, 2);
+  ASSERT_EQ(shares.size(), 2u);
+  std::vector<int> seen(scripts.size(), 0);
+  for (const auto& share : shares) {
+    EXPECT_FALSE(share.empty());
+    EXPECT_TRUE(std::is_sorted(share.begin(), share.end()));
+    int bigs = 0;
+    for (std::size_t i : share) ++seen.at(i), bigs += scripts[i].size() == big.size();
+    EXPECT_EQ(bigs, 1) << "each process draws one of the two large figures";
+  }
+  EXPECT_EQ(seen, std::vector<int>(scripts.size(), 1)) << "every script exactly once";
+  EXPECT_EQ(ShareGnuplotScripts(scripts, 2), shares) << "deterministic";
+  EXPECT_EQ(ShareGnuplotScripts(scripts, 9).size(), scripts.size()) << "at most one per script";
+  EXPECT_TRUE(ShareGnuplotScripts({}, 0).empty());
+  EXPECT_THROW((void)ShareGnuplotScripts(scripts, 0), std::invalid_argument);
+  EXPECT_GE(arclmi::report::GnuplotProcessCount(8), 1u);
+  EXPECT_LE(arclmi::report::GnuplotProcessCount(3), 3u);
+  EXPECT_EQ(arclmi::report::GnuplotProcessCount(0), 0u);
+}
+
+// A stop signal while the processes draw terminates every one of them: each script writes
+// started_<i> and then waits 30 s before writing late_<i>; the call returns only once its
+// processes are gone, so a late_<i> file after it would be a process that was not stopped.
+TEST(Gnuplot, AStopSignalTerminatesEveryProcess) {
+  ARCLMI_REQUIRE_GNUPLOT();
+  const fs::path dir = FreshDir("stop");
+  std::vector<std::string> scripts;
+  for (int i = 0; i < 2; ++i) {
+    const std::string n = std::to_string(i);
+    scripts.push_back("set print 'started_" + n + "'\nprint 1\nunset print\npause 30\n" +
+                      "set print 'late_" + n + "'\nprint 1\nunset print\n");
+  }
+  std::optional<arclmi::report::StopSignals> stop_signals(std::in_place);
+  const pthread_t caller = ::pthread_self();
+  std::thread signaller([&] {
+    // Once both processes run (a 60 s limit for a loaded machine), SIGINT to the drawing thread.
+    for (int k = 0; k < 6000; ++k) {
+      if (fs::exists(dir / "started_0") && fs::exists(dir / "started_1")) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ::pthread_kill(caller, SIGINT);
+  });
+  try {
+    arclmi::report::RunGnuplot(scripts, dir, 2);
+    signaller.join();
+    FAIL() << "no Interrupted";
+  } catch (const arclmi::report::Interrupted& e) {
+    signaller.join();
+    EXPECT_EQ(e.signal(), SIGINT);
+  }
+  EXPECT_TRUE(fs::exists(dir / "started_0") && fs::exists(dir / "started_1"))
+      << "both processes ran";
+  EXPECT_FALSE(fs::exists(dir / "late_0")) << "process 0 was not terminated";
+  EXPECT_FALSE(fs::exists(dir / "late_1")) << "process 1 was not terminated";
+  stop_signals.emplace();  // a new one starts with no signal recorded: later tests draw
 }
 
 TEST(Gnuplot, AFailingScriptInABatchIsAnError) {
