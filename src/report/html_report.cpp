@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <system_error>
@@ -312,7 +313,10 @@ std::string RenderHtmlReport(const TimeSeriesLog& log, const json& summary, cons
 
 fs::path WriteHtmlReport(const fs::path& run_dir, const HtmlReportOptions& options) {
   const std::vector<std::string> subs = SubRuns(run_dir);
-  const TimeSeriesLog log = ReadRunLog(run_dir, !subs.empty(), options);
+  std::optional<TimeSeriesLog> read;
+  const TimeSeriesLog& log = options.log != nullptr
+                                 ? *options.log
+                                 : read.emplace(ReadRunLog(run_dir, !subs.empty(), options));
   const json summary = ReadJsonFile(run_dir / "summary.json");
   if (!summary.is_null() && !summary.is_object()) {
     throw ReportInputError((run_dir / "summary.json").string() +

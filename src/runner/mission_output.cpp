@@ -147,8 +147,10 @@ void AppendPathBlock(std::ostringstream& gp, const std::string& name, const std:
   AppendBlock(gp, name, {&e, &n, &h}, rows);
 }
 
-void PlotFlight(const fs::path& dir, const FlightResult& f) {
-  std::vector<std::string> scripts;  // drawn by one gnuplot process at the end
+}  // namespace
+
+std::vector<std::string> FlightFigureScripts(const FlightResult& f) {
+  std::vector<std::string> scripts;
   const bool has_waypoints = std::holds_alternative<WaypointPlan>(f.config.reference);
   std::ostringstream gp;
   const std::vector<double> t = f.log.Column("t_s");
@@ -318,10 +320,8 @@ void PlotFlight(const fs::path& dir, const FlightResult& f) {
     gp << "plot " << estimate << ", " << truth << "\n";
   }
   scripts.push_back(gp.str());
-  report::RunGnuplot(scripts, dir);
+  return scripts;
 }
-
-}  // namespace
 
 nlohmann::json SummaryJson(const FlightResult& f) {
   const FlightMetrics& m = f.metrics;
@@ -465,7 +465,7 @@ void WriteFlightOutputs(const fs::path& dir, const FlightResult& f, bool plots,
   WriteEventsCsv(dir, f);
   WriteReleaseCsv(dir, f);
   if (summary != nullptr) report::WriteJsonFile(dir / "summary.json", *summary);
-  if (plots && f.log.rows() > 1) PlotFlight(dir, f);
+  if (plots && f.log.rows() > 1) report::RunGnuplot(FlightFigureScripts(f), dir);
 }
 
 report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,

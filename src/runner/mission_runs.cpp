@@ -83,11 +83,14 @@ void WriteMat(const std::filesystem::path& dir, const report::TimeSeriesLog& log
 
 // report.html in `dir`; a failure to render is a warning (the run's results and exit code
 // stand), a failure to write is the run's failure.
+// `log`: the log.csv just written there, if the caller has it (not read back).
 void TryHtmlReport(const std::filesystem::path& dir, const std::string& shown,
-                   std::vector<std::string>& warnings) {
+                   std::vector<std::string>& warnings,
+                   const report::TimeSeriesLog* log = nullptr) {
   try {
     report::HtmlReportOptions o;
     o.empty_log_is_error = false;  // a flight whose design failed logs nothing: say why
+    o.log = log;
     report::WriteHtmlReport(dir, o);
   } catch (const report::ReportIoError&) {
     throw;  // a file of the run could not be written (a full disk): the run is not committed
@@ -168,7 +171,7 @@ MissionRunReport RunSingleFlight(const std::string& name, FlightConfig config,
   WriteFlightOutputs(staged.path(), f, options.plots && !aborted, &summary);
   if (options.mat) WriteMat(staged.path(), f.log);
   std::vector<std::string> warnings;
-  if (!aborted && options.html_report) TryHtmlReport(staged.path(), name, warnings);
+  if (!aborted && options.html_report) TryHtmlReport(staged.path(), name, warnings, &f.log);
   // Last chance for an interruption during the writing (gnuplot, report) before the commit.
   if (!aborted && !StillWanted(options, jobs)) {
     aborted = true;

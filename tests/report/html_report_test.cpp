@@ -335,6 +335,34 @@ TEST(MinMaxDecimate, KeepsEverySpikeTheBudgetAllows) {
   EXPECT_EQ(lo, *std::min_element(y.begin(), y.end()));
 }
 
+// The documented buckets: (max_points - 2) / 2 equal ones between the first and last sample; each
+// keeps a sample equal to its lowest and one equal to its highest value.
+TEST(MinMaxDecimate, KeepsEachBucketsLowestAndHighestAndTheEnds) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (const std::size_t n : {2003u, 6000u, 60001u}) {  // more than max_points
+    std::vector<double> y(n);
+    double walk = 0.0;
+    for (double& v : y) v = walk += noise(rng);
+    const std::size_t max_points = 2002;
+    const auto idx = MinMaxDecimate(y, max_points);
+    ASSERT_LE(idx.size(), max_points);
+    EXPECT_EQ(idx.front(), 0u);
+    EXPECT_EQ(idx.back(), n - 1);
+    const std::size_t buckets = (max_points - 2) / 2, interior = n - 2;
+    for (std::size_t b = 0; b < buckets; ++b) {
+      const std::size_t lo = 1 + b * interior / buckets, hi = 1 + (b + 1) * interior / buckets;
+      const auto [bmin, bmax] = std::minmax_element(y.begin() + lo, y.begin() + hi);
+      const auto first = std::lower_bound(idx.begin(), idx.end(), lo);
+      const auto last = std::lower_bound(idx.begin(), idx.end(), hi);
+      bool has_min = false, has_max = false;
+      for (auto it = first; it != last; ++it) has_min |= y[*it] == *bmin, has_max |= y[*it] == *bmax;
+      EXPECT_TRUE(has_min && has_max) << "n = " << n << ", bucket " << b << " [" << lo << ", " << hi
+                                      << ")";
+    }
+  }
+}
+
 TEST(MinMaxDecimate, IgnoresNonFiniteValuesButKeepsGaps) {
   std::vector<double> y(10000, 0.0);
   y[5000] = 2.0;

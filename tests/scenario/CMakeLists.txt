@@ -23,3 +23,5 @@ arclmi_add_test(envelope_test SOURCES envelope_test.cpp LIBS arclmi_mission_file
 arclmi_add_test(controller_model_test SOURCES controller_model_test.cpp
   LIBS arclmi_runner arclmi_mission_file)
 arclmi_add_test(sensors_bounds_test SOURCES sensors_bounds_test.cpp LIBS arclmi_mission_file)
+# The flight figures' data, thinned to their pixels.
+arclmi_add_test(flight_figures_test SOURCES flight_figures_test.cpp LIBS arclmi_runner)

@@ -33,6 +33,13 @@ fs::path FreshDir(const std::string& name) {
   return arclmi::testing::FreshDir("arclmi_mission_cli", name);
 }
 
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 nlohmann::json ReadJson(const fs::path& p) {
   std::ifstream in(p);
   return nlohmann::json::parse(in);
@@ -114,7 +121,14 @@ TEST(MissionCli, InspectionWritesFigures) {
   ASSERT_TRUE(s.contains("building"));
   EXPECT_EQ(s["building"]["min_m"], nlohmann::json({-6.0, 1.0, 0.0}));
   EXPECT_EQ(s["building"]["max_m"], nlohmann::json({9.0, 16.0, 20.0}));
-  EXPECT_TRUE(fs::exists(out / "report.html"));
+  // The run renders its report from the log in memory: the page is the one `arclmi report`
+  // renders from the log.csv it wrote (the CSV's numbers read back to the same doubles).
+  ASSERT_TRUE(fs::exists(out / "report.html"));
+  const std::string by_the_run = Slurp(out / "report.html");
+  const Cli again = RunCli("report '" + out.string() + "'");
+  ASSERT_EQ(again.exit_code, 0) << again.out;
+  EXPECT_TRUE(Slurp(out / "report.html") == by_the_run)
+      << "report.html differs when rendered from log.csv";
 }
 
 // The shipped delivery with the attitude limit at 0.5 deg: it crashes at its first manoeuvre.

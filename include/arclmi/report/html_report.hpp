@@ -80,6 +80,10 @@ struct HtmlReportOptions {
   /// A log.csv with a header and no rows is an error (ReportInputError). A run writing its own
   /// report sets false: a flight whose design failed logs nothing, and its report shows why.
   bool empty_log_is_error = true;
+  /// The run's log already in memory, as its run_dir/log.csv holds it (the run that just wrote
+  /// it: the CSV's numbers read back to the same doubles): used instead of reading the file back.
+  /// Null: log.csv is read.
+  const TimeSeriesLog* log = nullptr;
 };
 
 /// The page stores a trace's samples as float32 (Plotly typed arrays, base64) when every finite

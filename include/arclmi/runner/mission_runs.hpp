@@ -71,6 +71,13 @@ struct MissionRunReport {
 /// summary.json object of one flight (the keys of issue 4 plus context).
 [[nodiscard]] nlohmann::json SummaryJson(const FlightResult& result);
 
+/// The gnuplot scripts of a flight's figures (path_3d.png, altitude.png, errors.png, angles.png,
+/// wind.png, rotors.png, mass.png), each for report::RunGnuplot in the flight's directory (they
+/// read its waypoints.csv and release.csv). A time curve is its own data block `$<column>` of
+/// (t, value) rows, the log thinned by report::MinMaxDecimate to two samples per pixel column of
+/// the figure: every extreme the full-rate log has, the figure shows.
+[[nodiscard]] std::vector<std::string> FlightFigureScripts(const FlightResult& result);
+
 /// Writes log.csv, events.csv, waypoints.csv, summary.json (unless `summary` is null) and, if
 /// `plots`, the figures of the mission into `dir` (an existing directory).
 void WriteFlightOutputs(const std::filesystem::path& dir, const FlightResult& result, bool plots,
