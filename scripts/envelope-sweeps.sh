@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The flight-envelope sweeps of docs/autopilot.md "Flight envelope": every campaign below flown
 # on one core by build/bench/envelope_sweep (no files written), a Markdown table each on stdout.
-# About 900 flights, ~1-2 min of CPU. Run from a configured build:
+# About 1,100 flights, ~1-2 min of CPU. Run from a configured build:
 #   nice -n 10 scripts/envelope-sweeps.sh [BUILD_DIR] > sweeps.md
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -20,3 +20,5 @@ echo
 "$sweep" "$c/inspection-100hz.yaml"
 echo
 "$sweep" "$c/survey-100-seeds.yaml"
+echo
+"$sweep" "$c/model-mismatch-delivery.yaml" --by wind.turbulence.model --by controller.model.mass_factor

@@ -289,10 +289,10 @@ TEST_F(CampaignCli, ReplayReproducesRowsToTheLastDigit) {
       2);
 }
 
-// A run whose controller cannot be built (a model 10 times lighter than the vehicle) is a row
-// with its status and reason: the campaign goes on, keeps the run (mission.yaml and the reason)
-// and finishes; the replay reproduces the row.
-TEST_F(CampaignCli, ARunWhoseControllerCannotBeBuiltIsARowAndTheCampaignGoesOn) {
+// A model 10 times lighter than the vehicle is built and flown (the projection bounds follow the
+// model, issue 10 item 5; a fixed 1.2 .. 2.0 kg mass box made it an `error` row, "the flight
+// threw"): its row has a flown status and the reason, and the replay reproduces it.
+TEST_F(CampaignCli, AModelTenTimesLighterThanTheVehicleIsFlownAndReplayed) {
   std::ofstream(file_) << R"(campaign:
   name: cli-model
   mission: package-delivery
@@ -305,17 +305,12 @@ TEST_F(CampaignCli, ARunWhoseControllerCannotBeBuiltIsARowAndTheCampaignGoesOn) 
   ASSERT_TRUE(fs::exists(root_ / "c" / "campaign.json")) << r.out;
   ASSERT_TRUE(fs::exists(root_ / "c" / "report.html")) << r.out;
   const auto flown = RowOf(root_ / "c" / "runs.csv", 0);
-  const auto failed = RowOf(root_ / "c" / "runs.csv", 1);
-  ASSERT_FALSE(failed.empty());
+  const auto light = RowOf(root_ / "c" / "runs.csv", 1);
+  ASSERT_FALSE(light.empty());
   EXPECT_EQ(flown.at("status"), "completed") << r.out;
-  EXPECT_TRUE(failed.at("status") == "error" || failed.at("status") == "invalid")
-      << failed.at("status");
-  EXPECT_NE(failed.at("reason").find("mass"), std::string::npos) << failed.at("reason");
-  bool kept = false;
-  for (const auto& e : fs::recursive_directory_iterator(root_ / "c" / "runs")) {
-    kept = kept || e.path().filename() == "mission.yaml";
-  }
-  EXPECT_TRUE(kept) << "the failed run is kept with its mission file";
+  const std::string status = light.at("status");
+  EXPECT_TRUE(status == "completed" || status == "unfinished" || status == "crashed") << status;
+  EXPECT_FALSE(light.at("reason").empty());
   const auto rep = RunCli("campaign replay " + Q(root_ / "c") + " --run 1 --out " +
                           Q(root_ / "replay") + " --no-plots");
   EXPECT_NE(rep.out.find("reproduced"), std::string::npos) << rep.out;
@@ -481,6 +476,7 @@ TEST(ShippedCampaigns, EveryFileChecksAndHasItsDocumentedSize) {
       {"sensors-inspection", "120 runs = 40 grid cells x 1 draws x 3 controllers"},
       {"sensors-inspection-ideal", "60 runs = 20 grid cells x 1 draws x 3 controllers"},
       {"survey-100-seeds", "100 runs = 100 grid cells x 1 draws x 1 controllers"},
+      {"model-mismatch-delivery", "162 runs = 54 grid cells x 3 draws x 1 controllers"},
   };
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(fs::path(ARCLMI_SOURCE_DIR) / "campaigns"))

@@ -127,9 +127,18 @@ TEST(Baselines, DesignSummariesSayWhatTheyWereToldAboutTheMass) {
     EXPECT_DOUBLE_EQ(told.at("mass_kg").get<double>(), 1.4);
     EXPECT_FALSE(told.at("mass").get<std::string>().empty());
   }
-  // ARC-LMI is told the bounds its adaptation stays within; drc's estimate is frozen.
+  // ARC-LMI is told the bounds its adaptation stays within (the model's mass times the declared
+  // ratios: the thesis's 1.2 .. 2.0 kg for Table 3.1's 1.282 kg); drc's estimate is frozen.
   auto arc = RequireController("arc-lmi").make(model, {}, kPeriodS);
-  EXPECT_EQ(arc->design().details.at("told").at("mass_bounds_kg"), nlohmann::json({1.2, 2.0}));
+  const nlohmann::json bounds = arc->design().details.at("told").at("mass_bounds_kg");
+  EXPECT_DOUBLE_EQ(bounds.at(0).get<double>(), 1.4 * 1.2 / 1.282);
+  EXPECT_DOUBLE_EQ(bounds.at(1).get<double>(), 1.4 * 2.0 / 1.282);
+  EXPECT_EQ(RequireController("arc-lmi")
+                .make(vehicle::IrisTable31(), {}, kPeriodS)
+                ->design()
+                .details.at("told")
+                .at("mass_bounds_kg"),
+            nlohmann::json({1.2, 2.0}));
   EXPECT_NE(RequireController("drc").make(model, {}, kPeriodS)->design().details.at("told").at(
                 "mass").get<std::string>().find("frozen"),
             std::string::npos);

@@ -1,11 +1,13 @@
 // The controller's own model (mission files: `controller.model`): the flown vehicle and the one
 // the controller was designed for can differ; every registered controller is built from the
 // model, and summary.json says which model that was.
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../support/cli_runner.hpp"
 #include "../support/mission_text.hpp"
 #include "arclmi/mission_file/mission_file.hpp"
 #include "arclmi/controllers/registry.hpp"
@@ -118,6 +120,47 @@ TEST(ControllerModel, EveryControllerIsBuiltForTheModelAndTheSummarySaysWhich) {
     ASSERT_TRUE(j["design"].contains("told")) << j["design"].dump();
     EXPECT_EQ(j["design"]["told"]["mass_kg"].get<double>(), model_mass_kg);
     EXPECT_EQ(j["true_mass_final_kg"].get<double>(), vehicle::IrisTable31().mass_kg);
+  }
+}
+
+/// The shipped delivery with `controller.model` set to `model` (a flow mapping).
+std::string DeliveryWithModel(const std::string& model) {
+  std::string text = arclmi::testing::ReadText(std::filesystem::path(ARCLMI_SOURCE_DIR) /
+                                               "scenarios" / "package-delivery.yaml");
+  const std::string key = "  type: arc-lmi ";
+  const std::size_t at = text.find(key);
+  EXPECT_NE(at, std::string::npos);
+  text.insert(at, "  model: " + model + "\n");
+  return text;
+}
+
+// The projection boxes follow the model (issue 10 item 5): a model or a flown vehicle 30 %
+// lighter than Table 3.1 flies (the fixed 1.2 .. 2.0 kg box made both exit 5, "internal error").
+TEST(ControllerModel, ALighterModelOrVehicleFlies) {
+  const FlightConfig light_model = Read(DeliveryWithModel("{mass_factor: 0.7}"));
+  EXPECT_NEAR(light_model.controller_model.mass_kg, 0.7 * 1.282, 1e-12);
+  const FlightResult a = FlyMission(light_model);
+  EXPECT_TRUE(a.metrics.completed) << a.metrics.reason;
+  const FlightResult b = FlyMission(Read(VehicleWithMass(0.9) + std::string(kWaypoint)));
+  EXPECT_EQ(b.metrics.status, FlightStatus::kOk) << b.metrics.reason;
+  EXPECT_TRUE(b.metrics.completed) << b.metrics.reason;
+}
+
+// The issue's mismatch criterion: the delivery flown with the vehicle's mass, inertia and drag
+// 30 % off the controller's model, both ways (the vehicle 1.3 x and 0.7 x the model: model
+// factors 1/1.3 and 1/0.7), completes within 0.1 m. Measured 0.044 and 0.056 m (the 0.5 kg
+// package on top: the vehicle is 1.81 x the 1/1.3 model until the drop, above the 1.56 mass
+// bound, so the mass estimate sits on its bound; with 1/0.7 it ends on its lower bound, 1.34 x
+// the true 1.282 kg).
+TEST(ControllerModel, DeliveryCompletesWithTheModelThirtyPercentOff) {
+  for (const double vehicle_over_model : {1.3, 0.7}) {
+    SCOPED_TRACE(vehicle_over_model);
+    const std::string f = std::to_string(1.0 / vehicle_over_model);
+    const FlightResult r = FlyMission(Read(DeliveryWithModel(
+        "{mass_factor: " + f + ", inertia_factor: " + f + ", drag_factor: " + f + "}")));
+    EXPECT_NEAR(r.config.controller_model.mass_kg, 1.282 / vehicle_over_model, 1e-5);
+    EXPECT_TRUE(r.metrics.completed) << r.metrics.reason;
+    EXPECT_LT(r.metrics.max_position_error_m, 0.1);
   }
 }
 

@@ -36,8 +36,8 @@ controller:
   roll: {alpha_per_s: 16, epsilon: 0.1, delta_radps2: 2, coefficient_spread: 0.3}
   pitch: {input_gain_min_ratio: 0.85, input_gain_max_ratio: 1.2}
   yaw: {gamma_coefficients: 1, gamma_input_gain: 1e4}
-  altitude: {alpha_per_s: 2.5, mass_min_kg: 1.2, mass_max_kg: 2, c_h_min_per_m: 0.05, c_h_max_per_m: 0.35, gamma_c_h: 20}
-  north: {k_position_per_s: 1.5, k_velocity_per_s: 3, gamma_c1: 2, c2_min_per_m: 0.05, c2_max_per_m: 0.35, gamma_c2: 2}
+  altitude: {alpha_per_s: 2.5, mass_min_ratio: 0.93604, mass_max_ratio: 1.56006, c_h_min_ratio: 0.2564, c_h_max_ratio: 1.7948, gamma_c_h: 20}
+  north: {k_position_per_s: 1.5, k_velocity_per_s: 3, gamma_c1: 2, c2_min_ratio: 0.2564, c2_max_ratio: 1.7948, gamma_c2: 2}
   east: {epsilon: 1, delta_mps2: 0.8}
 guidance: {a_per_s: 0.4}
 waypoints:

@@ -75,8 +75,10 @@ control::ArcChannelConfig AttitudeBase(const AttitudeChannelConfig& c, const Eig
 /// Ndot - Ndot_d): the backstepping error z2_bs = Ndot - alpha_N = z2 + k1 z1 is eta of
 /// P = [[1 + k1^2, k1], [k1, 1]] (V = (z1^2 + z2_bs^2) / 2 = z^T P z / 2), and (3.70) with the
 /// -z1 term (errata 18) is u_s = K z, K = [-(1 + k1 k2), -(k1 + k2)] (without it -k1 k2).
-control::ArcChannelConfig PositionConfig(const PositionChannelConfig& c, ChannelSwitches sw,
+control::ArcChannelConfig PositionConfig(const PositionChannelConfig& c,
+                                         const vehicle::QuadrotorParams& model, ChannelSwitches sw,
                                          double* alpha_out) {
+  const double m = model.mass_kg, c2 = model.k_s_kg_per_m / m;
   const double k1 = c.k_position_per_s, k2 = c.k_velocity_per_s;
   const double z1_term = c.backstepping_z1_term ? 1.0 : 0.0;
   const Eigen::RowVector2d K(-(z1_term + k1 * k2), -(k1 + k2));
@@ -98,27 +100,17 @@ control::ArcChannelConfig PositionConfig(const PositionChannelConfig& c, Channel
     base.robust_cover = Vec({std::min(c.wind_error_cover_mps, 2.0 * c.wind_max_mps)});
     base.input_gain_cover_ratio = c.mass_error_cover;
   } else {
-    base.theta_min = Vec({c.c2_min_per_m});
-    base.theta_max = Vec({c.c2_max_per_m});
+    base.theta_min = Vec({c.c2_min_ratio * c2});
+    base.theta_max = Vec({c.c2_max_ratio * c2});
     base.gamma = Vec({c.gamma_c2});
   }
   base.input_gain_uncertain = true;  // c1 = 1/m on g_u = -T (errata 18)
-  base.theta_u_min = 1.0 / c.mass_max_kg;
-  base.theta_u_max = 1.0 / c.mass_min_kg;
+  base.theta_u_min = 1.0 / (c.mass_max_ratio * m);
+  base.theta_u_max = 1.0 / (c.mass_min_ratio * m);
   base.gamma_u = c.gamma_c1;
   base.robust_term = sw.robust_term;
   base.adaptation = sw.adaptation;
   return control::WithFeedback(base, K, P, alpha);
-}
-
-void RequireInside(const std::string& what, double value, double lo, double hi,
-                   const std::string& unit) {
-  if (!(value >= lo && value <= hi)) {
-    throw std::invalid_argument("Autopilot::Build: nominal " + what + " = " +
-                                std::to_string(value) + " lies outside its bounds [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "] [" + unit +
-                                "]: the initial estimate must be inside the projection box");
-  }
 }
 
 /// kP: the channel's number of estimates (3 attitude, 1 altitude and position).
@@ -149,28 +141,121 @@ void AdvanceFilter(double u, double w, double dt, double decay, double* x, doubl
 
 }  // namespace
 
+namespace {
+
+/// The altitude channel's base configuration (3.56)-(3.61), errata 17: c_h = k_u / m and the
+/// input gain c_m = 1/m on g_u = cos(theta) cos(phi), each box the model's value times the
+/// declared ratios (which hold 1, so the model's values, the initial estimates, lie inside).
+control::ArcChannelConfig AltitudeBase(const AltitudeChannelConfig& c,
+                                       const vehicle::QuadrotorParams& model, ChannelSwitches sw) {
+  const double m = model.mass_kg, c_h = model.k_u_kg_per_m / m;
+  control::ArcChannelConfig a;
+  a.epsilon = c.epsilon;
+  a.theta_min = Vec({c.c_h_min_ratio * c_h});
+  a.theta_max = Vec({c.c_h_max_ratio * c_h});
+  a.gamma = Vec({c.gamma_c_h});
+  a.input_gain_uncertain = true;
+  a.theta_u_min = 1.0 / (c.mass_max_ratio * m);
+  a.theta_u_max = 1.0 / (c.mass_min_ratio * m);
+  a.gamma_u = c.gamma_c_m;
+  a.robust_term = sw.robust_term;
+  a.adaptation = sw.adaptation;
+  return a;
+}
+
+/// One LMI channel (roll, pitch, yaw, altitude): K, P synthesised from its polytope on `base`.
+ChannelDesignReport DesignLmiChannel(int ch, const AutopilotConfig& config,
+                                     const vehicle::QuadrotorParams& model,
+                                     const control::ArcChannelConfig& base) {
+  const double alpha[4] = {config.roll.alpha_per_s, config.pitch.alpha_per_s,
+                           config.yaw.alpha_per_s, config.altitude.alpha_per_s};
+  ChannelDesignReport r;
+  r.uses_lmi = true;
+  lmi::SynthesisOptions opt;
+  opt.alpha = alpha[ch];
+  opt.verify_tolerance = config.lmi_verify_tolerance;
+  control::ArcChannelDesign d =
+      control::DesignArcChannel(ChannelPolytope(ch, config, model), opt, base);
+  r.synthesis = d.synthesis;
+  r.config = d.config;
+  if (!d.ok()) {
+    r.reason = d.reason.empty()
+                   ? std::string(lmi::ToString(d.synthesis.status)) + ": " + d.synthesis.reason
+                   : d.reason;
+  }
+  return r;
+}
+
+/// Every channel's design: the four LMI channels and the two backstepping position channels,
+/// with the radius (2.40) certifies; the first failure is the report's reason.
+DesignReport DesignChannels(const AutopilotConfig& config, const vehicle::QuadrotorParams& model,
+                            const ChannelCoefficients& c) {
+  const ChannelSwitches sw = SwitchesFor(config.type);
+  // Base configurations (bounds, Gamma, switches); K, P come from the synthesis.
+  const std::array<control::ArcChannelConfig, 4> base = {
+      AttitudeBase(config.roll, c.roll, sw), AttitudeBase(config.pitch, c.pitch, sw),
+      AttitudeBase(config.yaw, c.yaw, sw), AltitudeBase(config.altitude, model, sw)};
+  DesignReport report;
+  report.ok = true;
+  for (int ch = 0; ch < kChannelCount; ++ch) {
+    ChannelDesignReport& r = report.channels[ch];
+    if (ch <= kAltitude) {
+      r = DesignLmiChannel(ch, config, model, base[ch]);
+    } else {
+      double a = 0.0;
+      r.config = PositionConfig(ch == kNorth ? config.north : config.east, model, sw, &a);
+    }
+    r.name = ChannelName(ch);
+    if (r.ok()) {
+      r.certified_radius = std::sqrt(r.config.epsilon / (r.config.lambda_min_P * r.config.alpha));
+    } else if (report.ok) {
+      report.ok = false;
+      report.reason = r.name + " channel: " + r.reason;
+    }
+  }
+  return report;
+}
+
+/// The state before the first step: the estimates at the model's values (Table 3.1, no
+/// package: errata 23) and the model's hover trim as the fallback command.
+AutopilotState InitialState(const AutopilotConfig& config, const vehicle::QuadrotorParams& model,
+                            const ChannelCoefficients& c,
+                            const allocation::AllocationModel& allocation) {
+  const double m = model.mass_kg;
+  AutopilotState st;
+  st.estimates[kRoll].theta_hat = c.roll.head<3>();
+  st.estimates[kRoll].theta_u_hat = c.roll(3);
+  st.estimates[kPitch].theta_hat = c.pitch.head<3>();
+  st.estimates[kPitch].theta_u_hat = c.pitch(3);
+  st.estimates[kYaw].theta_hat = c.yaw.head<3>();
+  st.estimates[kYaw].theta_u_hat = c.yaw(3);
+  st.estimates[kAltitude].theta_hat = Vec({model.k_u_kg_per_m / m});
+  st.estimates[kAltitude].theta_u_hat = 1.0 / m;
+  for (int ch : {kNorth, kEast}) {
+    // The wind starts unknown (0); without the wind estimate c2 starts at the nominal k_s / m.
+    const bool wind = (ch == kNorth ? config.north : config.east).wind_max_mps > 0.0;
+    st.estimates[ch].theta_hat = Vec({wind ? 0.0 : model.k_s_kg_per_m / m});
+    st.estimates[ch].theta_u_hat = 1.0 / m;
+  }
+  Command& h = st.last_command;
+  const allocation::Allocation rc =
+      allocation::Allocate(m * model.g_mps2, Eigen::Vector3d::Zero(), allocation);
+  h.allocation = rc;
+  h.omega_cmd_radps = rc.omega_cmd_radps;
+  h.thrust_newton = m * model.g_mps2;
+  h.mass_estimate_kg = m;
+  h.rotor_saturated = rc.rotor_saturated;
+  h.any_rotor_saturated = rc.AnySaturated();
+  h.valid = false;
+  return st;
+}
+
+}  // namespace
+
 Autopilot Autopilot::Build(const AutopilotConfig& config,
                            const vehicle::QuadrotorParams& nominal_model) {
   config.Validate();
   nominal_model.Validate();
-  const double m = nominal_model.mass_kg;
-  RequireInside("mass (altitude.mass_min_kg .. mass_max_kg)", m, config.altitude.mass_min_kg,
-                config.altitude.mass_max_kg, "kg");
-  RequireInside("mass (north.mass_min_kg .. mass_max_kg)", m, config.north.mass_min_kg,
-                config.north.mass_max_kg, "kg");
-  RequireInside("mass (east.mass_min_kg .. mass_max_kg)", m, config.east.mass_min_kg,
-                config.east.mass_max_kg, "kg");
-  RequireInside("c_h = k_u / m", nominal_model.k_u_kg_per_m / m, config.altitude.c_h_min_per_m,
-                config.altitude.c_h_max_per_m, "1/m");
-  if (!(config.north.wind_max_mps > 0.0)) {
-    RequireInside("c2 = k_s / m (north)", nominal_model.k_s_kg_per_m / m,
-                  config.north.c2_min_per_m, config.north.c2_max_per_m, "1/m");
-  }
-  if (!(config.east.wind_max_mps > 0.0)) {
-    RequireInside("c2 = k_s / m (east)", nominal_model.k_s_kg_per_m / m, config.east.c2_min_per_m,
-                  config.east.c2_max_per_m, "1/m");
-  }
-
   Autopilot ap;
   ap.config_ = config;
   ap.model_ = nominal_model;
@@ -179,96 +264,14 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
   // Row 1 of M (3.18) applied to omega_max^2 on every rotor.
   ap.max_thrust_newton_ = ap.allocation_.mixing.row(0).sum() * ap.allocation_.omega_max_radps *
                           ap.allocation_.omega_max_radps;
-  const ChannelCoefficients& c = ap.coefficients_;
-  const ChannelSwitches sw = SwitchesFor(config.type);
-
-  // Base configurations (bounds, Gamma, switches); K, P come from the synthesis below.
-  std::array<control::ArcChannelConfig, kChannelCount> base;
-  base[kRoll] = AttitudeBase(config.roll, c.roll, sw);
-  base[kPitch] = AttitudeBase(config.pitch, c.pitch, sw);
-  base[kYaw] = AttitudeBase(config.yaw, c.yaw, sw);
-  {
-    control::ArcChannelConfig& a = base[kAltitude];
-    a.epsilon = config.altitude.epsilon;
-    a.theta_min = Vec({config.altitude.c_h_min_per_m});
-    a.theta_max = Vec({config.altitude.c_h_max_per_m});
-    a.gamma = Vec({config.altitude.gamma_c_h});
-    a.input_gain_uncertain = true;  // c_m = 1/m on g_u = cos(theta) cos(phi) (errata 17)
-    a.theta_u_min = 1.0 / config.altitude.mass_max_kg;
-    a.theta_u_max = 1.0 / config.altitude.mass_min_kg;
-    a.gamma_u = config.altitude.gamma_c_m;
-    a.robust_term = sw.robust_term;
-    a.adaptation = sw.adaptation;
-  }
-  const double alpha[4] = {config.roll.alpha_per_s, config.pitch.alpha_per_s,
-                           config.yaw.alpha_per_s, config.altitude.alpha_per_s};
-
-  DesignReport& report = ap.design_;
-  report.ok = true;
+  ap.design_ = DesignChannels(config, nominal_model, ap.coefficients_);
+  ap.initial_state_ = InitialState(config, nominal_model, ap.coefficients_, ap.allocation_);
   for (int ch = 0; ch < kChannelCount; ++ch) {
-    ChannelDesignReport& r = report.channels[ch];
-    r.name = ChannelName(ch);
-    if (ch <= kAltitude) {
-      r.uses_lmi = true;
-      lmi::SynthesisOptions opt;
-      opt.alpha = alpha[ch];
-      opt.verify_tolerance = config.lmi_verify_tolerance;
-      control::ArcChannelDesign d =
-          control::DesignArcChannel(ChannelPolytope(ch, config, nominal_model), opt, base[ch]);
-      r.synthesis = d.synthesis;
-      r.config = d.config;
-      if (!d.ok()) {
-        r.reason = d.reason.empty()
-                       ? std::string(lmi::ToString(d.synthesis.status)) + ": " + d.synthesis.reason
-                       : d.reason;
-      }
-    } else {
-      double a = 0.0;
-      r.config = PositionConfig(ch == kNorth ? config.north : config.east, sw, &a);
-    }
-    if (r.ok()) {
-      r.certified_radius = std::sqrt(r.config.epsilon / (r.config.lambda_min_P * r.config.alpha));
-    } else if (report.ok) {
-      report.ok = false;
-      report.reason = r.name + " channel: " + r.reason;
-    }
-  }
-
-  // Initial estimates: the nominal model (Table 3.1, no package: errata 23).
-  AutopilotState& st = ap.initial_state_;
-  st.estimates[kRoll].theta_hat = c.roll.head<3>();
-  st.estimates[kRoll].theta_u_hat = c.roll(3);
-  st.estimates[kPitch].theta_hat = c.pitch.head<3>();
-  st.estimates[kPitch].theta_u_hat = c.pitch(3);
-  st.estimates[kYaw].theta_hat = c.yaw.head<3>();
-  st.estimates[kYaw].theta_u_hat = c.yaw(3);
-  st.estimates[kAltitude].theta_hat = Vec({nominal_model.k_u_kg_per_m / m});
-  st.estimates[kAltitude].theta_u_hat = 1.0 / m;
-  for (int ch : {kNorth, kEast}) {
-    // The wind starts unknown (0); without the wind estimate c2 starts at the nominal k_s / m.
-    const bool wind = (ch == kNorth ? config.north : config.east).wind_max_mps > 0.0;
-    st.estimates[ch].theta_hat = Vec({wind ? 0.0 : nominal_model.k_s_kg_per_m / m});
-    st.estimates[ch].theta_u_hat = 1.0 / m;
-  }
-  for (int ch = 0; ch < kChannelCount; ++ch) {
-    const Eigen::Index p = st.estimates[ch].theta_hat.size();
+    const Eigen::Index p = ap.initial_state_.estimates[ch].theta_hat.size();
     ap.inputs_[ch].phi_model = control::ParamVector::Zero(p);
     ap.inputs_[ch].phi_adapt = control::ParamVector::Zero(p);
   }
-  // The hover trim of the nominal model is the fallback command before any valid step.
-  {
-    Command& h = st.last_command;
-    const allocation::Allocation rc =
-        allocation::Allocate(m * nominal_model.g_mps2, Eigen::Vector3d::Zero(), ap.allocation_);
-    h.allocation = rc;
-    h.omega_cmd_radps = rc.omega_cmd_radps;
-    h.thrust_newton = m * nominal_model.g_mps2;
-    h.mass_estimate_kg = m;
-    h.rotor_saturated = rc.rotor_saturated;
-    h.any_rotor_saturated = rc.AnySaturated();
-    h.valid = false;
-  }
-  ap.state_ = st;
+  ap.state_ = ap.initial_state_;
   return ap;
 }
 

@@ -56,17 +56,24 @@ void CheckAttitude(const std::string& name, const AttitudeChannelConfig& c) {
   CheckRange(name + ".gamma_input_gain", c.gamma_input_gain, 0.0, 1e9, false, "-");
 }
 
-void CheckMassRange(const std::string& name, double mass_min_kg, double mass_max_kg) {
-  CheckRange(name + ".mass_min_kg", mass_min_kg, 0.0, 1e3, true, "kg");
-  CheckRange(name + ".mass_max_kg", mass_max_kg, mass_min_kg, 1e3, true, "kg");
+// The bounds are ratios of the model's value: the model's own lies inside (1 in [min, max]).
+void CheckRatioRange(const std::string& min_name, double min_ratio, const std::string& max_name,
+                     double max_ratio) {
+  CheckRange(min_name, min_ratio, 0.0, 1.0, false, "-");
+  CheckRange(max_name, max_ratio, 1.0, 1e3, false, "-");
+}
+
+void CheckMassRange(const std::string& name, double mass_min_ratio, double mass_max_ratio) {
+  CheckRange(name + ".mass_min_ratio", mass_min_ratio, 0.0, 1.0, true, "-");
+  CheckRange(name + ".mass_max_ratio", mass_max_ratio, 1.0, 1e3, false, "-");
   // c = 1/m in [1/max, 1/min]: (1/min - 1/max) / (1/max) = max/min - 1.
-  const double spread = mass_max_kg / mass_min_kg - 1.0;
+  const double spread = mass_max_ratio / mass_min_ratio - 1.0;
   if (!(spread < kMaxInputGainSpread)) {
     std::ostringstream r;
-    r << "mass_max_kg / mass_min_kg - 1 < " << kMaxInputGainSpread
+    r << "mass_max_ratio / mass_min_ratio - 1 < " << kMaxInputGainSpread
       << " (closed form of rho, errata 9), i.e. value < "
-      << (1.0 + kMaxInputGainSpread) * mass_min_kg;
-    Fail(name + ".mass_max_kg", mass_max_kg, r.str(), "kg");
+      << (1.0 + kMaxInputGainSpread) * mass_min_ratio;
+    Fail(name + ".mass_max_ratio", mass_max_ratio, r.str(), "-");
   }
 }
 
@@ -79,10 +86,9 @@ void CheckPosition(const std::string& name, const PositionChannelConfig& c) {
   }
   CheckRange(name + ".epsilon", c.epsilon, 0.0, 1e3, true, "m^2/s^3");
   CheckRange(name + ".delta_mps2", c.delta_mps2, 0.0, 1e3, false, "m/s^2");
-  CheckMassRange(name, c.mass_min_kg, c.mass_max_kg);
+  CheckMassRange(name, c.mass_min_ratio, c.mass_max_ratio);
   CheckRange(name + ".gamma_c1", c.gamma_c1, 0.0, 1e9, false, "-");
-  CheckRange(name + ".c2_min_per_m", c.c2_min_per_m, 0.0, 1e3, false, "1/m");
-  CheckRange(name + ".c2_max_per_m", c.c2_max_per_m, c.c2_min_per_m, 1e3, false, "1/m");
+  CheckRatioRange(name + ".c2_min_ratio", c.c2_min_ratio, name + ".c2_max_ratio", c.c2_max_ratio);
   CheckRange(name + ".gamma_c2", c.gamma_c2, 0.0, 1e9, true, "-");
   CheckRange(name + ".wind_max_mps", c.wind_max_mps, 0.0, 100.0, false, "m/s");
   CheckRange(name + ".gamma_wind", c.gamma_wind, 0.0, 1e9, true, "-");
@@ -156,11 +162,10 @@ void AutopilotConfig::Validate() const {
   CheckRange("altitude.alpha_per_s", altitude.alpha_per_s, 0.0, 200.0, true, "1/s");
   CheckRange("altitude.epsilon", altitude.epsilon, 0.0, 1e3, true, "m^2/s^3");
   CheckRange("altitude.delta_mps2", altitude.delta_mps2, 0.0, 1e3, false, "m/s^2");
-  CheckMassRange("altitude", altitude.mass_min_kg, altitude.mass_max_kg);
+  CheckMassRange("altitude", altitude.mass_min_ratio, altitude.mass_max_ratio);
   CheckRange("altitude.gamma_c_m", altitude.gamma_c_m, 0.0, 1e9, false, "-");
-  CheckRange("altitude.c_h_min_per_m", altitude.c_h_min_per_m, 0.0, 1e3, false, "1/m");
-  CheckRange("altitude.c_h_max_per_m", altitude.c_h_max_per_m, altitude.c_h_min_per_m, 1e3, false,
-             "1/m");
+  CheckRatioRange("altitude.c_h_min_ratio", altitude.c_h_min_ratio, "altitude.c_h_max_ratio",
+                  altitude.c_h_max_ratio);
   CheckRange("altitude.gamma_c_h", altitude.gamma_c_h, 0.0, 1e9, true, "-");
   CheckPosition("north", north);
   CheckPosition("east", east);

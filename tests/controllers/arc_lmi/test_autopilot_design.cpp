@@ -401,8 +401,14 @@ TEST(AutopilotConfig, BadValuesNameFieldValueRangeAndUnit) {
   c.altitude.delta_mps2 = std::nan("");
   ExpectRejected(c, "altitude.delta_mps2", "m/s^2");
   c = DefaultAutopilotConfig();
-  c.altitude.mass_max_kg = 3.0;  // c_m spread 1.5: the closed form of rho breaks (errata 9)
-  ExpectRejected(c, "altitude.mass_max_kg = 3", "kg");
+  c.altitude.mass_max_ratio = 2.0;  // c_m spread 2 / 0.936 - 1 = 1.14: rho's closed form breaks
+  ExpectRejected(c, "altitude.mass_max_ratio = 2", "-");
+  c = DefaultAutopilotConfig();
+  c.north.mass_min_ratio = 1.1;  // the model's own mass must lie inside its bounds
+  ExpectRejected(c, "north.mass_min_ratio = 1.1", "-");
+  c = DefaultAutopilotConfig();
+  c.altitude.c_h_max_ratio = 0.9;
+  ExpectRejected(c, "altitude.c_h_max_ratio = 0.9", "-");
   c = DefaultAutopilotConfig();
   c.pitch.input_gain_min_ratio = 0.5;  // c4 spread (1.2 - 0.5) / 0.5 = 1.4
   ExpectRejected(c, "pitch.input_gain_max_ratio", "-");
@@ -422,16 +428,56 @@ TEST(AutopilotConfig, BadValuesNameFieldValueRangeAndUnit) {
   ExpectRejected(c, "q_max_radps = 0", "rad/s");
 }
 
-TEST(AutopilotConfig, BuildRejectsANominalModelOutsideTheBounds) {
-  vehicle::QuadrotorParams heavy = vehicle::IrisTable31();
-  heavy.mass_kg = 2.5;  // above altitude.mass_max_kg = 2.0
-  try {
-    (void)Autopilot::Build(DefaultAutopilotConfig(), heavy);
-    FAIL() << "no throw";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("mass"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("2.5"), std::string::npos) << e.what();
+// The projection boxes are the declared ratios of the model's values (issue 10 item 5): a model
+// 30 % lighter or twice as heavy as Table 3.1 builds (the fixed 1.2 .. 2.0 kg box rejected both,
+// exit 5), every box holds the model's own value, the initial estimate.
+TEST(AutopilotConfig, ProjectionBoundsFollowTheModel) {
+  const AutopilotConfig config = DefaultAutopilotConfig();
+  for (double factor : {0.7, 1.0, 2.0}) {
+    vehicle::QuadrotorParams model = vehicle::IrisTable31();
+    model.mass_kg *= factor;
+    model.k_s_kg_per_m *= 1.3;
+    SCOPED_TRACE(model.mass_kg);
+    const Autopilot ap = Autopilot::Build(config, model);
+    ASSERT_TRUE(ap.design().ok) << ap.design().reason;
+    const double m = model.mass_kg;
+    const control::ArcChannelConfig& h = ap.design().channels[kAltitude].config;
+    EXPECT_DOUBLE_EQ(h.theta_u_min, 1.282 / (2.0 * m));
+    EXPECT_DOUBLE_EQ(h.theta_u_max, 1.282 / (1.2 * m));
+    EXPECT_DOUBLE_EQ(h.theta_min(0), 0.2564 * model.k_u_kg_per_m / m);
+    EXPECT_DOUBLE_EQ(h.theta_max(0), 1.7948 * model.k_u_kg_per_m / m);
+    const control::ArcChannelState& st = ap.state().estimates[kAltitude];
+    EXPECT_EQ(st.theta_u_hat, 1.0 / m);
+    EXPECT_GE(st.theta_hat(0), h.theta_min(0));
+    EXPECT_LE(st.theta_hat(0), h.theta_max(0));
+    for (int ch : {kNorth, kEast}) {
+      const control::ArcChannelConfig& p = ap.design().channels[ch].config;
+      EXPECT_DOUBLE_EQ(p.theta_u_min, 1.282 / (2.0 * m));
+      EXPECT_DOUBLE_EQ(p.theta_u_max, 1.282 / (1.2 * m));
+    }
   }
+  // For Table 3.1 the boxes are the thesis's, to the bit: its flights are those of the fixed box.
+  {
+    const Autopilot iris = Autopilot::Build(config, vehicle::IrisTable31());
+    const control::ArcChannelConfig& h = iris.design().channels[kAltitude].config;
+    EXPECT_EQ(h.theta_u_min, 1.0 / 2.0);
+    EXPECT_EQ(h.theta_u_max, 1.0 / 1.2);
+    EXPECT_EQ(h.theta_min(0), 0.05);
+    EXPECT_EQ(h.theta_max(0), 0.35);
+    EXPECT_EQ(iris.design().channels[kNorth].config.theta_u_min, 1.0 / 2.0);
+    EXPECT_EQ(iris.design().channels[kEast].config.theta_u_max, 1.0 / 1.2);
+  }
+  // Without the wind estimate the position channels adapt c2 = k_s / m inside its ratios.
+  AutopilotConfig no_wind = config;
+  no_wind.north.wind_max_mps = 0.0;
+  vehicle::QuadrotorParams light = vehicle::IrisTable31();
+  light.mass_kg *= 0.7;
+  const Autopilot ap = Autopilot::Build(no_wind, light);
+  const double c2 = light.k_s_kg_per_m / light.mass_kg;
+  EXPECT_DOUBLE_EQ(ap.design().channels[kNorth].config.theta_min(0), 0.2564 * c2);
+  EXPECT_DOUBLE_EQ(ap.design().channels[kNorth].config.theta_max(0), 1.7948 * c2);
+  EXPECT_EQ(ap.state().estimates[kNorth].theta_hat(0), c2);
+
   vehicle::QuadrotorParams broken = vehicle::IrisTable31();
   broken.ixx_kgm2 = -1.0;
   EXPECT_THROW((void)Autopilot::Build(DefaultAutopilotConfig(), broken), std::invalid_argument);

@@ -70,11 +70,18 @@ struct AltitudeChannelConfig {
   double alpha_per_s = 2.5;     ///< [1/s] LMI decay rate
   double epsilon = 1.0;         ///< [m^2/s^3] eps of (3.50)
   double delta_mps2 = 10.0;     ///< [m/s^2] bound on |Delta_h| (a 7 m/s gust's drag ~9.6 m/s^2)
-  double mass_min_kg = 1.2;     ///< [kg] c_m = 1/m <= 1/mass_min
-  double mass_max_kg = 2.0;     ///< [kg] c_m = 1/m >= 1/mass_max
-  double gamma_c_m = 3.0;       ///< [-] Gamma of c_m
-  double c_h_min_per_m = 0.05;  ///< [1/m] lower bound of c_h = k_u / m
-  double c_h_max_per_m = 0.35;  ///< [1/m] upper bound of c_h
+  /// [-] the declared mass uncertainty over the controller's model m0: c_m = 1/m lies in
+  /// [1 / (mass_max_ratio m0), 1 / (mass_min_ratio m0)]. The defaults are the thesis's
+  /// 1.2 .. 2.0 kg over Table 3.1's 1.282 kg, exactly that box for it (the vehicle up to 6.4 %
+  /// lighter, with the package and more up to 56 % heavier); mass_max_ratio / mass_min_ratio
+  /// < 1.9 (the closed form of rho, errata 9).
+  double mass_min_ratio = 1.2 / 1.282;
+  double mass_max_ratio = 2.0 / 1.282;
+  double gamma_c_m = 3.0;  ///< [-] Gamma of c_m
+  /// [-] c_h = k_u / m lies in [c_h_min_ratio, c_h_max_ratio] times the model's k_u0 / m0 (the
+  /// defaults: the thesis's 0.05 .. 0.35 1/m over Table 3.1's 0.25 / 1.282 1/m, exactly).
+  double c_h_min_ratio = 0.2564;
+  double c_h_max_ratio = 1.7948;
   double gamma_c_h = 20.0;      ///< [-] Gamma of c_h
 };
 
@@ -86,12 +93,16 @@ struct PositionChannelConfig {
   /// [m/s^2] bound on |Delta_N|: the drag of the wind and its turbulence (0.8 covers ~1.5 m/s
   /// gusts on a 1 m/s mean wind; the design notes' 0.3 misses 0.2 m in Dryden turbulence).
   double delta_mps2 = 0.8;
-  double mass_min_kg = 1.2;    ///< [kg] c1 = 1/m <= 1/mass_min
-  double mass_max_kg = 2.0;    ///< [kg] c1 = 1/m >= 1/mass_max
-  double gamma_c1 = 2.0;       ///< [-] Gamma of c1
-  double c2_min_per_m = 0.05;  ///< [1/m] lower bound of c2 = k_s / m
-  double c2_max_per_m = 0.35;  ///< [1/m] upper bound of c2
-  double gamma_c2 = 2.0;       ///< [-] Gamma of c2 (only without the wind estimate)
+  /// [-] c1 = 1/m in [1 / (mass_max_ratio m0), 1 / (mass_min_ratio m0)], m0 the model's mass
+  /// (as the altitude channel's; used only without the wind estimate, else mass_error_cover).
+  double mass_min_ratio = 1.2 / 1.282;
+  double mass_max_ratio = 2.0 / 1.282;
+  double gamma_c1 = 2.0;  ///< [-] Gamma of c1
+  /// [-] c2 = k_s / m in [c2_min_ratio, c2_max_ratio] times the model's k_s0 / m0 (only without
+  /// the wind estimate; the thesis's 0.05 .. 0.35 1/m over 0.195 1/m).
+  double c2_min_ratio = 0.2564;
+  double c2_max_ratio = 1.7948;
+  double gamma_c2 = 2.0;  ///< [-] Gamma of c2 (only without the wind estimate)
   /// [m/s] the steady wind along this axis is adapted inside +-wind_max_mps and the drag taken
   /// on the air-relative velocity, c2 = k_s_nominal c1_hat (docs/autopilot.md "Wind in the
   /// model"); 0: the thesis's drag on the ground velocity with c2 adapted in [c2_min, c2_max].
@@ -293,8 +304,9 @@ struct AutopilotState {
 class Autopilot {
  public:
   /// Synthesises every channel's LMI gain from its polytope; estimates start at the values of
-  /// `nominal_model` (Table 3.1: m_hat = 1.282 kg). Throws std::invalid_argument for a bad
-  /// config or model; an infeasible channel is reported in design(), not thrown.
+  /// `nominal_model` (Table 3.1: m_hat = 1.282 kg) and are projected into the config's ratios of
+  /// them (any model's values lie inside). Throws std::invalid_argument for a bad config or
+  /// model; an infeasible channel is reported in design(), not thrown.
   static Autopilot Build(const AutopilotConfig& config,
                          const vehicle::QuadrotorParams& nominal_model);
 
