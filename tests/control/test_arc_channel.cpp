@@ -217,6 +217,64 @@ TEST(SmoothedRobustTerm, PropertyTwoFailsWithKappa2784) {
   EXPECT_TRUE(violated);
 }
 
+// ---------------------------------------------------------------- rho with an uncertain input gain
+
+// The worst of eta (f u_r + (f - 1) v + d) over f in the box / theta_u_hat, |d| <= rho0 and a grid
+// of eta, for rho from SetRobustBound (scaled by `rho_scale`): the closed loop's uncertain part
+// must stay below eps for the transient bound (2.40).
+double WorstRobustResidual(const ArcChannelConfig& c, double theta_u_hat, double rho0, double v,
+                           double rho_scale) {
+  ArcChannelOutput out;
+  out.u_m = v;
+  out.u_s = 0.0;
+  SetRobustBound(c, theta_u_hat, rho0, out);
+  const double rho = out.rho * rho_scale;
+  double worst = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 20; ++i) {
+    const double f = (c.theta_u_min + (c.theta_u_max - c.theta_u_min) * i / 20.0) / theta_u_hat;
+    for (double d : {-rho0, rho0}) {
+      for (double y = -3.0; y <= 3.0; y += 0.005) {  // kappa rho eta / eps over the peak
+        const double eta = y * c.epsilon / (kKappa * std::max(rho, 1e-12));
+        const double u_r = SmoothedRobustTerm(rho, eta, c.epsilon, c.kappa);
+        worst = std::max(worst, eta * (f * u_r + (f - 1.0) * v + d));
+      }
+    }
+  }
+  return worst;
+}
+
+// A mass box wider than errata 9's closed form holds for (-30 % .. +60 % of the model: theta_u
+// spread 1.29 > 0.9) takes rho = (rho0 + r |u_m + u_s|) / f_min, r = max(f_max - 1, 1 - f_min):
+// it keeps the residual below eps over the whole box, and 0.8 of it does not.
+TEST(SetRobustBound, AnyInputGainBoxKeepsTheResidualBelowEpsilon) {
+  ArcChannelConfig c;
+  c.epsilon = 1.0;
+  c.input_gain_uncertain = true;
+  c.theta_u_min = 1.0 / 1.6;
+  c.theta_u_max = 1.0 / 0.7;
+  bool too_small_violates = false;
+  for (double hat : {c.theta_u_min, 1.0, c.theta_u_max}) {
+    for (double v : {-15.0, -1.0, 0.0, 9.81, 30.0}) {
+      for (double rho0 : {0.0, 2.0, 10.0}) {
+        SCOPED_TRACE(::testing::Message() << "hat " << hat << " v " << v << " rho0 " << rho0);
+        EXPECT_LE(WorstRobustResidual(c, hat, rho0, v, 1.0), c.epsilon * (1.0 + 1e-9));
+        too_small_violates |= WorstRobustResidual(c, hat, rho0, v, 0.8) > c.epsilon;
+      }
+    }
+  }
+  EXPECT_TRUE(too_small_violates);
+  // Within the closed form's range (the thesis's 1.2 .. 2.0 kg) rho is errata 9's, unchanged.
+  c.theta_u_min = 1.0 / 2.0;
+  c.theta_u_max = 1.0 / 1.2;
+  ArcChannelOutput out;
+  out.u_m = 9.81;
+  SetRobustBound(c, 1.0 / 1.282, 10.0, out);
+  const double r = (c.theta_u_max - c.theta_u_min) * 1.282;
+  EXPECT_EQ(out.input_gain_ratio, r);
+  EXPECT_EQ(out.rho, (10.0 + r * 9.81) / (1.0 - r));
+  EXPECT_LE(WorstRobustResidual(c, 1.0 / 1.282, 10.0, 9.81, 1.0), c.epsilon * (1.0 + 1e-9));
+}
+
 // ---------------------------------------------------------------- the law (2.23)-(2.35)
 
 TEST(EvaluateArcChannel, DecompositionMatchesHandComputedValues) {
@@ -375,9 +433,18 @@ TEST(EvaluateArcChannel, InputGainClosedFormCoversTheGainError) {
     }
   }
 
-  // The cap: bounds so wide that r would exceed max_input_gain_ratio at a small estimate.
+  // Bounds so wide that r would exceed max_input_gain_ratio (spread (1.2 - 0.2) / 0.2 = 5): the
+  // general form, r = max(f_max - 1, 1 - f_min) = max(1.2 / 0.5 - 1, 1 - 0.2 / 0.5) = 1.4 and
+  // rho = (rho0 + r |u_m + u_s|) / f_min, never capped.
   c.theta_u_min = 0.2;
-  s.theta_u_hat = 0.5;  // r_raw = 2
+  s.theta_u_hat = 0.5;
+  const ArcChannelOutput wide = EvaluateArcChannel(c, s, in);
+  EXPECT_FALSE(wide.input_gain_ratio_capped);
+  EXPECT_DOUBLE_EQ(wide.input_gain_ratio, 1.4);
+  const double rho0_w = in.delta + std::abs(in.phi_adapt(0)) * 1.0 + std::abs(in.phi_adapt(1)) * 0.2;
+  EXPECT_DOUBLE_EQ(wide.rho, (rho0_w + 1.4 * std::abs(wide.u_m + wide.u_s)) / 0.4);
+  // The cap remains for a declared cover above it.
+  c.input_gain_cover_ratio = 0.95;
   const ArcChannelOutput capped = EvaluateArcChannel(c, s, in);
   EXPECT_TRUE(capped.input_gain_ratio_capped);
   EXPECT_DOUBLE_EQ(capped.input_gain_ratio, c.max_input_gain_ratio);

@@ -28,7 +28,16 @@ ArcChannelOutput Oracle(const ArcChannelConfig& config, const ArcChannelState& s
     rho0 += std::abs(input.phi_adapt(i)) * (config.theta_max(i) - config.theta_min(i));
   }
   double gain = input.g_u;
-  if (config.input_gain_uncertain) {
+  if (config.input_gain_uncertain &&
+      (config.theta_u_max - config.theta_u_min) / config.theta_u_min >=
+          config.max_input_gain_ratio) {
+    // A box wider than errata 9's closed form: rho = (rho0 + r |u_m + u_s|) / f_min.
+    const double f_min = config.theta_u_min / state.theta_u_hat;
+    const double f_max = config.theta_u_max / state.theta_u_hat;
+    out.input_gain_ratio = std::max(f_max - 1.0, 1.0 - f_min);
+    out.rho = (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) / f_min;
+    gain *= state.theta_u_hat;
+  } else if (config.input_gain_uncertain) {
     const double r_raw = (config.theta_u_max - config.theta_u_min) / state.theta_u_hat;
     out.input_gain_ratio = std::min(r_raw, config.max_input_gain_ratio);
     out.input_gain_ratio_capped = r_raw > config.max_input_gain_ratio;

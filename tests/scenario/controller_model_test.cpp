@@ -164,5 +164,24 @@ TEST(ControllerModel, DeliveryCompletesWithTheModelThirtyPercentOff) {
   }
 }
 
+// A declared box wider than errata 9's closed form of rho allows (-30 % .. +60 % of the model's
+// mass; refused before as "mass_max_kg / mass_min_kg - 1 < 0.9") flies with the general robust
+// bound: the vehicle 0.7 x the model is inside it, so the mass estimate ends at the true 1.282 kg
+// (the default box, down to 0.936 x the model's 1.831 kg, holds it on 1.714 kg). Measured 0.029 m.
+TEST(ControllerModel, AWideDeclaredMassBoxFliesAndHoldsTheTrueMass) {
+  const std::string f = std::to_string(1.0 / 0.7);
+  std::string text = DeliveryWithModel("{mass_factor: " + f + ", inertia_factor: " + f +
+                                       ", drag_factor: " + f + "}");
+  const std::string from = "altitude: {gamma_c_m: 5}";
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(),
+               "altitude: {gamma_c_m: 5, mass_min_ratio: 0.7, mass_max_ratio: 1.6}");
+  const FlightResult r = FlyMission(Read(text));
+  EXPECT_TRUE(r.metrics.completed) << r.metrics.reason;
+  EXPECT_LT(r.metrics.max_position_error_m, 0.1);
+  EXPECT_NEAR(r.metrics.mass_estimate_final_kg, 1.282, 0.05);
+}
+
 }  // namespace
 }  // namespace arclmi::scenario

@@ -23,8 +23,11 @@
 ///   r = min((theta_u_max - theta_u_min) / theta_u_hat, max_input_gain_ratio),
 ///   rho = (rho0 + r |u_m + u_s|) / (1 - r),  rho0 = delta + |phi_adapt|^T (theta_max - theta_min),
 /// which satisfies rho >= rho0 + r (|u_m + u_s| + |u_r|) because |u_r| <= rho. The guarantee
-/// needs the cap inactive: (theta_u_max - theta_u_min) / theta_u_min <= max_input_gain_ratio
-/// (ArcChannelOutput::input_gain_ratio_capped reports when it is not).
+/// needs the cap inactive: (theta_u_max - theta_u_min) / theta_u_min < max_input_gain_ratio
+/// (ArcChannelOutput::input_gain_ratio_capped reports when it is not). A wider box (and no
+/// declared cover) takes the form that holds for any box with theta_u_min > 0:
+///   r = max(f_max - 1, 1 - f_min),  rho = (rho0 + r |u_m + u_s|) / f_min,
+///   f = theta_u / theta_u_hat in [f_min, f_max] (SetRobustBound derives it).
 
 #include <algorithm>
 #include <cmath>
@@ -178,6 +181,22 @@ inline void SetRobustBound(const ArcChannelConfig& config, double theta_u_hat, d
     // so the extra uncertainty is |g_u u| |theta_u_tilde| <= r |u_m + u_s + u_r| with
     // r = (theta_u_max - theta_u_min) / theta_u_hat. Using |u_r| <= rho,
     //   rho >= rho0 + r (|u_m + u_s| + rho)  <=>  rho >= (rho0 + r |u_m + u_s|) / (1 - r).
+    if (config.input_gain_cover_ratio == 0.0 &&
+        !((config.theta_u_max - config.theta_u_min) / config.theta_u_min <
+          config.max_input_gain_ratio)) {
+      // A box wider than that closed form holds for (docs/autopilot.md "Model mismatch"): with
+      // f = theta_u / theta_u_hat in [f_min, f_max], g_u theta_u u = f u_bar, so the error is
+      // f u_r + h, h = (f - 1)(u_m + u_s) + d, |h| <= rho0 + r |u_m + u_s|,
+      // r = max(f_max - 1, 1 - f_min). As eta u_r <= 0 and f >= f_min > 0,
+      //   eta (f u_r + h) <= f_min (eta u_r + |eta| |h| / f_min) <= f_min eps <= eps
+      // for rho = (rho0 + r |u_m + u_s|) / f_min (f_min <= 1: theta_u_hat in the box).
+      const double f_min = config.theta_u_min / theta_u_hat;
+      const double f_max = config.theta_u_max / theta_u_hat;
+      out.input_gain_ratio = std::max(f_max - 1.0, 1.0 - f_min);
+      out.input_gain_ratio_capped = false;
+      out.rho = (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) / f_min;
+      return;
+    }
     const double r_raw = config.input_gain_cover_ratio > 0.0
                              ? config.input_gain_cover_ratio
                              : (config.theta_u_max - config.theta_u_min) / theta_u_hat;

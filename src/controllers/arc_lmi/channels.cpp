@@ -63,18 +63,11 @@ void CheckRatioRange(const std::string& min_name, double min_ratio, const std::s
   CheckRange(max_name, max_ratio, 1.0, 1e3, false, "-");
 }
 
+// Any box around the model: one wider than errata 9's closed form of rho holds for
+// (max / min - 1 >= 0.9) takes the channel law's general form (control/arc_channel.hpp).
 void CheckMassRange(const std::string& name, double mass_min_ratio, double mass_max_ratio) {
   CheckRange(name + ".mass_min_ratio", mass_min_ratio, 0.0, 1.0, true, "-");
   CheckRange(name + ".mass_max_ratio", mass_max_ratio, 1.0, 1e3, false, "-");
-  // c = 1/m in [1/max, 1/min]: (1/min - 1/max) / (1/max) = max/min - 1.
-  const double spread = mass_max_ratio / mass_min_ratio - 1.0;
-  if (!(spread < kMaxInputGainSpread)) {
-    std::ostringstream r;
-    r << "mass_max_ratio / mass_min_ratio - 1 < " << kMaxInputGainSpread
-      << " (closed form of rho, errata 9), i.e. value < "
-      << (1.0 + kMaxInputGainSpread) * mass_min_ratio;
-    Fail(name + ".mass_max_ratio", mass_max_ratio, r.str(), "-");
-  }
 }
 
 void CheckPosition(const std::string& name, const PositionChannelConfig& c) {

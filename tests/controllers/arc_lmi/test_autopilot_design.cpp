@@ -401,8 +401,8 @@ TEST(AutopilotConfig, BadValuesNameFieldValueRangeAndUnit) {
   c.altitude.delta_mps2 = std::nan("");
   ExpectRejected(c, "altitude.delta_mps2", "m/s^2");
   c = DefaultAutopilotConfig();
-  c.altitude.mass_max_ratio = 2.0;  // c_m spread 2 / 0.936 - 1 = 1.14: rho's closed form breaks
-  ExpectRejected(c, "altitude.mass_max_ratio = 2", "-");
+  c.altitude.mass_max_ratio = 0.9;  // the model's own mass must lie inside its bounds
+  ExpectRejected(c, "altitude.mass_max_ratio = 0.9", "-");
   c = DefaultAutopilotConfig();
   c.north.mass_min_ratio = 1.1;  // the model's own mass must lie inside its bounds
   ExpectRejected(c, "north.mass_min_ratio = 1.1", "-");
