@@ -4,13 +4,6 @@
 
 namespace arclmi::env {
 
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30U)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27U)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31U);
-}
-
 std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t stream) {
   return SplitMix64(seed ^ SplitMix64(stream + 1U));
 }

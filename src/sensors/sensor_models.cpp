@@ -115,84 +115,95 @@ bool SensorSuite::InGpsOutage(double t_s) const {
 
 void SensorSuite::Step(const TruthSample& truth, SensorReadings* out) {
   const double t = truth.t_s;
-  if (imu_clock_.Due(t)) {
-    if (imu_count_ > 0 && imu_count_ % imu_bias_every_ == 0) {
-      gyro_.AdvanceBias(spec_.imu.bias_update_period_s);
-      accel_.AdvanceBias(spec_.imu.bias_update_period_s);
-    }
-    ++imu_count_;
-    ImuSample s;
-    s.t_s = t + spec_.imu.latency_s;
-    s.dt_s = imu_clock_.PeriodS();
-    s.gyro_B_radps = gyro_.Measure(truth.w_B_radps);
-    s.accel_B_mps2 = accel_.Measure(truth.f_B_mps2);
-    imu_queue_.Push(s);
-  }
-  if (baro_clock_.Due(t)) {
-    const BaroSpec& b = spec_.baro;
-    if (baro_started_ && b.offset_random_walk_pa_per_sqrt_s > 0.0) {
-      baro_offset_pa_ +=
-          b.offset_random_walk_pa_per_sqrt_s * std::sqrt(t - last_baro_t_s_) * baro_noise_.Next();
-    }
-    baro_started_ = true;
-    last_baro_t_s_ = t;
-    const double p = IsaPressurePa(b.home_altitude_msl_m - truth.p_N_m.z()) + baro_offset_pa_ +
-                     b.noise_pa * baro_noise_.Next();
-    baro_queue_.Push({t + b.latency_s,
-                      std::clamp(Quantise(p, b.resolution_pa), b.range_min_pa, b.range_max_pa)});
-  }
-  if (mag_clock_.Due(t)) {
-    const MagSpec& m = spec_.mag;
-    const Eigen::Vector3d field_B =
-        truth.q_NB.normalized().toRotationMatrix().transpose() * m.field_N_gauss + mag_hard_iron_;
-    MagSample s;
-    s.t_s = t + m.latency_s;
-    for (int i = 0; i < 3; ++i) {
-      const double v = field_B(i) + m.noise_gauss * mag_noise_.Next();
-      s.m_B_gauss(i) = std::clamp(Quantise(v, m.resolution_gauss), -m.range_gauss, m.range_gauss);
-    }
-    mag_queue_.Push(s);
-  }
-  if (gps_clock_.Due(t)) {
-    const GpsSpec& g = spec_.gps;
-    // The slow error runs on through an outage: it is the sky's, not the receiver's.
-    if (gps_started_) {
-      const double phi = std::exp(-(t - last_gps_t_s_) / g.gm_correlation_time_s);
-      const double w = std::sqrt(1.0 - phi * phi);
-      gps_gm_m_.x() = phi * gps_gm_m_.x() + g.horizontal_gm_sigma_m * w * gps_gm_.Next();
-      gps_gm_m_.y() = phi * gps_gm_m_.y() + g.horizontal_gm_sigma_m * w * gps_gm_.Next();
-      gps_gm_m_.z() = phi * gps_gm_m_.z() + g.vertical_gm_sigma_m * w * gps_gm_.Next();
-    }
-    gps_started_ = true;
-    last_gps_t_s_ = t;
-    if (!InGpsOutage(t)) {
-      GpsSample s;
-      s.t_s = t + g.latency_s;
-      s.t_epoch_s = t;
-      const Eigen::Vector3d white_p(g.horizontal_white_m * gps_white_.Next(),
-                                    g.horizontal_white_m * gps_white_.Next(),
-                                    g.vertical_white_m * gps_white_.Next());
-      const Eigen::Vector3d white_v(g.horizontal_velocity_sigma_mps * gps_white_.Next(),
-                                    g.horizontal_velocity_sigma_mps * gps_white_.Next(),
-                                    g.vertical_velocity_sigma_mps * gps_white_.Next());
-      const Eigen::Vector3d p = truth.p_N_m + gps_gm_m_ + white_p;
-      const Eigen::Vector3d v = truth.v_N_mps + white_v;
-      s.p_N_m = Eigen::Vector3d(Quantise(p.x(), g.north_resolution_m),
-                                Quantise(p.y(), g.east_resolution_m),
-                                Quantise(p.z(), g.down_resolution_m));
-      for (int i = 0; i < 3; ++i) s.v_N_mps(i) = Quantise(v(i), g.velocity_resolution_mps);
-      gps_queue_.Push(s);
-    }
-  }
-  out->imu = imu_queue_.Pop(t, kReleaseTolS);
-  out->baro = baro_queue_.Pop(t, kReleaseTolS);
-  out->mag = mag_queue_.Pop(t, kReleaseTolS);
-  out->gps = gps_queue_.Pop(t, kReleaseTolS);
+  if (imu_clock_.Due(t)) SampleImu(truth);
+  if (baro_clock_.Due(t)) SampleBaro(truth);
+  if (mag_clock_.Due(t)) SampleMag(truth);
+  if (gps_clock_.Due(t)) SampleGps(truth);
   // The autopilot stamps a sample when it arrives.
-  if (out->imu) out->imu->t_s = t;
-  if (out->baro) out->baro->t_s = t;
-  if (out->mag) out->mag->t_s = t;
-  if (out->gps) out->gps->t_s = t;
+  Release(t, &imu_queue_, &out->imu);
+  Release(t, &baro_queue_, &out->baro);
+  Release(t, &mag_queue_, &out->mag);
+  Release(t, &gps_queue_, &out->gps);
+}
+
+template <class Sample>
+void SensorSuite::Release(double t_s, LatencyQueue<Sample>* queue, std::optional<Sample>* out) {
+  *out = queue->Pop(t_s, kReleaseTolS);
+  if (*out) (*out)->t_s = t_s;
+}
+
+void SensorSuite::SampleImu(const TruthSample& truth) {
+  if (imu_count_ > 0 && imu_count_ % imu_bias_every_ == 0) {
+    gyro_.AdvanceBias(spec_.imu.bias_update_period_s);
+    accel_.AdvanceBias(spec_.imu.bias_update_period_s);
+  }
+  ++imu_count_;
+  ImuSample s;
+  s.t_s = truth.t_s + spec_.imu.latency_s;
+  s.dt_s = imu_clock_.PeriodS();
+  s.gyro_B_radps = gyro_.Measure(truth.w_B_radps);
+  s.accel_B_mps2 = accel_.Measure(truth.f_B_mps2);
+  imu_queue_.Push(s);
+}
+
+void SensorSuite::SampleBaro(const TruthSample& truth) {
+  const BaroSpec& b = spec_.baro;
+  const double t = truth.t_s;
+  if (baro_started_ && b.offset_random_walk_pa_per_sqrt_s > 0.0) {
+    baro_offset_pa_ +=
+        b.offset_random_walk_pa_per_sqrt_s * std::sqrt(t - last_baro_t_s_) * baro_noise_.Next();
+  }
+  baro_started_ = true;
+  last_baro_t_s_ = t;
+  const double p = IsaPressurePa(b.home_altitude_msl_m - truth.p_N_m.z()) + baro_offset_pa_ +
+                   b.noise_pa * baro_noise_.Next();
+  baro_queue_.Push(
+      {t + b.latency_s, std::clamp(Quantise(p, b.resolution_pa), b.range_min_pa, b.range_max_pa)});
+}
+
+void SensorSuite::SampleMag(const TruthSample& truth) {
+  const MagSpec& m = spec_.mag;
+  const Eigen::Vector3d field_B =
+      truth.q_NB.normalized().toRotationMatrix().transpose() * m.field_N_gauss + mag_hard_iron_;
+  MagSample s;
+  s.t_s = truth.t_s + m.latency_s;
+  for (int i = 0; i < 3; ++i) {
+    const double v = field_B(i) + m.noise_gauss * mag_noise_.Next();
+    s.m_B_gauss(i) = std::clamp(Quantise(v, m.resolution_gauss), -m.range_gauss, m.range_gauss);
+  }
+  mag_queue_.Push(s);
+}
+
+void SensorSuite::SampleGps(const TruthSample& truth) {
+  const GpsSpec& g = spec_.gps;
+  const double t = truth.t_s;
+  // The slow error runs on through an outage: it is the sky's, not the receiver's.
+  if (gps_started_) {
+    const double phi = std::exp(-(t - last_gps_t_s_) / g.gm_correlation_time_s);
+    const double w = std::sqrt(1.0 - phi * phi);
+    gps_gm_m_.x() = phi * gps_gm_m_.x() + g.horizontal_gm_sigma_m * w * gps_gm_.Next();
+    gps_gm_m_.y() = phi * gps_gm_m_.y() + g.horizontal_gm_sigma_m * w * gps_gm_.Next();
+    gps_gm_m_.z() = phi * gps_gm_m_.z() + g.vertical_gm_sigma_m * w * gps_gm_.Next();
+  }
+  gps_started_ = true;
+  last_gps_t_s_ = t;
+  if (InGpsOutage(t)) return;
+  GpsSample s;
+  s.t_s = t + g.latency_s;
+  s.t_epoch_s = t;
+  const Eigen::Vector3d white_p(g.horizontal_white_m * gps_white_.Next(),
+                                g.horizontal_white_m * gps_white_.Next(),
+                                g.vertical_white_m * gps_white_.Next());
+  const Eigen::Vector3d white_v(g.horizontal_velocity_sigma_mps * gps_white_.Next(),
+                                g.horizontal_velocity_sigma_mps * gps_white_.Next(),
+                                g.vertical_velocity_sigma_mps * gps_white_.Next());
+  const Eigen::Vector3d p = truth.p_N_m + gps_gm_m_ + white_p;
+  const Eigen::Vector3d v = truth.v_N_mps + white_v;
+  s.p_N_m = Eigen::Vector3d(Quantise(p.x(), g.north_resolution_m),
+                            Quantise(p.y(), g.east_resolution_m),
+                            Quantise(p.z(), g.down_resolution_m));
+  for (int i = 0; i < 3; ++i) s.v_N_mps(i) = Quantise(v(i), g.velocity_resolution_mps);
+  gps_queue_.Push(s);
 }
 
 std::vector<double> AllanDeviation(const std::vector<double>& y, double dt_s,

@@ -28,6 +28,15 @@ TEST(NormalStream, IsTheDrydenDrawOfItsSeedAndStream) {
   }
 }
 
+TEST(SplitMix64Engine, IsTheReferenceSplitMix64Generator) {
+  // Vigna's splitmix64.c started at state 1234567: its first five outputs.
+  const std::uint64_t expected[] = {6457827717110365317ULL, 3203168211198807973ULL,
+                                    9817491932198370423ULL, 4593380528125082431ULL,
+                                    16408922859458223821ULL};
+  SplitMix64Engine e(1234567ULL);
+  for (std::uint64_t word : expected) EXPECT_EQ(e(), word);
+}
+
 TEST(FastNormalStream, MomentsOfAStandardNormalAndIndependentStreams) {
   FastNormalStream a(7U, 1U), b(7U, 2U), a2(7U, 1U);
   const int n = 400000;

@@ -10,10 +10,11 @@
 /// the plant's actual forces (vehicle::SpecificForceBody: thrust and drag), or R_NB^T (-g e3) for a
 /// vehicle at rest.
 
+#include <algorithm>
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -92,22 +93,35 @@ class TriadErrorModel {
   env::FastNormalStream bias_;
 };
 
-/// Holds samples until their arrival time (sample time + latency).
+/// Holds samples until their arrival time (sample time + latency): a FIFO on a ring that grows
+/// to the number of samples in flight (latency x rate + 1) and then allocates no more.
 template <class Sample>
 class LatencyQueue {
  public:
-  void Push(const Sample& s) { queue_.push_back(s); }
+  void Push(const Sample& s) {
+    if (size_ == ring_.size()) Grow();
+    ring_[(head_ + size_) % ring_.size()] = s;
+    ++size_;
+  }
   /// The oldest sample whose arrival time t_s is <= t_s + tol, removed from the queue.
   std::optional<Sample> Pop(double t_s, double tol_s) {
-    if (queue_.empty() || queue_.front().t_s > t_s + tol_s) return std::nullopt;
-    Sample s = queue_.front();
-    queue_.pop_front();
+    if (size_ == 0 || ring_[head_].t_s > t_s + tol_s) return std::nullopt;
+    const Sample s = ring_[head_];
+    head_ = (head_ + 1) % ring_.size();
+    --size_;
     return s;
   }
-  [[nodiscard]] bool Empty() const { return queue_.empty(); }
+  [[nodiscard]] bool Empty() const { return size_ == 0; }
 
  private:
-  std::deque<Sample> queue_;
+  void Grow() {  // the samples in order at the front of a ring twice the size
+    std::vector<Sample> grown(std::max<std::size_t>(4, 2 * ring_.size()));
+    for (std::size_t i = 0; i < size_; ++i) grown[i] = ring_[(head_ + i) % ring_.size()];
+    ring_ = std::move(grown);
+    head_ = 0;
+  }
+  std::vector<Sample> ring_;
+  std::size_t head_ = 0, size_ = 0;
 };
 
 /// Decides when a sensor of rate f samples: at the first step with t >= t0 + k / f (k = 0, 1, ...),
@@ -160,6 +174,14 @@ class SensorSuite {
 
  private:
   [[nodiscard]] bool InGpsOutage(double t_s) const;
+  // One sample of each sensor, pushed onto its latency queue.
+  void SampleImu(const TruthSample& truth);
+  void SampleBaro(const TruthSample& truth);
+  void SampleMag(const TruthSample& truth);
+  void SampleGps(const TruthSample& truth);
+  /// The oldest sample of `queue` that has arrived by t_s, stamped t_s, into `out` (else empty).
+  template <class Sample>
+  static void Release(double t_s, LatencyQueue<Sample>* queue, std::optional<Sample>* out);
 
   SensorSuiteSpec spec_;
   env::FastNormalStream turn_on_;
