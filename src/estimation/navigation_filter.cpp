@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
+
 #include "arclmi/vehicle/quadrotor_model.hpp"
 
 namespace arclmi::estimation {
@@ -59,6 +61,14 @@ Vector3d LogRotation(Quaterniond q) {
 double AltitudePerPascal(double p_pa) {
   const double dp = 1.0;
   return (sensors::IsaAltitudeM(p_pa + dp) - sensors::IsaAltitudeM(p_pa - dp)) / (2.0 * dp);
+}
+
+// The strict upper triangle of square block m from its lower triangle.
+template <class Block>
+void CopyLowerToUpper(Block&& m) {
+  for (int j = 1; j < m.cols(); ++j) {
+    for (int i = 0; i < j; ++i) m(i, j) = m(j, i);
+  }
 }
 
 }  // namespace
@@ -203,6 +213,11 @@ Vector3d AttitudeErrorNed(const Quaterniond& q_true, const Quaterniond& q_hat) {
   return LogRotation((q_true.normalized() * q_hat.normalized().inverse()).normalized());
 }
 
+double AttitudeErrorAngle(const Quaterniond& q_true, const Quaterniond& q_hat) {
+  const Quaterniond d = q_true * q_hat.conjugate();
+  return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
+}
+
 Quaterniond AttitudeFromGravityAndField(const Vector3d& f_B, const Vector3d& m_B,
                                         const Vector3d& m_N) {
   // At rest f_B = -g R_NB^T e3: roll and pitch from the direction of gravity in B.
@@ -217,6 +232,29 @@ Quaterniond AttitudeFromGravityAndField(const Vector3d& f_B, const Vector3d& m_B
   e.psi_rad = std::atan2(std::sin(e.psi_rad), std::cos(e.psi_rad));
   return vehicle::QuaternionFromEuler(e);
 }
+
+namespace {
+
+// The derivatives of the coarse alignment's attitude error Log(A(f, m) q^-1) with respect to the
+// mean specific force f and the mean field m (central differences), at the attitude q = A(f, m).
+void AlignmentJacobians(const Vector3d& f, const Vector3d& m, const Vector3d& m_N,
+                        const Quaterniond& q, Matrix3d* J_f, Matrix3d* J_m) {
+  for (int i = 0; i < 3; ++i) {
+    const double hf = 1e-5 * std::max(f.norm(), 1.0);
+    const double hm = 1e-6 * std::max(m.norm(), 1e-3);
+    Vector3d df = Vector3d::Zero(), dm = Vector3d::Zero();
+    df(i) = hf;
+    dm(i) = hm;
+    J_f->col(i) = (AttitudeErrorNed(AttitudeFromGravityAndField(f + df, m, m_N), q) -
+                   AttitudeErrorNed(AttitudeFromGravityAndField(f - df, m, m_N), q)) /
+                  (2.0 * hf);
+    J_m->col(i) = (AttitudeErrorNed(AttitudeFromGravityAndField(f, m + dm, m_N), q) -
+                   AttitudeErrorNed(AttitudeFromGravityAndField(f, m - dm, m_N), q)) /
+                  (2.0 * hm);
+  }
+}
+
+}  // namespace
 
 NavigationFilter::NavigationFilter(const FilterConfig& config) : config_(config) {
   config_.Validate();
@@ -333,13 +371,11 @@ void NavigationFilter::CoarseAlign(const sensors::ImuSample& s) {
 
 void NavigationFilter::InitialiseFromCoarse() {
   const double n = static_cast<double>(n_imu_);
-  const double window_s = n * imu_dt_s_;
   const Vector3d f = sum_accel_ / n;
   const Vector3d w = sum_gyro_ / n;
   const Vector3d m = sum_mag_ / static_cast<double>(n_mag_);
-  const Vector3d& m_N = config_.mag_field_N_gauss;
 
-  q_ = AttitudeFromGravityAndField(f, m, m_N);
+  q_ = AttitudeFromGravityAndField(f, m, config_.mag_field_N_gauss);
   v_ = config_.start_v_N_mps;
   p_ = config_.start_p_N_m + v_ * (output_.t_s - (t_first_s_ + config_.alignment_s));
   bg_ = w.cwiseMax(-config_.gyro_bias_limit_radps).cwiseMin(config_.gyro_bias_limit_radps);
@@ -348,24 +384,23 @@ void NavigationFilter::InitialiseFromCoarse() {
   bgps_.setZero();
   // The barometer's datum: its mean height at the known start height reads as b_h = 0.
   baro_datum_m_ = sum_baro_height_m_ / static_cast<double>(n_baro_) - (-config_.start_p_N_m.z());
+  InitialiseCovariance(f, m, n * imu_dt_s_);
 
-  // Covariance: the linearised error of the coarse alignment. With f = f_true + e_f (e_f the
-  // accelerometer bias plus the mean noise) and m = m_true + e_m, the attitude error is
+  output_.valid = true;
+  output_.p_N_m = p_;
+  output_.v_N_mps = v_;
+  output_.q_NB = q_;
+  accumulating_ = Frame{};
+  phase_ = Phase::kFine;
+}
+
+void NavigationFilter::InitialiseCovariance(const Vector3d& f, const Vector3d& m,
+                                            double window_s) {
+  // The linearised error of the coarse alignment. With f = f_true + e_f (e_f the accelerometer
+  // bias plus the mean noise) and m = m_true + e_m, the attitude error is
   // dtheta = Log(A(f_true, m_true) A(f, m)^-1) ~ -J_f e_f - J_m e_m.
   Matrix3d J_f, J_m;
-  for (int i = 0; i < 3; ++i) {
-    const double hf = 1e-5 * std::max(f.norm(), 1.0);
-    const double hm = 1e-6 * std::max(m.norm(), 1e-3);
-    Vector3d df = Vector3d::Zero(), dm = Vector3d::Zero();
-    df(i) = hf;
-    dm(i) = hm;
-    J_f.col(i) = (AttitudeErrorNed(AttitudeFromGravityAndField(f + df, m, m_N), q_) -
-                  AttitudeErrorNed(AttitudeFromGravityAndField(f - df, m, m_N), q_)) /
-                 (2.0 * hf);
-    J_m.col(i) = (AttitudeErrorNed(AttitudeFromGravityAndField(f, m + dm, m_N), q_) -
-                  AttitudeErrorNed(AttitudeFromGravityAndField(f, m - dm, m_N), q_)) /
-                 (2.0 * hm);
-  }
+  AlignmentJacobians(f, m, config_.mag_field_N_gauss, q_, &J_f, &J_m);
   const Matrix3d sigma_ba = config_.accel_bias_sigma_mps2.array().square().matrix().asDiagonal();
   const Matrix3d sigma_ef = sigma_ba + Matrix3d::Identity() * (config_.accel_noise_psd / window_s);
   const Matrix3d sigma_em =
@@ -389,13 +424,7 @@ void NavigationFilter::InitialiseFromCoarse() {
   P_(ei::kBaroBias, ei::kBaroBias) = sigma_h * sigma_h / static_cast<double>(n_baro_);
   P_.block<3, 3>(ei::kGpsBias, ei::kGpsBias) =
       config_.gps_bias_sigma_m.array().square().matrix().asDiagonal();
-
-  output_.valid = true;
-  output_.p_N_m = p_;
-  output_.v_N_mps = v_;
-  output_.q_NB = q_;
-  accumulating_ = Frame{};
-  phase_ = Phase::kFine;
+  CopyLowerToUpper(P_);  // J Sigma J^T rounds differently above and below its diagonal
 }
 
 void NavigationFilter::PredictOutput(const sensors::ImuSample& s) {
@@ -467,25 +496,63 @@ void NavigationFilter::Predict(const Frame& fr) {
   const double phi = std::exp(-dt / config_.gps_bias_correlation_time_s);
   bgps_ *= phi;
 
-  // Covariance P = F P F^T + Q with F = I + G, G sparse:
-  //   dp' = dv, dv' = -[R f]x dtheta - R db_a, dtheta' = -R db_g, db_gps' = -db_gps / T.
-  // F P is done in place row block by row block, each reading only blocks not yet changed (p
-  // reads v before v changes, v reads theta before theta changes, theta reads b_g, which never
-  // changes); (F P) F^T the same way on the columns. No 19 x 19 temporary.
-  const Matrix3d A = -Skew(dv_N);  // -[a_N]x dt
-  const Matrix3d B = -R0 * dt;
-  P_.middleRows<3>(ei::kPosition) += dt * P_.middleRows<3>(ei::kVelocity);
-  P_.middleRows<3>(ei::kVelocity) += A.lazyProduct(P_.middleRows<3>(ei::kAttitude)) +
-                                     B.lazyProduct(P_.middleRows<3>(ei::kAccelBias));
-  P_.middleRows<3>(ei::kAttitude) += B.lazyProduct(P_.middleRows<3>(ei::kGyroBias));
-  P_.middleRows<3>(ei::kGpsBias) *= phi;
-  P_.middleCols<3>(ei::kPosition) += dt * P_.middleCols<3>(ei::kVelocity);
-  P_.middleCols<3>(ei::kVelocity) += P_.middleCols<3>(ei::kAttitude).lazyProduct(A.transpose()) +
-                                     P_.middleCols<3>(ei::kAccelBias).lazyProduct(B.transpose());
-  P_.middleCols<3>(ei::kAttitude) += P_.middleCols<3>(ei::kGyroBias).lazyProduct(B.transpose());
-  P_.middleCols<3>(ei::kGpsBias) *= phi;
+  PropagateCovariance(dt, -Skew(dv_N), -R0 * dt, phi);
+  AddProcessNoise(dt, phi);
+}
 
-  // Process noise (the white noises are isotropic, so R Q R^T = Q).
+void NavigationFilter::PropagateCovariance(double dt, const Matrix3d& A, const Matrix3d& B,
+                                           double phi) {
+  // P = F P F^T with F = I + G, G sparse (A = -[a_N]x dt, B = -R dt):
+  //   dp' = dv, dv' = -[R f]x dtheta - R db_a, dtheta' = -R db_g, db_gps' = -db_gps / T.
+  // F changes the rows (F^T the columns) of p, v, theta and b_gps (the set T) only. First
+  // X = P F^T in place, column block by column block (contiguous: vectorised), each reading only
+  // columns not yet changed (p reads v before v changes, v reads theta before theta changes,
+  // theta reads b_g, which never changes). Then F X, but only at the rows and columns in T: the
+  // rows outside T are X's, and by symmetry the columns outside T of the rows in T are their
+  // transpose. Last the block T x T's upper triangle from its lower one: P stays exactly
+  // symmetric (every fusion relies on it). No 19 x 19 temporary.
+  for (int c = 0; c < 3; ++c) {
+    P_.col(ei::kPosition + c) += dt * P_.col(ei::kVelocity + c);
+  }
+  for (int c = 0; c < 3; ++c) {  // (P A^T)(:, c) = sum_k P(:, k) A(c, k)
+    P_.col(ei::kVelocity + c) += A(c, 0) * P_.col(ei::kAttitude) +
+                                 A(c, 1) * P_.col(ei::kAttitude + 1) +
+                                 A(c, 2) * P_.col(ei::kAttitude + 2) +
+                                 B(c, 0) * P_.col(ei::kAccelBias) +
+                                 B(c, 1) * P_.col(ei::kAccelBias + 1) +
+                                 B(c, 2) * P_.col(ei::kAccelBias + 2);
+  }
+  for (int c = 0; c < 3; ++c) {
+    P_.col(ei::kAttitude + c) += B(c, 0) * P_.col(ei::kGyroBias) +
+                                 B(c, 1) * P_.col(ei::kGyroBias + 1) +
+                                 B(c, 2) * P_.col(ei::kGyroBias + 2);
+  }
+  P_.middleCols<3>(ei::kGpsBias) *= phi;
+  // F X on the columns in T: p, v, theta (0-8) and b_gps (16-18).
+  const auto rows = [&](auto cols) {
+    cols.template middleRows<3>(ei::kPosition) += dt * cols.template middleRows<3>(ei::kVelocity);
+    cols.template middleRows<3>(ei::kVelocity) +=
+        A.lazyProduct(cols.template middleRows<3>(ei::kAttitude)) +
+        B.lazyProduct(cols.template middleRows<3>(ei::kAccelBias));
+    cols.template middleRows<3>(ei::kAttitude) +=
+        B.lazyProduct(cols.template middleRows<3>(ei::kGyroBias));
+    cols.template middleRows<3>(ei::kGpsBias) *= phi;
+  };
+  rows(P_.leftCols<ei::kGyroBias>());
+  rows(P_.middleCols<3>(ei::kGpsBias));
+  constexpr int kBiases = ei::kGpsBias - ei::kGyroBias;  // b_g, b_a, b_h: 7 rows and columns
+  P_.block<ei::kGyroBias, kBiases>(0, ei::kGyroBias) =
+      P_.block<kBiases, ei::kGyroBias>(ei::kGyroBias, 0).transpose();
+  P_.block<3, kBiases>(ei::kGpsBias, ei::kGyroBias) =
+      P_.block<kBiases, 3>(ei::kGyroBias, ei::kGpsBias).transpose();
+  CopyLowerToUpper(P_.topLeftCorner<ei::kGyroBias, ei::kGyroBias>());
+  CopyLowerToUpper(P_.block<3, 3>(ei::kGpsBias, ei::kGpsBias));
+  P_.block<ei::kGyroBias, 3>(0, ei::kGpsBias) =
+      P_.block<3, ei::kGyroBias>(ei::kGpsBias, 0).transpose();
+}
+
+void NavigationFilter::AddProcessNoise(double dt, double phi) {
+  // The white noises are isotropic, so R Q R^T = Q; symmetric by construction.
   const double qa = config_.accel_noise_psd;
   for (int i = 0; i < 3; ++i) {
     P_(ei::kPosition + i, ei::kPosition + i) += qa * dt * dt * dt / 3.0;
@@ -499,17 +566,6 @@ void NavigationFilter::Predict(const Frame& fr) {
     P_(ei::kGpsBias + i, ei::kGpsBias + i) += s * s * (1.0 - phi * phi);
   }
   P_(ei::kBaroBias, ei::kBaroBias) += config_.baro_bias_psd * dt;
-  // F P F^T done this way is symmetric up to rounding; each fusion symmetrises.
-}
-
-void NavigationFilter::Symmetrise() {
-  for (int j = 1; j < kErrorStateSize; ++j) {
-    for (int i = 0; i < j; ++i) {
-      const double m = 0.5 * (P_(i, j) + P_(j, i));
-      P_(i, j) = m;
-      P_(j, i) = m;
-    }
-  }
 }
 
 template <int M>
@@ -531,17 +587,23 @@ bool NavigationFilter::Fuse(Aid aid, const Eigen::Matrix<double, kErrorStateSize
     ratio = std::max(ratio, innovation(i) * innovation(i) / (gate * gate * S(i, i)));
   }
   rec.test_ratio = ratio;
-  if (!(ratio <= 1.0)) {  // NaN fails too
-    rec.accepted = false;
+  // With S = L L^T and W = P H^T L^-T: K = P H^T S^-1 = W L^-1, dx = K y = W (L^-1 y), and
+  // P -= K H P is P -= W W^T, whose (i, j) and (j, i) are the same products summed in the same
+  // order: P stays exactly symmetric. Column by column (contiguous: vectorised).
+  const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
+  // NaN fails too; an S that is not positive definite (P no longer is) is not fused either.
+  rec.accepted = ratio <= 1.0 && llt.info() == Eigen::Success;
+  if (!rec.accepted) {
     ++st.rejected;
     return false;
   }
-  rec.accepted = true;
   ++st.accepted;
-  const Eigen::Matrix<double, kErrorStateSize, M> K = PHt.lazyProduct(S.inverse());
-  const ErrorVector dx = K.lazyProduct(innovation);
-  P_ -= K.lazyProduct(PHt.transpose());
-  Symmetrise();
+  const Eigen::Matrix<double, kErrorStateSize, M> W =
+      llt.matrixL().solve(PHt.transpose()).transpose();
+  const ErrorVector dx = W * llt.matrixL().solve(innovation);
+  for (int j = 0; j < kErrorStateSize; ++j) {
+    for (int k = 0; k < M; ++k) P_.col(j) -= W(j, k) * W.col(k);
+  }
   for (int i = 0; i < kErrorStateSize; ++i) P_(i, i) = std::max(P_(i, i), 1e-18);
   Inject(dx);
   return true;

@@ -147,7 +147,7 @@ void NavigationSystem::AccumulateErrors(const sensors::TruthSample& truth) {
   const NavigationOutput& o = filter_.Output();
   const double e_p = (o.p_N_m - truth.p_N_m).norm();
   const double e_v = (o.v_N_mps - truth.v_N_mps).norm();
-  const double e_a = AttitudeErrorNed(truth.q_NB, o.q_NB).norm() * kRadToDeg;
+  const double e_a = AttitudeErrorAngle(truth.q_NB, o.q_NB) * kRadToDeg;
   if (!std::isfinite(e_p) || !std::isfinite(e_v) || !std::isfinite(e_a)) return;
   errors_.max_position_error_m = std::max(errors_.max_position_error_m, e_p);
   errors_.max_velocity_error_mps = std::max(errors_.max_velocity_error_mps, e_v);

@@ -621,7 +621,7 @@ struct Flight {
     row[c++] = -meas.v_N_mps.z();
     for (int i = 0; i < 3; ++i) row[c++] = meas.euler_rad[i];
     row[c++] = (meas.p_N_m - s.p_N).norm();
-    row[c++] = estimation::AttitudeErrorNed(s.q_NB.normalized(), meas.q_NB).norm() * kRadToDeg;
+    row[c++] = estimation::AttitudeErrorAngle(s.q_NB, meas.q_NB) * kRadToDeg;
     const estimation::ErrorCovariance& P = nav->filter().covariance();
     for (int i = 0; i < 3; ++i) {
       const int k = estimation::error_index::kPosition + i;

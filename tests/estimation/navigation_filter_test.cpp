@@ -419,6 +419,27 @@ TEST(NavigationFilterRobustness, DeterministicBitForBit) {
   EXPECT_EQ(a.output_attitude_error_deg, b.output_attitude_error_deg);
 }
 
+TEST(NavigationFilterCovariance, StaysExactlySymmetricAndPositiveDefinite) {
+  // The prediction and every fusion keep P = P^T bit for bit (the fusions update one triangle's
+  // worth of products): checked at every step of an alignment and a 20 s flight with gps.
+  Harness h(sensors::SensorProfile("gps"), KinematicFlight{});
+  NavigationFilter filter(h.config);
+  sensors::SensorSuite suite(h.spec, h.t0_s);
+  double worst_asymmetry = 0.0;
+  int checked = 0, not_positive_definite = 0;
+  h.Run(filter, suite, 20.0, [&](double, const sensors::TruthSample&, const sensors::SensorReadings&) {
+    if (!filter.Output().valid) return;
+    const ErrorCovariance& P = filter.covariance();
+    worst_asymmetry = std::max(worst_asymmetry, (P - P.transpose()).cwiseAbs().maxCoeff());
+    if (checked++ % 10 == 0 && P.llt().info() != Eigen::Success) ++not_positive_definite;
+  });
+  EXPECT_GT(checked, 20000);
+  EXPECT_EQ(worst_asymmetry, 0.0);
+  EXPECT_EQ(not_positive_definite, 0);
+  EXPECT_GT(filter.Statistics(Aid::kGpsPosition).accepted, 90);  // 5 Hz over 20 s
+  EXPECT_GT(filter.Statistics(Aid::kMag).accepted, 250);
+}
+
 TEST(NavigationFilterConfig, ValidationNamesFieldRangeAndUnit) {
   FilterConfig c =
       FilterConfigForSensors(sensors::SensorProfile("gps"), 9.81, Eigen::Vector3d::Zero());
@@ -448,6 +469,28 @@ TEST(NavigationFilterAlignment, CoarseAttitudeFromGravityAndFieldIsExactWithoutE
     const Eigen::Quaterniond a = AttitudeFromGravityAndField(
         R.transpose() * Eigen::Vector3d(0, 0, -9.81), R.transpose() * m_N, m_N);
     EXPECT_LT(AttitudeErrorNed(q, a).norm(), 1e-12);
+  }
+}
+
+TEST(AttitudeErrorAngle, IsTheRotationAngleBetweenTheTwoAttitudes) {
+  // Against the rotation matrices: cos(angle) = (trace(R_true R_hat^T) - 1) / 2, and against
+  // |AttitudeErrorNed|; the inputs unnormalised and on either side of the double cover.
+  constexpr double kTol = 5e-8;  // acos near 1 loses half the digits: sqrt(2 eps) = 2.1e-8
+  const vehicle::EulerAngles attitudes[] = {{0.1, -0.2, 2.5}, {-0.3, 0.25, -1.0}, {0.0, 0.0, 0.0},
+                                            {1.2, -0.7, 3.1}, {0.1, -0.2, 2.5 - 3.0}};
+  for (const vehicle::EulerAngles& et : attitudes) {
+    for (const vehicle::EulerAngles& eh : attitudes) {
+      const Eigen::Quaterniond qt = vehicle::QuaternionFromEuler(et);
+      const Eigen::Quaterniond qh = vehicle::QuaternionFromEuler(eh);
+      const Eigen::Matrix3d R = qt.toRotationMatrix() * qh.toRotationMatrix().transpose();
+      const double angle = std::acos(std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0));
+      Eigen::Quaterniond qt_scaled = qt, qh_flipped = qh;
+      qt_scaled.coeffs() *= 1.7;
+      qh_flipped.coeffs() *= -0.6;
+      EXPECT_NEAR(AttitudeErrorAngle(qt, qh), angle, kTol);
+      EXPECT_NEAR(AttitudeErrorAngle(qt_scaled, qh_flipped), angle, kTol);
+      EXPECT_NEAR(AttitudeErrorAngle(qt, qh), AttitudeErrorNed(qt, qh).norm(), 1e-12);
+    }
   }
 }
 

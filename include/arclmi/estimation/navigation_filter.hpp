@@ -164,7 +164,7 @@ struct Innovation {
 /// Counts per measurement kind.
 struct AidStatistics {
   std::int64_t accepted = 0;
-  std::int64_t rejected = 0;  ///< failed the innovation gate
+  std::int64_t rejected = 0;  ///< failed the innovation gate (or S was not positive definite)
   Innovation last;            ///< the latest attempt
 };
 
@@ -252,6 +252,9 @@ class NavigationFilter {
                double delay_s, Ring<Observation>* out);
   void CoarseAlign(const sensors::ImuSample& sample);
   void InitialiseFromCoarse();
+  /// The covariance after the coarse alignment from its mean specific force f [m/s^2] and field
+  /// m [G] over window_s [s].
+  void InitialiseCovariance(const Eigen::Vector3d& f, const Eigen::Vector3d& m, double window_s);
   void PredictOutput(const sensors::ImuSample& sample);
   void Downsample(const sensors::ImuSample& sample);
   void Predict(const Frame& frame);
@@ -263,7 +266,10 @@ class NavigationFilter {
   bool Fuse(Aid aid, const Eigen::Matrix<double, kErrorStateSize, M>& PHt,
             Eigen::Matrix<double, M, M> S, const Eigen::Matrix<double, M, 1>& innovation,
             const Eigen::Matrix<double, M, 1>& r_var, double gate);
-  void Symmetrise();
+  /// P = F P F^T over dt [s], F given by A = -[a_N]x dt, B = -R dt and the GPS bias's decay phi.
+  void PropagateCovariance(double dt, const Eigen::Matrix3d& A, const Eigen::Matrix3d& B,
+                           double phi);
+  void AddProcessNoise(double dt, double phi);
   void Inject(const ErrorVector& dx);
   void FuseGps(const Observation& obs);
   void FuseBaro(const Observation& obs);
@@ -318,6 +324,11 @@ class NavigationFilter {
 /// R_true = exp([e]x) R_hat (the filter's dtheta convention).
 [[nodiscard]] Eigen::Vector3d AttitudeErrorNed(const Eigen::Quaterniond& q_true,
                                                const Eigen::Quaterniond& q_hat);
+/// [rad] the angle of that error, |AttitudeErrorNed(q_true, q_hat)| in [0, pi]: 2 atan2(|vec|,
+/// |w|) of q_true q_hat^*, which needs neither quaternion normalised (their norms scale vec and w
+/// alike). The estimation errors' bookkeeping runs it at every controller step.
+[[nodiscard]] double AttitudeErrorAngle(const Eigen::Quaterniond& q_true,
+                                        const Eigen::Quaterniond& q_hat);
 
 /// The attitude a vehicle at rest reads from its mean specific force f_B [m/s^2] (tilt) and mean
 /// magnetic field m_B [G] (heading, with the declination of the known field m_N [G]): the coarse
