@@ -1,6 +1,8 @@
 // The `sensors:` section of a mission file (include/arclmi/config/sensors_file.hpp).
 #include "arclmi/config/sensors_file.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -172,9 +174,29 @@ estimation::NavigationSpec ParseSensorsSection(const YamlView& v) {
     (void)estimation::FilterConfigForFlight(spec, 9.81, Eigen::Vector3d::Zero(),
                                             Eigen::Vector3d::Zero());
   } catch (const std::invalid_argument& e) {
-    throw v.Error(e.what());
+    throw SensorsRuleError(v, e.what());
   }
   return spec;
+}
+
+ConfigError SensorsRuleError(const YamlView& sensors, const std::string& message) {
+  const std::string prefix = "sensors.";
+  const std::size_t eq = message.find(" = ");
+  if (!message.starts_with(prefix) || eq == std::string::npos) return sensors.Error(message);
+  const std::string key = message.substr(prefix.size(), eq - prefix.size());
+  const std::string rule = message.substr(eq + 3);  // "VALUE: allowed ..."
+  // Down the key's names ("gps.rate_hz"); an element ("gps.outages_s[0][1]") at its sequence.
+  const std::string path = key.substr(0, key.find('['));
+  const std::string index = key.substr(path.size());
+  std::optional<YamlView> at = sensors;
+  for (std::size_t begin = 0; at && begin <= path.size();) {
+    const std::size_t end = std::min(path.find('.', begin), path.size());
+    at = at->node().IsMap() ? at->OptionalChild(path.substr(begin, end - begin)) : std::nullopt;
+    begin = end + 1;
+  }
+  if (at && !index.empty()) return at->Error(index + " = " + rule);
+  if (at) return at->Error("value " + rule);
+  return sensors.Error(key + " = " + rule);
 }
 
 }  // namespace arclmi::config

@@ -341,14 +341,8 @@ MissionFile ReadMissionFile(const YamlView& root) {
       try {
         estimation::RequireSensorsWithinPlantRate(c.navigation.sensors, c.plant_dt_s);
       } catch (const std::invalid_argument& e) {
-        const std::string what = e.what();
         // Located at the rate the message names if the file sets it, else at the section.
-        for (const std::string sensor : {"imu", "baro", "mag", "gps"}) {
-          if (what.starts_with("sensors." + sensor + ".rate_hz") && s->Has(sensor) &&
-              s->Child(sensor).Has("rate_hz"))
-            throw s->Child(sensor).Child("rate_hz").Error(what);
-        }
-        throw s->Error(what);
+        throw config::SensorsRuleError(*s, e.what());
       }
     }
   }

@@ -136,38 +136,42 @@ TEST(SensorsBounds, CrossKeyRulesAreRefusedWithBothValues) {
       // Faster than the plant (1 kHz by default): each sensor, located at its rate.
       {base + "simulation: {plant_dt_s: 0.01, controller_rate_hz: 100}\n"
               "sensors: {profile: rtk, imu: {rate_hz: 100}, baro: {rate_hz: 150}}\n",
-       "m.yaml:4:62: sensors.baro.rate_hz: sensors.baro.rate_hz = 150",
-       "<= 1 / plant_dt_s = 100 [Hz]"},
+       "m.yaml:4:62: sensors.baro.rate_hz: value 150: allowed <= 1 / plant_dt_s = 100 [Hz]",
+       "(one sample per plant step at most)"},
       {base + "simulation: {plant_dt_s: 0.01, controller_rate_hz: 100}\n"
               "sensors: {profile: rtk, imu: {rate_hz: 100}, mag: {rate_hz: 150}}\n",
        "sensors.mag.rate_hz", "[Hz]"},
       // The profile's 1 kHz IMU under a 100 Hz plant, located at the section.
       {base + "simulation: {plant_dt_s: 0.01, controller_rate_hz: 100}\nsensors: {profile: rtk}\n",
-       "m.yaml:4:10: sensors: sensors.imu.rate_hz = 1000", "<= 1 / plant_dt_s"},
+       "m.yaml:4:10: sensors: imu.rate_hz = 1000: allowed", "<= 1 / plant_dt_s"},
       // A prediction frame shorter than the IMU period.
       {base + "sensors: {profile: rtk, imu: {rate_hz: 200, bias_update_period_s: 0.01}, "
               "estimator: {predict_period_s: 0.002}}\n",
-       "sensors.estimator.predict_period_s = 0.002", ">= one IMU period"},
+       "sensors.estimator.predict_period_s: value 0.002: allowed", ">= one IMU period"},
       // A coarse alignment shorter than the barometer's period.
       {base + "sensors: {profile: rtk, baro: {rate_hz: 2}, estimator: {coarse_alignment_s: 0.2}}\n",
-       "sensors.estimator.coarse_alignment_s = 0.2", "magnetometer's periods"},
+       "sensors.estimator.coarse_alignment_s: value 0.2: allowed", "magnetometer's periods"},
       {base + "sensors: {profile: rtk, estimator: {alignment_s: 0.5, coarse_alignment_s: 1}}\n",
        "m.yaml:3:", "alignment_s"},
       // The barometer's range excludes the home pressure (ISA at 5000 m: 54 kPa).
       {base + "sensors: {profile: rtk, baro: {home_altitude_msl_m: 5000, range_min_pa: 60000}}\n",
-       "sensors.baro.home_altitude_msl_m = 5000", "within [range_min_pa, range_max_pa]"},
+       "sensors.baro.home_altitude_msl_m: value 5000: allowed",
+       "within [range_min_pa, range_max_pa]"},
       {base + "sensors: {profile: rtk, baro: {range_min_pa: 90000, range_max_pa: 80000}}\n",
-       "sensors.baro.range_max_pa = 80000", "> range_min_pa"},
+       "sensors.baro.range_max_pa: value 80000: allowed", "> range_min_pa"},
       // The magnetometer saturates on the field itself.
       {base + "sensors: {profile: rtk, mag: {range_gauss: 0.5, field_ned_gauss: [0.2, 0, 0.6]}}\n",
-       "sensors.mag.range_gauss = 0.5", "> every component of field_ned_gauss"},
+       "sensors.mag.range_gauss: value 0.5: allowed", "> every component of field_ned_gauss"},
       {base + "sensors: {profile: rtk, imu: {bias_update_period_s: 0.0015}}\n",
-       "sensors.imu.bias_update_period_s = 0.0015", "whole number of IMU periods"},
+       "sensors.imu.bias_update_period_s: value 0.0015: allowed", "whole number of IMU periods"},
   };
   for (const Case& c : cases) {
     const std::string e = ErrorOf(c.text);
     EXPECT_NE(e.find(c.expect_a), std::string::npos) << c.text << "\n -> " << e;
     EXPECT_NE(e.find(c.expect_b), std::string::npos) << c.text << "\n -> " << e;
+    // The key is named once: at its location, or after the section's.
+    const std::size_t first = e.find("sensors");
+    EXPECT_EQ(e.find("sensors", first + 1), std::string::npos) << e;
   }
 }
 

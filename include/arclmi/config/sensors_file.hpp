@@ -37,4 +37,10 @@ namespace arclmi::config {
 /// combination the sensor or filter validation rejects, located at the section).
 [[nodiscard]] estimation::NavigationSpec ParseSensorsSection(const YamlView& sensors);
 
+/// The error of a rule the sensors or the filter check in code, whose message reads
+/// "sensors.KEY = VALUE: allowed ..." (sensors::ThrowNotAllowed): located at KEY if the section
+/// sets it ("sensors.gps.rate_hz: value 5000: allowed ..."), else at the section ("sensors:
+/// imu.rate_hz = 1000: allowed ..."), the key named once. Any other message at the section.
+[[nodiscard]] ConfigError SensorsRuleError(const YamlView& sensors, const std::string& message);
+
 }  // namespace arclmi::config
