@@ -215,7 +215,8 @@ Vector3d AttitudeErrorNed(const Quaterniond& q_true, const Quaterniond& q_hat) {
 
 double AttitudeErrorAngle(const Quaterniond& q_true, const Quaterniond& q_hat) {
   const Quaterniond d = q_true * q_hat.conjugate();
-  return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
+  // atan of the ratio: half the instructions of atan2 (|w| = 0 gives atan(inf) = pi / 2).
+  return 2.0 * std::atan(d.vec().norm() / std::abs(d.w()));
 }
 
 Quaterniond AttitudeFromGravityAndField(const Vector3d& f_B, const Vector3d& m_B,
@@ -598,9 +599,11 @@ bool NavigationFilter::Fuse(Aid aid, const Eigen::Matrix<double, kErrorStateSize
     return false;
   }
   ++st.accepted;
-  const Eigen::Matrix<double, kErrorStateSize, M> W =
-      llt.matrixL().solve(PHt.transpose()).transpose();
-  const ErrorVector dx = W * llt.matrixL().solve(innovation);
+  // L^-1 in closed form (M <= 3): a triangular solve with a 19-column right-hand side would
+  // take Eigen's blocked path.
+  const Eigen::Matrix<double, M, M> L_inv = Eigen::Matrix<double, M, M>(llt.matrixL()).inverse();
+  const Eigen::Matrix<double, kErrorStateSize, M> W = PHt * L_inv.transpose();
+  const ErrorVector dx = W * (L_inv * innovation);
   for (int j = 0; j < kErrorStateSize; ++j) {
     for (int k = 0; k < M; ++k) P_.col(j) -= W(j, k) * W.col(k);
   }
