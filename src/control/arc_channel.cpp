@@ -110,78 +110,6 @@ double LyapunovLevelBound(const ArcChannelConfig& config, double t_s) {
   return config.epsilon / config.alpha * -std::expm1(-2.0 * config.alpha * t_s);
 }
 
-namespace {
-
-/// The law for any p (kP = 0), the body EvaluateArcChannelFixed() repeats for p = 1..3 with
-/// compile-time loops (tests/control check the two bit for bit).
-template <int kP>
-void EvaluateImpl(const ArcChannelConfig& config, const ArcChannelState& state,
-                  const ArcChannelInput& input, ArcChannelOutput& out) {
-  const Eigen::Index p = kP > 0 ? kP : config.theta_min.size();
-  out.theta_hat_dot.resize(p);
-  for (Eigen::Index i = 0; i < p; ++i) out.theta_hat_dot(i) = 0.0;
-  const Eigen::Vector2d z(input.z1, input.z2);
-
-  // eta = [0 1] P z (2.29): the Lyapunov gradient along the input direction.
-  out.eta = config.P(1, 0) * z(0) + config.P(1, 1) * z(1);
-  // u_m (2.23): feedback-linearising model compensation with the current estimates.
-  double model_term;
-  if constexpr (kP > 0 && kP <= 3) {
-    // Summed left to right: for p <= 3 exactly the order of Eigen's dot() on ParamVector
-    // (((phi_0 th_0 + phi_1 th_1) + phi_2 th_2), one SSE2 packet then the tail).
-    model_term = input.phi_model(0) * state.theta_hat(0);
-    for (Eigen::Index i = 1; i < p; ++i) model_term += input.phi_model(i) * state.theta_hat(i);
-  } else {
-    model_term = input.phi_model.dot(state.theta_hat);
-  }
-  out.u_m = input.xdd_d - input.f_known - model_term;
-  // u_s = +K z (2.25), thesis sign (errata item 3): K has negative entries.
-  out.u_s = config.K.dot(z);
-
-  // rho0 (2.31): |phi_adapt|^T (theta_max - theta_min) + delta >= |phi_adapt^T theta_tilde +
-  // Delta| (or the declared cover instead of the box).
-  double rho0 = input.delta;
-  for (Eigen::Index i = 0; i < p; ++i) rho0 += std::abs(input.phi_adapt(i)) * CoveredError(config, i);
-
-  SetRobustBound(config, state.theta_u_hat, rho0, out);
-  // Input gain of the plant: g = g_u theta_u.
-  const double gain = config.input_gain_uncertain ? input.g_u * state.theta_u_hat : input.g_u;
-
-  out.u_r =
-      config.robust_term ? SmoothedRobustTerm(out.rho, out.eta, config.epsilon, config.kappa) : 0.0;
-  out.u_bar = out.u_m + out.u_s + out.u_r;
-  out.u = out.u_bar / gain;  // (2.34) / Remark 2.2.1
-
-  out.valid = std::isfinite(out.u) && std::isfinite(out.rho) && std::isfinite(out.eta) &&
-              input.delta >= 0.0 && gain != 0.0;
-  if (!config.adaptation || !out.valid) return;  // rates stay zero: estimates protected
-
-  // (2.35) with (2.20): theta_hat_dot = Proj(Gamma phi_adapt eta). From the Lyapunov
-  // function V = z^T P z / 2 + theta_tilde^T Gamma^-1 theta_tilde / 2 the cross term is
-  // eta phi_adapt^T theta_tilde, and theta_tilde_dot = -theta_hat_dot cancels it.
-  bool rates_finite = true;
-  for (Eigen::Index i = 0; i < p; ++i) {
-    out.theta_hat_dot(i) =
-        ProjectRate(state.theta_hat(i), config.gamma(i) * input.phi_adapt(i) * out.eta,
-                    config.theta_min(i), config.theta_max(i));
-    rates_finite = rates_finite && std::isfinite(out.theta_hat_dot(i));
-  }
-  if (config.input_gain_uncertain) {
-    // Regressor of theta_u_tilde is phi_u = g_u u (above): theta_u_hat_dot = Proj(gamma_u g_u u
-    // eta).
-    out.theta_u_hat_dot =
-        ProjectRate(state.theta_u_hat, config.gamma_u * input.g_u * out.u * out.eta,
-                    config.theta_u_min, config.theta_u_max);
-  }
-  if (!rates_finite || !std::isfinite(out.theta_u_hat_dot)) {
-    out.valid = false;
-    for (Eigen::Index i = 0; i < p; ++i) out.theta_hat_dot(i) = 0.0;
-    out.theta_u_hat_dot = 0.0;
-  }
-}
-
-}  // namespace
-
 void EvaluateArcChannelInto(const ArcChannelConfig& config, const ArcChannelState& state,
                             const ArcChannelInput& input, ArcChannelOutput* out) {
   *out = ArcChannelOutput{};
@@ -201,7 +129,7 @@ void EvaluateArcChannelInto(const ArcChannelConfig& config, const ArcChannelStat
     case 3:
       return EvaluateArcChannelFixed<3>(config, state, input, out);
     default:
-      return EvaluateImpl<0>(config, state, input, *out);
+      return EvaluateArcChannelFixed<0>(config, state, input, out);
   }
 }
 

@@ -212,11 +212,12 @@ inline void SetRobustBound(const ArcChannelConfig& config, double theta_u_hat, d
 }
 
 /// EvaluateArcChannelInto() for a channel whose size p = kP (1..3) is known at compile time:
-/// the loops unroll and, being inline, a controller's channels are scheduled together.
-/// Bit-identical to EvaluateArcChannel() (the same body; the dot product is summed left to
-/// right, which for p <= 3 is the order of Eigen's dot() on ParamVector). Precondition (not
-/// checked): every vector of config, state and input has size kP, as a controller that built
-/// them guarantees; EvaluateArcChannelInto() checks and dispatches here.
+/// the loops unroll and, being inline, a controller's channels are scheduled together. kP = 0
+/// takes p from config.theta_min at run time (EvaluateArcChannelInto() for p > 3). The dot
+/// product is summed left to right, which for p <= 3 is the order of Eigen's dot() on
+/// ParamVector, and is Eigen's dot() for kP = 0: bit-identical whichever path. Precondition
+/// (not checked): every vector of config, state and input has size p, as a controller that
+/// built them guarantees; EvaluateArcChannelInto() checks and dispatches here.
 ///
 /// It runs in three phases, which a controller may call itself to put the robust terms (a tanh
 /// each, the longest latency of the law) of two independent channels side by side:
@@ -226,18 +227,24 @@ inline void SetRobustBound(const ArcChannelConfig& config, double theta_u_hat, d
 template <int kP>
 inline void ArcChannelFixedBegin(const ArcChannelConfig& config, const ArcChannelState& state,
                                  const ArcChannelInput& input, ArcChannelOutput* out_ptr) {
-  static_assert(kP >= 1 && kP <= 3, "the summation order is Eigen's only for p <= 3");
+  static_assert(kP >= 0 && kP <= 3, "the summation order is Eigen's only for p <= 3");
   ArcChannelOutput& out = *out_ptr;
-  out.theta_hat_dot.resize(kP);
-  for (int i = 0; i < kP; ++i) out.theta_hat_dot(i) = 0.0;
+  const Eigen::Index p = kP > 0 ? kP : config.theta_min.size();
+  out.theta_hat_dot.resize(p);
+  for (Eigen::Index i = 0; i < p; ++i) out.theta_hat_dot(i) = 0.0;
   out.theta_u_hat_dot = 0.0;
   const double z1 = input.z1, z2 = input.z2;
 
   // eta = [0 1] P z (2.29): the Lyapunov gradient along the input direction.
   out.eta = config.P(1, 0) * z1 + config.P(1, 1) * z2;
   // u_m (2.23): feedback-linearising model compensation with the current estimates.
-  double model_term = input.phi_model(0) * state.theta_hat(0);
-  for (int i = 1; i < kP; ++i) model_term += input.phi_model(i) * state.theta_hat(i);
+  double model_term;
+  if constexpr (kP > 0) {
+    model_term = input.phi_model(0) * state.theta_hat(0);
+    for (int i = 1; i < kP; ++i) model_term += input.phi_model(i) * state.theta_hat(i);
+  } else {
+    model_term = input.phi_model.dot(state.theta_hat);
+  }
   out.u_m = input.xdd_d - input.f_known - model_term;
   // u_s = +K z (2.25), thesis sign (errata item 3): K has negative entries.
   out.u_s = config.K(0) * z1 + config.K(1) * z2;
@@ -245,7 +252,8 @@ inline void ArcChannelFixedBegin(const ArcChannelConfig& config, const ArcChanne
   // rho0 (2.31): |phi_adapt|^T (theta_max - theta_min) + delta >= |phi_adapt^T theta_tilde +
   // Delta| (or the declared cover instead of the box).
   double rho0 = input.delta;
-  for (int i = 0; i < kP; ++i) rho0 += std::abs(input.phi_adapt(i)) * CoveredError(config, i);
+  for (Eigen::Index i = 0; i < p; ++i)
+    rho0 += std::abs(input.phi_adapt(i)) * CoveredError(config, i);
 
   SetRobustBound(config, state.theta_u_hat, rho0, out);
 }
@@ -262,6 +270,7 @@ template <int kP>
 inline void ArcChannelFixedEnd(const ArcChannelConfig& config, const ArcChannelState& state,
                                const ArcChannelInput& input, ArcChannelOutput* out_ptr) {
   ArcChannelOutput& out = *out_ptr;
+  const Eigen::Index p = kP > 0 ? kP : config.theta_min.size();
   // Input gain of the plant: g = g_u theta_u (Remark 2.2.1).
   double gain = input.g_u;
   if (config.input_gain_uncertain) gain *= state.theta_u_hat;
@@ -276,7 +285,7 @@ inline void ArcChannelFixedEnd(const ArcChannelConfig& config, const ArcChannelS
   // function V = z^T P z / 2 + theta_tilde^T Gamma^-1 theta_tilde / 2 the cross term is
   // eta phi_adapt^T theta_tilde, and theta_tilde_dot = -theta_hat_dot cancels it.
   bool rates_finite = true;
-  for (int i = 0; i < kP; ++i) {
+  for (Eigen::Index i = 0; i < p; ++i) {
     out.theta_hat_dot(i) =
         ProjectRate(state.theta_hat(i), config.gamma(i) * input.phi_adapt(i) * out.eta,
                     config.theta_min(i), config.theta_max(i));
@@ -291,7 +300,7 @@ inline void ArcChannelFixedEnd(const ArcChannelConfig& config, const ArcChannelS
   }
   if (!rates_finite || !std::isfinite(out.theta_u_hat_dot)) {
     out.valid = false;
-    for (int i = 0; i < kP; ++i) out.theta_hat_dot(i) = 0.0;
+    for (Eigen::Index i = 0; i < p; ++i) out.theta_hat_dot(i) = 0.0;
     out.theta_u_hat_dot = 0.0;
   }
 }
