@@ -48,6 +48,30 @@ double LargestShare(const Vector4d& u0, const Vector4d& delta, double lo, double
   return std::max(y, 0.0);
 }
 
+/// The collective thrust closest to the demand in the interval the roll-pitch share s leaves:
+/// lo <= a_i T + s r_i <= hi for every rotor.
+double FitCollective(double thrust_newton, const Vector4d& a, const Vector4d& r, double s,
+                     double lo, double hi) {
+  double t_lo = -std::numeric_limits<double>::infinity();
+  double t_hi = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    t_lo = std::max(t_lo, (lo - s * r(i)) / a(i));
+    t_hi = std::min(t_hi, (hi - s * r(i)) / a(i));
+  }
+  return std::clamp(thrust_newton, t_lo, std::max(t_lo, t_hi));
+}
+
+/// The squared rotor speeds u (clamped against rounding) and the rotors at a limit.
+void SetRotorSpeeds(const Vector4d& u, double lo, double hi, DesaturatedWrench* out) {
+  out->omega_sq_radps2 = u.cwiseMax(lo).cwiseMin(hi);  // rounding only
+  out->omega_radps = out->omega_sq_radps2.cwiseSqrt();
+  const double tol = 1e-9 * hi;
+  for (int i = 0; i < 4; ++i) {
+    out->at_limit[static_cast<std::size_t>(i)] =
+        out->omega_sq_radps2(i) <= lo + tol || out->omega_sq_radps2(i) >= hi - tol;
+  }
+}
+
 }  // namespace
 
 DesaturatedWrench DesaturateSequentially(double thrust_newton, const Vector3d& tau_B_Nm,
@@ -88,19 +112,12 @@ DesaturatedWrench DesaturateSequentially(double thrust_newton, const Vector3d& t
   // 1. Roll and pitch: the largest share s of the pair that some collective thrust admits.
   const double s = LargestRollPitchShare(a, r, lo, hi);
   // 2. Collective: the demanded thrust moved into the interval s leaves.
-  double t_lo = -std::numeric_limits<double>::infinity();
-  double t_hi = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 4; ++i) {
-    t_lo = std::max(t_lo, (lo - s * r(i)) / a(i));
-    t_hi = std::min(t_hi, (hi - s * r(i)) / a(i));
-  }
-  const double thrust = std::clamp(thrust_newton, t_lo, std::max(t_lo, t_hi));
+  const double thrust = FitCollective(thrust_newton, a, r, s, lo, hi);
   // 3. Yaw: the largest share that still fits.
   const Vector4d u0 = a * thrust + s * r;
   const double y = LargestShare(u0, d, lo, hi);
 
-  out.omega_sq_radps2 = (u0 + y * d).cwiseMax(lo).cwiseMin(hi);  // rounding only
-  out.omega_radps = out.omega_sq_radps2.cwiseSqrt();
+  SetRotorSpeeds(u0 + y * d, lo, hi, &out);
   out.thrust_newton = thrust;
   out.torque_B_Nm << s * tau_B_Nm(0), s * tau_B_Nm(1), y * tau_B_Nm(2);
   out.roll_pitch_fraction = s;
@@ -111,11 +128,6 @@ DesaturatedWrench DesaturateSequentially(double thrust_newton, const Vector3d& t
     out.thrust_fraction = thrust == thrust_newton ? 1.0 : 0.0;
   }
   out.desaturated = true;
-  const double tol = 1e-9 * hi;
-  for (int i = 0; i < 4; ++i) {
-    out.at_limit[static_cast<std::size_t>(i)] =
-        out.omega_sq_radps2(i) <= lo + tol || out.omega_sq_radps2(i) >= hi - tol;
-  }
   return out;
 }
 

@@ -121,6 +121,58 @@ Reference WaypointGuidance::Update(double t_s, const Eigen::Vector3d& p_N_m,
   return Update(t_s, p_N_m, v_N_mps, last_.a_d_N_mps2, new_events);
 }
 
+void WaypointGuidance::PushEvent(GuidanceEvent::Kind kind, double t_s, double error_m) {
+  GuidanceEvent e;
+  e.kind = kind;
+  e.t_s = t_s;
+  e.waypoint = index_;
+  e.error_before_restart_m = error_m;
+  if (kind == GuidanceEvent::Kind::kAction) e.action = waypoints_[index_].action;
+  events_.push_back(e);
+}
+
+// Reached: restart from the actual state towards the same waypoint, and hold there.
+void WaypointGuidance::StartHoldIfReached(double t_s, const Eigen::Vector3d& p_N_m,
+                                          const Eigen::Vector3d& v_N_mps,
+                                          const Eigen::Vector3d& acc_N_mps2) {
+  const Waypoint& w = waypoints_[index_];
+  if ((w.PositionNed() - p_N_m).norm() > config_.reached_radius_m) return;
+  PushEvent(GuidanceEvent::Kind::kReached, t_s, (Evaluate(t_s).p_d_N_m - p_N_m).norm());
+  hold_start_s_ = t_s;
+  action_done_ = false;
+  holding_ = true;
+  Restart(t_s, p_N_m, v_N_mps, acc_N_mps2, /*turn=*/false);
+}
+
+// While holding: the waypoint's action when due; at the end of the hold the next waypoint (a
+// restart from the actual state, turning to its heading), or completion after the last.
+void WaypointGuidance::ContinueHold(double t_s, const Eigen::Vector3d& p_N_m,
+                                    const Eigen::Vector3d& v_N_mps,
+                                    const Eigen::Vector3d& acc_N_mps2) {
+  constexpr double kNoError = std::numeric_limits<double>::quiet_NaN();
+  const Waypoint& w = waypoints_[index_];
+  if (w.action != WaypointAction::kNone && !action_done_ &&
+      t_s >= hold_start_s_ + w.action_delay_s) {
+    action_done_ = true;
+    PushEvent(GuidanceEvent::Kind::kAction, t_s, kNoError);
+  }
+  if (t_s < hold_start_s_ + w.hold_s) return;
+  const bool last = index_ + 1 >= waypoints_.size();
+  if (t_s > hold_start_s_) {
+    PushEvent(GuidanceEvent::Kind::kHoldDone, t_s,
+              last ? kNoError : (Evaluate(t_s).p_d_N_m - p_N_m).norm());
+  }
+  holding_ = false;
+  if (last) {
+    completed_ = true;
+    PushEvent(GuidanceEvent::Kind::kComplete, t_s, kNoError);
+    return;
+  }
+  ++index_;
+  action_done_ = false;
+  Restart(t_s, p_N_m, v_N_mps, acc_N_mps2, /*turn=*/true);
+}
+
 Reference WaypointGuidance::Update(double t_s, const Eigen::Vector3d& p_N_m,
                                    const Eigen::Vector3d& v_N_mps,
                                    const Eigen::Vector3d& a_estimate_N_mps2,
@@ -135,59 +187,8 @@ Reference WaypointGuidance::Update(double t_s, const Eigen::Vector3d& p_N_m,
   if (!AllFinite(p_N_m) || !AllFinite(v_N_mps)) return finish(Evaluate(t_s));
   const Eigen::Vector3d acc =
       AllFinite(a_estimate_N_mps2) ? a_estimate_N_mps2 : Eigen::Vector3d::Zero();
-  auto error_now = [&] { return (Evaluate(t_s).p_d_N_m - p_N_m).norm(); };
-  auto push = [&](GuidanceEvent::Kind kind, double err) {
-    GuidanceEvent e;
-    e.kind = kind;
-    e.t_s = t_s;
-    e.waypoint = index_;
-    e.error_before_restart_m = err;
-    if (kind == GuidanceEvent::Kind::kAction) e.action = waypoints_[index_].action;
-    events_.push_back(e);
-  };
-  // After a reached waypoint (and its hold): the next waypoint, or completion.
-  auto advance = [&] {
-    if (index_ + 1 < waypoints_.size()) {
-      ++index_;
-      holding_ = false;
-      action_done_ = false;
-      Restart(t_s, p_N_m, v_N_mps, acc, /*turn=*/true);
-    } else {
-      completed_ = true;
-      holding_ = false;
-      push(GuidanceEvent::Kind::kComplete, std::numeric_limits<double>::quiet_NaN());
-    }
-  };
-  auto fire_action_if_due = [&] {
-    const Waypoint& w = waypoints_[index_];
-    if (w.action != WaypointAction::kNone && !action_done_ &&
-        t_s >= hold_start_s_ + w.action_delay_s) {
-      action_done_ = true;
-      push(GuidanceEvent::Kind::kAction, std::numeric_limits<double>::quiet_NaN());
-    }
-  };
-
-  if (!completed_ && !holding_) {
-    const Waypoint& w = waypoints_[index_];
-    if ((w.PositionNed() - p_N_m).norm() <= config_.reached_radius_m) {
-      push(GuidanceEvent::Kind::kReached, error_now());
-      hold_start_s_ = t_s;
-      action_done_ = false;
-      holding_ = true;
-      // Restart from the actual state towards the same waypoint: hold there.
-      Restart(t_s, p_N_m, v_N_mps, acc, /*turn=*/false);
-    }
-  }
-  if (!completed_ && holding_) {
-    fire_action_if_due();
-    if (t_s >= hold_start_s_ + waypoints_[index_].hold_s) {
-      const bool last = index_ + 1 >= waypoints_.size();
-      if (t_s > hold_start_s_)
-        push(GuidanceEvent::Kind::kHoldDone,
-             last ? std::numeric_limits<double>::quiet_NaN() : error_now());
-      advance();
-    }
-  }
+  if (!completed_ && !holding_) StartHoldIfReached(t_s, p_N_m, v_N_mps, acc);
+  if (!completed_ && holding_) ContinueHold(t_s, p_N_m, v_N_mps, acc);
   return finish(Evaluate(t_s));
 }
 

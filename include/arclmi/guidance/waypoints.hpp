@@ -118,6 +118,11 @@ class WaypointGuidance {
   [[nodiscard]] const HeadingProfile& heading() const { return heading_; }
 
  private:
+  void PushEvent(GuidanceEvent::Kind kind, double t_s, double error_m);
+  void StartHoldIfReached(double t_s, const Eigen::Vector3d& p_N_m, const Eigen::Vector3d& v_N_mps,
+                          const Eigen::Vector3d& acc_N_mps2);
+  void ContinueHold(double t_s, const Eigen::Vector3d& p_N_m, const Eigen::Vector3d& v_N_mps,
+                    const Eigen::Vector3d& acc_N_mps2);
   void Restart(double t_s, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
                const Eigen::Vector3d& acc, bool turn);
 

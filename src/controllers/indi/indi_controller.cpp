@@ -72,59 +72,74 @@ IndiController::IndiController(const IndiConfig& config, const vehicle::Quadroto
   attitude_filter_ = control::SecondOrderLowPass<2>::ButterworthHz(config.filter_cutoff_hz);
 }
 
-IndiOutput IndiController::Update(const control::VehicleState& s, const guidance::Reference& ref,
-                                  double dt) {
-  IndiOutput out;
-  const Eigen::Matrix3d R = s.q_NB.toRotationMatrix();
-  const Eigen::Vector3d euler = control::ZyxEulerFromRotation(R);
-  const double phi = euler(0), theta = euler(1), psi = euler(2);
-
-  // --- The matched filter H(s) on every incremental signal.
+// The matched filter H(s) on every incremental signal.
+IndiController::FilteredSignals IndiController::FilterSignals(const control::VehicleState& s,
+                                                              double phi, double theta, double dt) {
+  FilteredSignals f;
   rate_filter_.Update(s.w_B_radps, dt);
-  const Eigen::Vector3d w_dot_f = rate_filter_.derivative();
+  f.w_dot_B_radps2 = rate_filter_.derivative();
   const Eigen::Vector4d wrench_meas = mixing_ * s.omega_radps.array().square().matrix();
-  const Eigen::Vector4d wrench_f = wrench_filter_.Update(wrench_meas, dt);
-  const Eigen::Vector3d a_f = accel_filter_.Update(control::AccelerationNed(s, g_), dt);
-  const Eigen::Vector2d att_f = attitude_filter_.Update(Eigen::Vector2d(phi, theta), dt);
-  out.accel_filtered_N_mps2 = a_f;
-  out.angular_accel_filtered_B = w_dot_f;
-  out.thrust_filtered_newton = wrench_f(0);
+  f.wrench = wrench_filter_.Update(wrench_meas, dt);
+  f.accel_N_mps2 = accel_filter_.Update(control::AccelerationNed(s, g_), dt);
+  f.roll_pitch_rad = attitude_filter_.Update(Eigen::Vector2d(phi, theta), dt);
+  return f;
+}
 
-  // --- Outer loop: linear acceleration reference, increment through G^-1.
+// Outer loop: linear acceleration reference, increment through G^-1 -> the attitude command
+// (phi_c, theta_c, psi_d) and the thrust.
+void IndiController::OuterLoop(const control::VehicleState& s, const guidance::Reference& ref,
+                               const FilteredSignals& f, double psi, IndiOutput* out) const {
   const Eigen::Vector3d nu_a = ref.a_d_N_mps2 +
                                config_.k_velocity_per_s.cwiseProduct(ref.v_d_N_mps - s.v_N_mps) +
                                config_.k_position_per_s2.cwiseProduct(ref.p_d_N_m - s.p_N_m);
-  out.accel_ref_N_mps2 = nu_a;
+  out->accel_ref_N_mps2 = nu_a;
   // The papers' T / m: the filtered thrust of the measured rotor speeds over the nominal mass
   // (not the accelerometer's specific force along z_B, which carries the vertical drag: in a
   // 7 m/s downdraught it reads 40 % below T / m and the outer loop's gain rises accordingly).
-  const double specific_thrust = std::max(wrench_f(0) / m_, kMinSpecificThrustFraction * g_);
+  const double specific_thrust = std::max(f.wrench(0) / m_, kMinSpecificThrustFraction * g_);
+  const Eigen::Vector2d& att_f = f.roll_pitch_rad;
   const Eigen::Matrix3d G = OuterEffectiveness(att_f(0), att_f(1), psi, specific_thrust, m_);
   // The acceleration increment bounded so that the linearisation still holds.
-  const Eigen::Vector3d a_diff = (nu_a - a_f)
+  const Eigen::Vector3d a_diff = (nu_a - f.accel_N_mps2)
                                      .cwiseMax(-config_.accel_increment_limit_mps2)
                                      .cwiseMin(config_.accel_increment_limit_mps2);
   const Eigen::Vector3d du = G.partialPivLu().solve(a_diff);
-  double phi_c = att_f(0) + du(0), theta_c = att_f(1) + du(1);
+  const double phi_c = att_f(0) + du(0), theta_c = att_f(1) + du(1);
   const double phi_lim = std::clamp(phi_c, -config_.max_tilt_rad, config_.max_tilt_rad);
   const double theta_lim = std::clamp(theta_c, -config_.max_tilt_rad, config_.max_tilt_rad);
-  out.tilt_limited = phi_lim != phi_c || theta_lim != theta_c;
-  phi_c = phi_lim;
-  theta_c = theta_lim;
-  out.thrust_newton = std::clamp(wrench_f(0) + du(2), 0.0, thrust_max_newton_);
-  out.euler_cmd_rad << phi_c, theta_c, ref.psi_d_rad;
+  out->tilt_limited = phi_lim != phi_c || theta_lim != theta_c;
+  out->thrust_newton = std::clamp(f.wrench(0) + du(2), 0.0, thrust_max_newton_);
+  out->euler_cmd_rad << phi_lim, theta_lim, ref.psi_d_rad;
+}
 
-  // --- Inner loop: attitude error -> rate reference -> angular acceleration reference,
-  // increment through J.
-  const Eigen::Quaterniond q_c = control::QuaternionFromZyxEuler(phi_c, theta_c, ref.psi_d_rad);
+// Inner loop: attitude error -> rate reference -> angular acceleration reference, increment
+// through J.
+void IndiController::InnerLoop(const control::VehicleState& s, const guidance::Reference& ref,
+                               const Eigen::Matrix3d& R, const FilteredSignals& f,
+                               IndiOutput* out) const {
+  const Eigen::Quaterniond q_c =
+      control::QuaternionFromZyxEuler(out->euler_cmd_rad(0), out->euler_cmd_rad(1), ref.psi_d_rad);
   const Eigen::Vector3d e = control::QuaternionAttitudeError(s.q_NB, q_c);
   const Eigen::Vector3d w_ref = (config_.k_attitude_per_s.cwiseProduct(e) +
                                  R.transpose() * Eigen::Vector3d::UnitZ() * ref.psi_dot_d_radps)
                                     .cwiseMax(-config_.max_rate_radps)
                                     .cwiseMin(config_.max_rate_radps);
   const Eigen::Vector3d nu_w = config_.k_rate_per_s.cwiseProduct(w_ref - s.w_B_radps);
-  out.angular_accel_ref_B = nu_w;
-  out.torque_B_Nm = wrench_f.tail<3>() + J_ * (nu_w - w_dot_f);
+  out->angular_accel_ref_B = nu_w;
+  out->torque_B_Nm = f.wrench.tail<3>() + J_ * (nu_w - f.w_dot_B_radps2);
+}
+
+IndiOutput IndiController::Update(const control::VehicleState& s, const guidance::Reference& ref,
+                                  double dt) {
+  IndiOutput out;
+  const Eigen::Matrix3d R = s.q_NB.toRotationMatrix();
+  const Eigen::Vector3d euler = control::ZyxEulerFromRotation(R);
+  const FilteredSignals f = FilterSignals(s, euler(0), euler(1), dt);
+  out.accel_filtered_N_mps2 = f.accel_N_mps2;
+  out.angular_accel_filtered_B = f.w_dot_B_radps2;
+  out.thrust_filtered_newton = f.wrench(0);
+  OuterLoop(s, ref, f, euler(2), &out);
+  InnerLoop(s, ref, R, f, &out);
   return out;
 }
 

@@ -60,25 +60,26 @@ void Px4Cascade::ReportAllocation(const Eigen::Vector3d& realised) {
   rate_.SetSaturation(pos, neg);
 }
 
-Px4Output Px4Cascade::Update(const control::VehicleState& s, const PositionSetpoint& sp,
-                             double dt) {
-  Px4Output out;
-  // --- Sensors: gyro low-pass for the P and I terms; the D term differentiates the raw rates
-  // and low-passes the derivative (vehicle_angular_velocity); the velocity derivative of the
-  // position controller (BlockDerivative: 0 on the first step, then low-passed differences).
+// Sensors: gyro low-pass for the P and I terms; the D term differentiates the raw rates and
+// low-passes the derivative (vehicle_angular_velocity); the velocity derivative of the position
+// controller (BlockDerivative: 0 on the first step, then low-passed differences).
+Px4Cascade::FilteredSignals Px4Cascade::FilterSignals(const control::VehicleState& s, double dt) {
   const Eigen::Vector3d w_raw = s.w_B_radps;
   const Eigen::Vector3d angular_accel_raw =
       has_previous_ ? Eigen::Vector3d((w_raw - w_prev_) / dt) : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d vel_dot = has_previous_
-                                      ? veld_filter_.Update((s.v_N_mps - v_prev_) / dt, dt)
-                                      : veld_filter_.Update(Eigen::Vector3d::Zero(), dt);
+  FilteredSignals f;
+  f.vel_dot_N_mps2 = has_previous_ ? veld_filter_.Update((s.v_N_mps - v_prev_) / dt, dt)
+                                   : veld_filter_.Update(Eigen::Vector3d::Zero(), dt);
   w_prev_ = w_raw;
   v_prev_ = s.v_N_mps;
   has_previous_ = true;
-  const Eigen::Vector3d w = gyro_filter_.Update(w_raw, dt);
-  const Eigen::Vector3d angular_accel = dgyro_filter_.Update(angular_accel_raw, dt);
+  f.w_B_radps = gyro_filter_.Update(w_raw, dt);
+  f.angular_accel_B_radps2 = dgyro_filter_.Update(angular_accel_raw, dt);
+  return f;
+}
 
-  // --- Hover-thrust estimator at its own period, with the last vertical thrust setpoint.
+// Hover-thrust estimator at its own period, with the last vertical thrust setpoint.
+void Px4Cascade::RunHoverThrustEstimator(const control::VehicleState& s, double dt) {
   hte_elapsed_s_ += dt;
   if (params_.mpc_use_hte && hte_elapsed_s_ >= params_.hte_period_s - 1e-12) {
     const double acc_up = -control::AccelerationNed(s, g_).z();
@@ -87,6 +88,16 @@ Px4Output Px4Cascade::Update(const control::VehicleState& s, const PositionSetpo
     hte_elapsed_s_ = 0.0;
     if (valid) position_.UpdateHoverThrust(hte_.hover_thrust());
   }
+}
+
+Px4Output Px4Cascade::Update(const control::VehicleState& s, const PositionSetpoint& sp,
+                             double dt) {
+  Px4Output out;
+  const FilteredSignals f = FilterSignals(s, dt);
+  const Eigen::Vector3d& w = f.w_B_radps;
+  const Eigen::Vector3d& angular_accel = f.angular_accel_B_radps2;
+  const Eigen::Vector3d& vel_dot = f.vel_dot_N_mps2;
+  RunHoverThrustEstimator(s, dt);
 
   // --- Position and velocity loops -> thrust vector and attitude setpoint.
   const PositionControlOutput pc = position_.Update(s.p_N_m, s.v_N_mps, vel_dot, sp, dt);

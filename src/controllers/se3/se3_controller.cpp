@@ -34,6 +34,33 @@ Eigen::Vector3d UnitDerivative(const Eigen::Vector3d& x, const Eigen::Vector3d& 
   return x_dot / n - x * (x.dot(x_dot) / (n * n * n));
 }
 
+/// The desired attitude R_d = [b1 b2 b3] from the thrust axis b3 = -A / |A| (tilt-limited) and
+/// the heading b1c = (cos psi_d, sin psi_d, 0), and W_d = vee(R_d^T R_d_dot) from A's
+/// derivative (zero while the tilt limit holds b3).
+void SetDesiredAttitude(const Eigen::Vector3d& A, const Eigen::Vector3d& A_dot,
+                        const guidance::Reference& ref, double max_tilt_rad, Se3Output* out) {
+  const Eigen::Vector3d e3 = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d b3 = -A.normalized();
+  out->tilt_limited = control::LimitTilt(&b3, e3, max_tilt_rad);
+  const Eigen::Vector3d b3_dot =
+      out->tilt_limited ? Eigen::Vector3d::Zero() : Eigen::Vector3d(-UnitDerivative(A, A_dot));
+  const double cp = std::cos(ref.psi_d_rad), sp = std::sin(ref.psi_d_rad);
+  const Eigen::Vector3d b1c(cp, sp, 0.0);
+  const Eigen::Vector3d b1c_dot = ref.psi_dot_d_radps * Eigen::Vector3d(-sp, cp, 0.0);
+  const Eigen::Vector3d C = b3.cross(b1c);
+  const Eigen::Vector3d C_dot = b3_dot.cross(b1c) + b3.cross(b1c_dot);
+  const Eigen::Vector3d b2 = C.normalized();
+  const Eigen::Vector3d b2_dot = UnitDerivative(C, C_dot);
+  const Eigen::Vector3d b1 = b2.cross(b3);
+  const Eigen::Vector3d b1_dot = b2_dot.cross(b3) + b2.cross(b3_dot);
+  Eigen::Matrix3d R_d, R_d_dot;
+  R_d << b1, b2, b3;
+  R_d_dot << b1_dot, b2_dot, b3_dot;
+  const Eigen::Matrix3d S = R_d.transpose() * R_d_dot;  // skew-symmetric up to rounding
+  out->R_d_NB = R_d;
+  out->W_d_B_radps = control::Vee(0.5 * (S - S.transpose()));
+}
+
 }  // namespace
 
 void Se3Config::Validate() const {
@@ -77,6 +104,41 @@ Se3Controller::Se3Controller(const Se3Config& config, const vehicle::QuadrotorPa
   k_w_ = J_.diagonal().cwiseProduct(config.k_w_per_s);
 }
 
+// Position integral (Goodarzi et al.): integrate e_x while k_i e_i stays within its bound.
+// Returns d e_i / dt as integrated this step.
+Eigen::Vector3d Se3Controller::IntegratePositionError(const Eigen::Vector3d& e_x, double dt,
+                                                      Se3Output* out) {
+  Eigen::Vector3d e_x_rate = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const double candidate = e_i_(i) + e_x(i) * dt;
+    const double limit = config_.integral_limit_mps2 / config_.k_i_per_s3(i);
+    if (std::abs(candidate) <= limit) {
+      e_i_(i) = candidate;
+      e_x_rate(i) = e_x(i);
+    } else {
+      e_i_(i) = std::copysign(limit, candidate);
+      out->integral_limited = true;
+    }
+  }
+  out->integral_N_mps2 = config_.k_i_per_s3.cwiseProduct(e_i_);
+  return e_x_rate;
+}
+
+// Attitude law on SO(3): M = -k_R e_R - k_W e_W + W x J W - J (hat(W) R^T R_d W_d).
+void Se3Controller::AttitudeMoment(const Eigen::Matrix3d& R, const Eigen::Vector3d& W,
+                                   Se3Output* out) const {
+  const Eigen::Matrix3d& R_d = out->R_d_NB;
+  const Eigen::Matrix3d Rt_Rd = R.transpose() * R_d;
+  const Eigen::Vector3d e_R = 0.5 * control::Vee(R_d.transpose() * R - Rt_Rd);
+  const Eigen::Vector3d W_d_body = Rt_Rd * out->W_d_B_radps;
+  const Eigen::Vector3d e_W = W - W_d_body;
+  out->moment_B_Nm = -k_r_.cwiseProduct(e_R) - k_w_.cwiseProduct(e_W) + W.cross(J_ * W) -
+                     J_ * (control::Hat(W) * W_d_body);
+  out->e_R = e_R;
+  out->e_W_B_radps = e_W;
+  out->psi_error = control::AttitudeErrorFunction(R, R_d);
+}
+
 Se3Output Se3Controller::Update(const control::VehicleState& s, const guidance::Reference& ref,
                                 double dt) {
   Se3Output out;
@@ -86,23 +148,8 @@ Se3Output Se3Controller::Update(const control::VehicleState& s, const guidance::
   const Eigen::Vector3d e_v = s.v_N_mps - ref.v_d_N_mps;
   out.e_x_N_m = e_x;
   out.e_v_N_mps = e_v;
-
-  // --- Position integral (Goodarzi et al.): integrate e_x while k_i e_i stays within its bound.
-  Eigen::Vector3d e_x_rate = Eigen::Vector3d::Zero();  // d e_i / dt as integrated this step
-  if (config_.integral) {
-    for (int i = 0; i < 3; ++i) {
-      const double candidate = e_i_(i) + e_x(i) * dt;
-      const double limit = config_.integral_limit_mps2 / config_.k_i_per_s3(i);
-      if (std::abs(candidate) <= limit) {
-        e_i_(i) = candidate;
-        e_x_rate(i) = e_x(i);
-      } else {
-        e_i_(i) = std::copysign(limit, candidate);
-        out.integral_limited = true;
-      }
-    }
-    out.integral_N_mps2 = config_.k_i_per_s3.cwiseProduct(e_i_);
-  }
+  const Eigen::Vector3d e_x_rate = config_.integral ? IntegratePositionError(e_x, dt, &out)
+                                                    : Eigen::Vector3d(Eigen::Vector3d::Zero());
 
   // --- Translational law: A and its derivative (measured acceleration, zero reference jerk).
   const Eigen::Vector3d A =
@@ -114,39 +161,8 @@ Se3Output Se3Controller::Update(const control::VehicleState& s, const guidance::
             config_.k_i_per_s3.cwiseProduct(e_x_rate));
   out.thrust_newton = -A.dot(R * e3);
 
-  // --- Desired attitude from the thrust axis and the heading; its derivative for W_d.
-  Eigen::Vector3d b3 = -A.normalized();
-  out.tilt_limited = control::LimitTilt(&b3, e3, config_.max_tilt_rad);
-  const Eigen::Vector3d b3_dot =
-      out.tilt_limited ? Eigen::Vector3d::Zero() : Eigen::Vector3d(-UnitDerivative(A, A_dot));
-  const double cp = std::cos(ref.psi_d_rad), sp = std::sin(ref.psi_d_rad);
-  const Eigen::Vector3d b1c(cp, sp, 0.0);
-  const Eigen::Vector3d b1c_dot = ref.psi_dot_d_radps * Eigen::Vector3d(-sp, cp, 0.0);
-  const Eigen::Vector3d C = b3.cross(b1c);
-  const Eigen::Vector3d C_dot = b3_dot.cross(b1c) + b3.cross(b1c_dot);
-  const Eigen::Vector3d b2 = C.normalized();
-  const Eigen::Vector3d b2_dot = UnitDerivative(C, C_dot);
-  const Eigen::Vector3d b1 = b2.cross(b3);
-  const Eigen::Vector3d b1_dot = b2_dot.cross(b3) + b2.cross(b3_dot);
-  Eigen::Matrix3d R_d, R_d_dot;
-  R_d << b1, b2, b3;
-  R_d_dot << b1_dot, b2_dot, b3_dot;
-  const Eigen::Matrix3d S = R_d.transpose() * R_d_dot;  // skew-symmetric up to rounding
-  const Eigen::Vector3d W_d = control::Vee(0.5 * (S - S.transpose()));
-  out.R_d_NB = R_d;
-  out.W_d_B_radps = W_d;
-
-  // --- Attitude law on SO(3).
-  const Eigen::Matrix3d Rt_Rd = R.transpose() * R_d;
-  const Eigen::Vector3d e_R = 0.5 * control::Vee(R_d.transpose() * R - Rt_Rd);
-  const Eigen::Vector3d W = s.w_B_radps;
-  const Eigen::Vector3d W_d_body = Rt_Rd * W_d;
-  const Eigen::Vector3d e_W = W - W_d_body;
-  out.moment_B_Nm = -k_r_.cwiseProduct(e_R) - k_w_.cwiseProduct(e_W) + W.cross(J_ * W) -
-                    J_ * (control::Hat(W) * W_d_body);
-  out.e_R = e_R;
-  out.e_W_B_radps = e_W;
-  out.psi_error = control::AttitudeErrorFunction(R, R_d);
+  SetDesiredAttitude(A, A_dot, ref, config_.max_tilt_rad, &out);
+  AttitudeMoment(R, s.w_B_radps, &out);
   return out;
 }
 

@@ -85,6 +85,20 @@ class IndiController {
   [[nodiscard]] const IndiConfig& config() const { return config_; }
 
  private:
+  /// The incremental signals through the matched filter H(s), one step.
+  struct FilteredSignals {
+    Eigen::Vector3d w_dot_B_radps2;  ///< [rad/s^2] angular acceleration (filter derivative)
+    Eigen::Vector4d wrench;          ///< [N, N m] thrust and torques of the rotor speeds
+    Eigen::Vector3d accel_N_mps2;    ///< [m/s^2] acceleration
+    Eigen::Vector2d roll_pitch_rad;  ///< [rad] phi, theta
+  };
+  FilteredSignals FilterSignals(const control::VehicleState& state, double phi_rad,
+                                double theta_rad, double dt_s);
+  void OuterLoop(const control::VehicleState& state, const guidance::Reference& ref,
+                 const FilteredSignals& filtered, double psi_rad, IndiOutput* out) const;
+  void InnerLoop(const control::VehicleState& state, const guidance::Reference& ref,
+                 const Eigen::Matrix3d& R_NB, const FilteredSignals& filtered,
+                 IndiOutput* out) const;
   IndiConfig config_;
   double m_ = 1.0;
   double g_ = 9.81;

@@ -60,6 +60,13 @@ class PositionControl {
   [[nodiscard]] const Eigen::Vector3d& velocity_integral() const { return vel_int_; }
 
  private:
+  Eigen::Vector3d VelocitySetpoint(const Eigen::Vector3d& p_N_m, const PositionSetpoint& sp) const;
+  Eigen::Vector3d ThrustSetpoint(const Eigen::Vector3d& acc_sp_N_mps2, bool* tilt_limited) const;
+  void IntegrateVelocityError(Eigen::Vector3d vel_error_N_mps,
+                              const Eigen::Vector3d& acc_sp_N_mps2,
+                              const Eigen::Vector3d& thrust_sp_unlimited_N,
+                              const Eigen::Vector3d& thrust_sp_N, double dt_s);
+
   Px4Params params_;
   double g_ = 9.81;
   Eigen::Vector3d gain_pos_p_ = Eigen::Vector3d::Zero();

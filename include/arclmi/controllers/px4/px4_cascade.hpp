@@ -74,6 +74,14 @@ class Px4Cascade {
   [[nodiscard]] double hover_thrust_param() const { return hover_thrust_param_; }
 
  private:
+  /// The filtered rates, their derivative and the velocity derivative of one step.
+  struct FilteredSignals {
+    Eigen::Vector3d w_B_radps;               ///< [rad/s] low-passed gyro
+    Eigen::Vector3d angular_accel_B_radps2;  ///< [rad/s^2] low-passed rate derivative
+    Eigen::Vector3d vel_dot_N_mps2;          ///< [m/s^2] low-passed velocity derivative
+  };
+  FilteredSignals FilterSignals(const control::VehicleState& state, double dt_s);
+  void RunHoverThrustEstimator(const control::VehicleState& state, double dt_s);
   Px4Params params_;
   ActuatorNormalisation norm_;
   double g_ = 9.81;

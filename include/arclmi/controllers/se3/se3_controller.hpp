@@ -82,6 +82,11 @@ class Se3Controller {
   [[nodiscard]] const Eigen::Vector3d& integral_state() const { return e_i_; }
 
  private:
+  Eigen::Vector3d IntegratePositionError(const Eigen::Vector3d& e_x_N_m, double dt_s,
+                                         Se3Output* out);
+  void AttitudeMoment(const Eigen::Matrix3d& R_NB, const Eigen::Vector3d& w_B_radps,
+                      Se3Output* out) const;
+
   Se3Config config_;
   double m_ = 1.0;
   double g_ = 9.81;
