@@ -3,6 +3,7 @@
 # (Section 2.3). No clock, no file: the runner (src/runner) times the flights and writes them.
 add_library(arclmi_scenario STATIC
   flight.cpp
+  plant_truth.cpp
   missions.cpp
   comparison.cpp
   manipulator.cpp)

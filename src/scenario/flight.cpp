@@ -9,6 +9,7 @@
 
 #include "arclmi/controllers/registry.hpp"
 #include "arclmi/guidance/planned_path.hpp"
+#include "arclmi/scenario/plant_truth.hpp"
 #include "arclmi/sim/multi_rate_loop.hpp"
 #include "arclmi/sim/plant_step.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
@@ -61,27 +62,6 @@ controllers::Measurement Measure(double t_s, const estimation::NavigationOutput&
   m.omega_radps = s.omega_radps;
   m.specific_force_B_mps2 = nav.f_B_mps2;
   return m;
-}
-
-// The plant's motion at t_s without its specific force: what the estimation errors are
-// measured against.
-sensors::TruthSample TruthMotion(double t_s, const vehicle::QuadrotorState& s) {
-  sensors::TruthSample truth;
-  truth.t_s = t_s;
-  truth.p_N_m = s.p_N;
-  truth.v_N_mps = s.v_N;
-  truth.q_NB = s.q_NB.normalized();
-  truth.w_B_radps = s.w_B;
-  return truth;
-}
-
-// What the sensors see of the plant at t_s, in the air v_wind_N.
-sensors::TruthSample Truth(double t_s, const vehicle::QuadrotorState& s,
-                           const Eigen::Vector3d& v_wind_N, const vehicle::QuadrotorParams& params,
-                           const vehicle::QuadrotorDerivedParams& derived) {
-  sensors::TruthSample truth = TruthMotion(t_s, s);
-  truth.f_B_mps2 = vehicle::SpecificForceBody(s, v_wind_N, params, derived);
-  return truth;
 }
 
 bool StateFinite(const vehicle::QuadrotorState& s) {
@@ -639,7 +619,7 @@ struct Flight {
                                const ControlOutput& out) {
     const env::WindSample air = wind.Step(t_s, s.p_N, s.v_N, dt_s);
     last_wind_N = air.v_wind_N;
-    if (nav) nav->Step(Truth(t_s, s, air.v_wind_N, params, derived));
+    if (nav) nav->Step(TruthOf(t_s, s, air.v_wind_N, params, derived));
     return sim::StepPlantRk4(s, t_s, dt_s, {out.omega_cmd_radps, air.v_wind_N}, params, derived);
   }
 

@@ -548,8 +548,9 @@ TEST(CampaignPlan, EveryShippedMissionFliesWithEveryRegisteredController) {
             const YAML::Node part = section[s.first.Scalar()];
             const bool defined = part.IsDefined() && part[k.first.Scalar()].IsDefined();
             EXPECT_EQ(defined, accepted) << s.first.Scalar() << "." << k.first.Scalar();
-            if (accepted && defined)
+            if (accepted && defined) {
               EXPECT_EQ(part[k.first.Scalar()].Scalar(), k.second.Scalar());
+            }
             ++(accepted ? kept : dropped);
           }
         }

@@ -2,4 +2,4 @@
 # convergence, GPS dropout and outliers, delayed fusion; driven by kinematic trajectories and the
 # plant.
 arclmi_add_test(estimation_test SOURCES navigation_filter_test.cpp
-  LIBS arclmi_estimation arclmi_sensors arclmi_vehicle arclmi_sim)
+  LIBS arclmi_estimation arclmi_sensors arclmi_vehicle arclmi_sim arclmi_scenario)

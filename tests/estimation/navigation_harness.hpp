@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "arclmi/estimation/navigation_filter.hpp"
+#include "arclmi/scenario/plant_truth.hpp"
 #include "arclmi/sensors/sensor_models.hpp"
 #include "arclmi/sensors/sensor_specs.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
@@ -173,21 +174,8 @@ struct Harness {
   }
 };
 
-// What the sensors see of a plant state in the air `v_wind_N` (the accelerometer's specific force
-// of the plant's own forces).
-inline sensors::TruthSample TruthOf(double t_s, const vehicle::QuadrotorState& x,
-                                    const Eigen::Vector3d& v_wind_N,
-                                    const vehicle::QuadrotorParams& params,
-                                    const vehicle::QuadrotorDerivedParams& derived) {
-  sensors::TruthSample truth;
-  truth.t_s = t_s;
-  truth.p_N_m = x.p_N;
-  truth.v_N_mps = x.v_N;
-  truth.q_NB = x.q_NB;
-  truth.w_B_radps = x.w_B;
-  truth.f_B_mps2 = vehicle::SpecificForceBody(x, v_wind_N, params, derived);
-  return truth;
-}
+// What the sensors see of a plant state in the air `v_wind_N`: the flights' own sampling.
+using scenario::TruthOf;
 
 /// Normalised estimation error squared e^T P^-1 e.
 inline double Nees(const ErrorVector& e, const ErrorCovariance& P) {

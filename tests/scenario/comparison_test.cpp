@@ -121,7 +121,9 @@ TEST(ComparisonFlights, EachControllerGetsTheDesignValuesItsSchemaAccepts) {
       const std::size_t dot = path.find('.');
       const bool accepted = controllers::Accepts(e, path.substr(0, dot), path.substr(dot + 1));
       EXPECT_EQ(f.design_values.count(path), accepted ? 1u : 0u) << f.controller << " " << path;
-      if (accepted) EXPECT_EQ(f.design_values.at(path), value);
+      if (accepted) {
+        EXPECT_EQ(f.design_values.at(path), value);
+      }
       some_dropped = some_dropped || !accepted;
     }
     for (const auto& [path, value] : f.design_values) EXPECT_EQ(base.design_values.count(path), 1u);
