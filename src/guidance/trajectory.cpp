@@ -16,6 +16,21 @@ void RequireFinite(double value, const char* name, const char* unit) {
   }
 }
 
+/// The inputs of OptimalTrajectoryParameter(): finite, and 0 < a_min <= a_max.
+void RequireParameterInputs(double move_m, double x_dot_i_mps, double x_ddot_i_mps2,
+                            double a_min_per_s, double a_max_per_s) {
+  RequireFinite(move_m, "move x_f - x_i", "m");
+  RequireFinite(x_dot_i_mps, "x_dot_i", "m/s");
+  RequireFinite(x_ddot_i_mps2, "x_ddot_i", "m/s^2");
+  if (!std::isfinite(a_min_per_s) || !std::isfinite(a_max_per_s) || a_min_per_s <= 0.0 ||
+      a_max_per_s < a_min_per_s) {
+    std::ostringstream msg;
+    msg << "trajectory parameter range [a_min, a_max] = [" << a_min_per_s << ", " << a_max_per_s
+        << "] 1/s: need 0 < a_min <= a_max (errata 21)";
+    throw std::invalid_argument(msg.str());
+  }
+}
+
 }  // namespace
 
 AxisTrajectory::AxisTrajectory(double x_i, double x_dot_i, double x_f, double a_per_s)
@@ -45,16 +60,7 @@ double InitialDesiredAcceleration(double move_m, double x_dot_i_mps, double a_pe
 
 ParameterResult OptimalTrajectoryParameter(double move_m, double x_dot_i_mps, double x_ddot_i_mps2,
                                            double a_min_per_s, double a_max_per_s) {
-  RequireFinite(move_m, "move x_f - x_i", "m");
-  RequireFinite(x_dot_i_mps, "x_dot_i", "m/s");
-  RequireFinite(x_ddot_i_mps2, "x_ddot_i", "m/s^2");
-  if (!std::isfinite(a_min_per_s) || !std::isfinite(a_max_per_s) || a_min_per_s <= 0.0 ||
-      a_max_per_s < a_min_per_s) {
-    std::ostringstream msg;
-    msg << "trajectory parameter range [a_min, a_max] = [" << a_min_per_s << ", " << a_max_per_s
-        << "] 1/s: need 0 < a_min <= a_max (errata 21)";
-    throw std::invalid_argument(msg.str());
-  }
+  RequireParameterInputs(move_m, x_dot_i_mps, x_ddot_i_mps2, a_min_per_s, a_max_per_s);
   const double d = move_m;
   const double v = x_dot_i_mps;
   const double acc = x_ddot_i_mps2;

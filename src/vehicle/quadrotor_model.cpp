@@ -27,6 +27,32 @@ Vector3d NonGravitationalAccelerationNed(const Matrix3d& R_NB, double thrust_new
   return (R_NB.col(2) * (-thrust_newton) + f_drag_N) / p.mass_kg;
 }
 
+// Rotation (3.8): J w_dot = tau - w x J w, with the rotors' torques and the gyroscopic moment
+// I_r Omega_r (w x e3) = I_r Omega_r [q, -p, 0] (errata 10).
+Vector3d BodyAngularAcceleration(const Vector3d& w_B, const Vector4d& wrench, const Vector4d& omega,
+                                 const Vector4d& omega_dot, const QuadrotorParams& p,
+                                 const QuadrotorDerivedParams& derived) {
+  const double omega_r = RelativeRotorSpeed(omega);
+  Vector3d tau_B = wrench.tail<3>();
+  tau_B += p.i_r_kgm2 * omega_r * Vector3d(w_B.y(), -w_B.x(), 0.0);
+  if (p.rotor_reaction_torque) {
+    // The rotors' momentum along z_B is -I_r Omega_r; its rate reacts on the body.
+    tau_B.z() += p.i_r_kgm2 * RelativeRotorSpeed(omega_dot);
+  }
+  return derived.inverse_inertia_per_kgm2 * (tau_B - w_B.cross(derived.inertia_kgm2 * w_B));
+}
+
+// Attitude kinematics q_dot = 1/2 q (x) (0, w_B) for q = (w, x, y, z); norm-preserving in exact
+// arithmetic.
+Vector4d QuaternionRate(const Vector4d& q, const Vector3d& w_B) {
+  const double qw = q(0), qx = q(1), qy = q(2), qz = q(3);
+  const double wx = w_B.x();
+  const double wy = w_B.y();
+  const double wz = w_B.z();
+  return Vector4d(0.5 * (-qx * wx - qy * wy - qz * wz), 0.5 * (qw * wx + qy * wz - qz * wy),
+                  0.5 * (qw * wy + qz * wx - qx * wz), 0.5 * (qw * wz + qx * wy - qy * wx));
+}
+
 }  // namespace
 
 Vector3d SpecificForceBody(const QuadrotorState& s, const Vector3d& v_wind_N,
@@ -161,29 +187,11 @@ QuadrotorStateVector QuadrotorDerivativeClampedCommand(const QuadrotorStateVecto
   const Vector3d a_N = Vector3d(0.0, 0.0, p.g_mps2) +
                        NonGravitationalAccelerationNed(R_NB, thrust_newton, v_N, v_wind_N, p);
 
-  // Rotation (3.8): gyroscopic moment I_r Omega_r (w x e3) = I_r Omega_r [q, -p, 0] (errata 10).
-  const double omega_r = RelativeRotorSpeed(omega);
-  Vector3d tau_B = wrench.tail<3>();
-  tau_B += p.i_r_kgm2 * omega_r * Vector3d(w_B.y(), -w_B.x(), 0.0);
-  if (p.rotor_reaction_torque) {
-    // The rotors' momentum along z_B is -I_r Omega_r; its rate reacts on the body.
-    tau_B.z() += p.i_r_kgm2 * RelativeRotorSpeed(omega_dot);
-  }
-  const Vector3d w_dot =
-      derived.inverse_inertia_per_kgm2 * (tau_B - w_B.cross(derived.inertia_kgm2 * w_B));
-
-  // Attitude kinematics q_dot = 1/2 q (x) (0, w_B); norm-preserving in exact arithmetic.
-  const double wx = w_B.x();
-  const double wy = w_B.y();
-  const double wz = w_B.z();
   QuadrotorStateVector dx;
   dx.segment<3>(si::kPosition) = v_N;
   dx.segment<3>(si::kVelocity) = a_N;
-  dx(si::kQuaternion + 0) = 0.5 * (-qx * wx - qy * wy - qz * wz);
-  dx(si::kQuaternion + 1) = 0.5 * (qw * wx + qy * wz - qz * wy);
-  dx(si::kQuaternion + 2) = 0.5 * (qw * wy + qz * wx - qx * wz);
-  dx(si::kQuaternion + 3) = 0.5 * (qw * wz + qx * wy - qy * wx);
-  dx.segment<3>(si::kBodyRate) = w_dot;
+  dx.segment<4>(si::kQuaternion) = QuaternionRate(x.segment<4>(si::kQuaternion), w_B);
+  dx.segment<3>(si::kBodyRate) = BodyAngularAcceleration(w_B, wrench, omega, omega_dot, p, derived);
   dx.segment<4>(si::kRotorSpeed) = omega_dot;
   return dx;
 }
