@@ -36,6 +36,16 @@ find_library(MATIO_LIBRARY matio REQUIRED)
 add_library(matio::matio UNKNOWN IMPORTED)
 set_target_properties(matio::matio PROPERTIES IMPORTED_LOCATION "${MATIO_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${MATIO_INCLUDE_DIR}")
+# The report opens matio at run time, when a MAT file is written (src/report/mat_file.cpp): its
+# headers and the soname of the library found (libmatio.so.11.0.1 -> libmatio.so.11).
+add_library(matio::headers INTERFACE IMPORTED)
+set_target_properties(matio::headers PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${MATIO_INCLUDE_DIR}")
+file(REAL_PATH "${MATIO_LIBRARY}" MATIO_REAL_LIBRARY)
+get_filename_component(MATIO_REAL_NAME "${MATIO_REAL_LIBRARY}" NAME)
+string(REGEX MATCH "^lib[^.]+\\.so\\.[0-9]+" MATIO_SONAME "${MATIO_REAL_NAME}")
+if(NOT MATIO_SONAME)
+  message(FATAL_ERROR "matio: no soname (lib*.so.N) in ${MATIO_REAL_LIBRARY}")
+endif()
 
 add_subdirectory(src)
 add_subdirectory(apps/arclmi)

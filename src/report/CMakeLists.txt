@@ -14,7 +14,9 @@ add_library(arclmi_report
   html_report.cpp
   campaign_report.cpp)
 target_include_directories(arclmi_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(arclmi_report PUBLIC nlohmann_json::nlohmann_json PRIVATE matio::matio arclmi_warnings)
+target_link_libraries(arclmi_report PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE matio::headers ${CMAKE_DL_LIBS} arclmi_warnings)
+target_compile_definitions(arclmi_report PRIVATE ARCLMI_MATIO_SONAME="${MATIO_SONAME}")
 # report.html inlines Plotly: embed the npm packages' partial bundles into the library
 # (cmake/EmbedFile.cmake): gl3d (scatter, scatter3d, mesh3d) for a run's report, cartesian
 # (scatter, heatmap) for a campaign's.
