@@ -96,6 +96,7 @@ inline std::optional<std::string> NonFinite(const scenario::FlightConfig& c) {
   f("wind.constant.speed_mps", w.constant.speed_mps);
   f("wind.constant.from_deg", w.constant.from_deg);
   f("wind.airspeed_floor_mps", w.airspeed_floor_mps);
+  f("wind.turbulence.sample_period_s", w.turbulence_sample_period_s);
   if (w.turbulence) {
     const env::DrydenOptions& d = *w.turbulence;
     for (double v : {d.w20_mps, d.from_deg, d.l_high_m, d.wingspan_m, d.noise_sample_time_s,

@@ -35,9 +35,13 @@ ExceedanceProbability ParsePoe(const YamlView& v) {
   return ExceedanceProbability::k1e6;
 }
 
+// [s] the sample period's range: 0 (every step) up to the Simulink block's own noise sample time.
+constexpr double kMaxTurbulenceSamplePeriodS = 0.1;
+
 std::optional<DrydenOptions> ParseTurbulence(const YamlView& t, double default_from_deg) {
   t.CheckKeys({"model", "spec", "w20_mps", "seed", "mode", "from_deg", "poe", "l_high_m",
-               "wingspan_m", "noise_sample_time_s", "stationary_start", "rates", "rate_variant"});
+               "wingspan_m", "noise_sample_time_s", "sample_period_s", "stationary_start",
+               "rates", "rate_variant"});
   if (t.Child("model").AsEnum({"dryden", "none"}) == "none") return std::nullopt;
   DrydenOptions o;
   if (const auto spec = t.OptionalChild("spec")) {
@@ -137,6 +141,9 @@ env::WindFieldOptions ParseWindSection(const YamlView& wind) {
   if (const auto c = wind.OptionalChild("constant")) o.constant = ParseConstant(*c);
   if (const auto t = wind.OptionalChild("turbulence")) {
     o.turbulence = ParseTurbulence(*t, o.constant.from_deg);
+    o.turbulence_sample_period_s =
+        t->Double("sample_period_s", o.turbulence_sample_period_s,
+                  {0.0, kMaxTurbulenceSamplePeriodS, false, false, "s"});
   }
   if (const auto gusts = wind.OptionalChild("gusts")) {
     for (const YamlView& g : gusts->Elements()) ParseGust(g, o);

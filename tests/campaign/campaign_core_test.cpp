@@ -273,6 +273,20 @@ TEST(CampaignPlan, MissionTreeReadsBackAsTheSameFlight) {
   EXPECT_EQ(ja, jb);
 }
 
+// The turbulence's sample period is a key path like any other mission-file key, validated by the
+// mission-file parser.
+TEST(CampaignPlan, TheTurbulenceSamplePeriodIsAKeyPath) {
+  const std::string head = "campaign:\n  mission: package-delivery\n  seed: 1\n  runs: 1\n"
+                           "  grid:\n    wind.turbulence.model: [dryden]\n";
+  const CampaignPlan plan = Plan(head + "    wind.turbulence.sample_period_s: [0, 0.02]\n");
+  ASSERT_EQ(plan.run_count(), 2u);
+  EXPECT_EQ(plan.Flight(plan.Values(0)).wind.turbulence_sample_period_s, 0.0);
+  EXPECT_EQ(plan.Flight(plan.Values(1)).wind.turbulence_sample_period_s, 0.02);
+  const std::string e = ErrorOf(head + "    wind.turbulence.sample_period_s: [0.5]\n");
+  EXPECT_NE(e.find("wind.turbulence.sample_period_s"), std::string::npos) << e;
+  EXPECT_NE(e.find("[s]"), std::string::npos) << e;
+}
+
 // controller.model.* key paths (the controller's own model, docs/missions.md): without a model
 // they give keys over the flown vehicle; a named model is expanded first; each is validated
 // by the mission-file parser and located in the campaign file.

@@ -7,3 +7,4 @@ arclmi_add_test(test_env_statistics SOURCES test_dryden_statistics.cpp LIBS arcl
 arclmi_add_test(test_env_wind_file SOURCES test_wind_file.cpp LIBS arclmi_config arclmi_env)
 arclmi_add_test(test_env_wind_cli SOURCES test_wind_cli.cpp LIBS arclmi_report nlohmann_json::nlohmann_json)
 add_dependencies(test_env_wind_cli arclmi)
+arclmi_add_test(test_env_wind_field_sampling SOURCES test_wind_field_sampling.cpp LIBS arclmi_env)

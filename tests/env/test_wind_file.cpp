@@ -82,6 +82,12 @@ wind:
   EXPECT_EQ(o.distance_gusts[1].length_m, Eigen::Vector3d(10, 20, 30));
   EXPECT_EQ(o.distance_gusts[1].end_s, 9.0);
   EXPECT_EQ(o.airspeed_floor_mps, 0.5);
+  EXPECT_EQ(Parse("wind:\n  turbulence: {model: dryden, sample_period_s: 0.02}\n")
+                .turbulence_sample_period_s,
+            0.02);
+  EXPECT_EQ(Parse("wind:\n  turbulence: {model: dryden, sample_period_s: 0}\n")
+                .turbulence_sample_period_s,
+            0.0);
   EXPECT_FALSE(Parse("wind:\n  turbulence: {model: none}\n").turbulence.has_value());
 }
 
@@ -111,6 +117,14 @@ TEST(WindFile, ErrorsNameTheFieldTheRangeAndThePlace) {
             std::string::npos);
   EXPECT_NE(ErrorOf("wind:\n  turbulence: {model: dryden, noise_sample_time_s: 0.1}\n").find("zoh"),
             std::string::npos);
+  for (const char* bad : {"0.2", "-0.01"}) {
+    const std::string period = ErrorOf(
+        std::string("wind:\n  turbulence: {model: dryden, sample_period_s: ") + bad + "}\n");
+    EXPECT_NE(period.find("wind.turbulence.sample_period_s"), std::string::npos) << period;
+    EXPECT_NE(period.find(bad), std::string::npos) << period;
+    EXPECT_NE(period.find("0.1"), std::string::npos) << period;
+    EXPECT_NE(period.find("[s]"), std::string::npos) << period;
+  }
   EXPECT_NE(ErrorOf("wind:\n  turbulence: {model: dryden, spec: mil-f-8785}\n")
                 .find("did you mean 'mil-f-8785c'"),
             std::string::npos);

@@ -26,7 +26,7 @@ wind:
   constant: {speed_mps: 2, from_deg: 90}
   turbulence: {model: dryden, spec: mil-hdbk-1797, w20_mps: 3, mode: zoh, seed: 7, poe: 1e-3,
                l_high_m: 533.4, wingspan_m: 0.5, noise_sample_time_s: 0.05, rates: true,
-               rate_variant: "+q+r", from_deg: 10}
+               rate_variant: "+q+r", from_deg: 10, sample_period_s: 0.02}
   gusts:
     - {start_s: 1, end_s: 4, peak_ned_mps: [1, 0, 2], length_m: [10, 20, 30]}
     - {start_s: 2, peak_ned_mps: [0, 1, 0], rise_s: 0.5, fall_s: 0}

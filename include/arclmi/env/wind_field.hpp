@@ -7,8 +7,19 @@
 /// advances the internal state (turbulence filters, gust distances) to t + dt. The plant derivative
 /// sees this air velocity held over the whole step (zero-order hold), like the controller's
 /// commands: call Step once per simulation step, before the integrator step, never inside it.
+///
+/// The turbulence is sampled at its own rate (WindFieldOptions::turbulence_sample_period_s, Ts):
+/// at a sample time t_k the Dryden model (exact at any step) gives its output at t_k and advances
+/// to t_k + Ts with the altitude and airspeed of t_k; a step in between gets the linear
+/// interpolation of the two samples. The samples are exact samples of the continuous process; the
+/// interpolation is the process seen through a triangle filter of width 2 Ts: its power at f is
+/// kept within a factor sinc^2(f Ts) (>= 0.992 up to 5 Hz at Ts = 10 ms), and in the middle of an
+/// interval a first-order channel with corner w [rad/s] has variance (1 + e^{-w Ts}) / 2 of its
+/// own, at least 1 - w Ts / 2 (0.9985 for the low-altitude u at 10 m and 3 m/s). A step as long as
+/// Ts or longer samples at every step, as before (bit for bit).
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -19,6 +30,12 @@
 
 namespace arclmi::env {
 
+/// [s] A period at which the Dryden turbulence may be sampled (not yet the default: see
+/// docs/wind.md). Its bandwidth needs far less than the plant's 1 ms: the
+/// filters' corners V / L are below 0.5 Hz for L >= 5 m and V <= 15 m/s (the rate filters', pi V /
+/// (3 b), 2.9 Hz at 10 m/s for b = 0.55 m).
+inline constexpr double kTurbulenceSamplePeriodS = 0.01;
+
 /// Everything that defines the air. Value type, built from a scenario's `wind:` section.
 struct WindFieldOptions {
   ConstantWind constant;                         ///< mean horizontal wind
@@ -27,6 +44,9 @@ struct WindFieldOptions {
   std::vector<DistanceGustSpec> distance_gusts;  ///< gusts shaped over distance flown
   /// [m/s] floor of the airspeed fed to the turbulence and to distance gusts (§1.10), >= 0.
   double airspeed_floor_mps = 1.0;
+  /// [s] the turbulence is sampled every this long (or every step, if the step is longer) and
+  /// linearly interpolated in between; 0: every step. >= 0. See WindField for the error bound.
+  double turbulence_sample_period_s = 0.0;
 };
 
 /// One step's air, with its parts (all in N).
@@ -59,6 +79,15 @@ class WindField {
   Eigen::Vector3d v_constant_N_;
   std::optional<DrydenTurbulence> turbulence_;
   std::vector<DistanceGust> distance_gusts_;
+  /// The turbulence's last two samples: at sample_t_s_ and sample_t_s_ + sample_span_s_.
+  DrydenOutput sample_a_, sample_b_;
+  double sample_t_s_ = 0.0;
+  double sample_span_s_ = 0.0;  ///< 0: no sample yet
+  /// The turbulence at t_s (velocity and rates in N): a new sample pair when t_s reaches the end
+  /// of the current span, then the interpolation.
+  [[nodiscard]] std::pair<Eigen::Vector3d, Eigen::Vector3d> TurbulenceAt(double t_s, double dt_s,
+                                                                          double h_m,
+                                                                          double airspeed_mps);
 };
 
 }  // namespace arclmi::env
