@@ -264,6 +264,7 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
   // Row 1 of M (3.18) applied to omega_max^2 on every rotor.
   ap.max_thrust_newton_ = ap.allocation_.mixing.row(0).sum() * ap.allocation_.omega_max_radps *
                           ap.allocation_.omega_max_radps;
+  ap.sin_max_tilt_ = std::sin(config.max_tilt_rad);
   ap.design_ = DesignChannels(config, nominal_model, ap.coefficients_);
   ap.initial_state_ = InitialState(config, nominal_model, ap.coefficients_, ap.allocation_);
   for (int ch = 0; ch < kChannelCount; ++ch) {
@@ -337,13 +338,13 @@ std::array<double, 3> FilterBandwidths(const CommandFilterConfig& fc) {
 /// kHorizontalMargin of the demand's sine. Beyond that the vehicle keeps its attitude and
 /// altitude and drifts with the wind.
 void LimitHorizontalDemand(double u2, double u4, double vertical_force_newton,
-                           double max_thrust_newton, double max_tilt_rad, Command* cmd) {
+                           double max_thrust_newton, double sin_max_tilt, Command* cmd) {
   const double demand = std::hypot(u2, u4);
   const double cos_min =
       std::clamp(vertical_force_newton / (kThrustReserve * max_thrust_newton), 0.0, 1.0);
   const double sin_for_altitude =
       std::max(std::sqrt(1.0 - cos_min * cos_min), std::min(demand, kHorizontalMargin));
-  const double sin_max = std::min(std::sin(max_tilt_rad), sin_for_altitude);
+  const double sin_max = std::min(sin_max_tilt, sin_for_altitude);
   cmd->horizontal_limit = sin_max;
   cmd->horizontal_limited = demand > sin_max;
   if (cmd->horizontal_limited) {
@@ -371,7 +372,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   EvaluateOuterLoop(&cmd);
   LimitHorizontalDemand(outputs_[kNorth].u, outputs_[kEast].u,
                         cmd.thrust_newton * inputs_[kAltitude].g_u, max_thrust_newton_,
-                        config_.max_tilt_rad, &cmd);
+                        sin_max_tilt_, &cmd);
   const AttitudeReference xd = CommandedAttitude(meas, ref, kin, &cmd);
   EvaluateAttitudeChannels(kin, xd, &cmd);
   if (!MixAndReport(&cmd)) {
@@ -631,9 +632,13 @@ void Autopilot::HoldUndeliveredEstimates(Command* cmd) {
 // kLimitedShareTimeConstantS): near 1 when a wind beyond the tilt authority holds the vehicle
 // at its limits.
 void Autopilot::TrackLimitedShare(double dt_s, Command* cmd) {
-  const double a = 1.0 - std::exp(-dt_s / kLimitedShareTimeConstantS);
+  if (dt_s != state_.limited_share_dt_s) {  // constant in a mission: one exp per change
+    state_.limited_share_dt_s = dt_s;
+    state_.limited_share_gain = 1.0 - std::exp(-dt_s / kLimitedShareTimeConstantS);
+  }
   state_.horizontal_limited_share +=
-      a * ((cmd->horizontal_limited ? 1.0 : 0.0) - state_.horizontal_limited_share);
+      state_.limited_share_gain *
+      ((cmd->horizontal_limited ? 1.0 : 0.0) - state_.horizontal_limited_share);
   cmd->horizontal_limited_share = state_.horizontal_limited_share;
 }
 

@@ -67,9 +67,9 @@ struct AttitudeChannelConfig {
 
 /// Design values of the ARC-LMI altitude channel, (3.56)-(3.61) with errata 17.
 struct AltitudeChannelConfig {
-  double alpha_per_s = 2.5;     ///< [1/s] LMI decay rate
-  double epsilon = 1.0;         ///< [m^2/s^3] eps of (3.50)
-  double delta_mps2 = 10.0;     ///< [m/s^2] bound on |Delta_h| (a 7 m/s gust's drag ~9.6 m/s^2)
+  double alpha_per_s = 2.5;  ///< [1/s] LMI decay rate
+  double epsilon = 1.0;      ///< [m^2/s^3] eps of (3.50)
+  double delta_mps2 = 10.0;  ///< [m/s^2] bound on |Delta_h| (a 7 m/s gust's drag ~9.6 m/s^2)
   /// [-] the declared mass uncertainty over the controller's model m0: c_m = 1/m lies in
   /// [1 / (mass_max_ratio m0), 1 / (mass_min_ratio m0)]. The defaults are the thesis's
   /// 1.2 .. 2.0 kg over Table 3.1's 1.282 kg, exactly that box for it (the vehicle up to 6.4 %
@@ -82,7 +82,7 @@ struct AltitudeChannelConfig {
   /// defaults: the thesis's 0.05 .. 0.35 1/m over Table 3.1's 0.25 / 1.282 1/m, exactly).
   double c_h_min_ratio = 0.2564;
   double c_h_max_ratio = 1.7948;
-  double gamma_c_h = 20.0;      ///< [-] Gamma of c_h
+  double gamma_c_h = 20.0;  ///< [-] Gamma of c_h
 };
 
 /// Design values of one ARC backstepping position channel (N or E), (3.62)-(3.74), errata 18.
@@ -299,6 +299,8 @@ struct AutopilotState {
   Command last_command;
   bool has_command = false;
   double horizontal_limited_share = 0.0;  ///< [-] Command::horizontal_limited_share
+  double limited_share_dt_s = 0.0;        ///< [s] the step the cached gain below belongs to
+  double limited_share_gain = 0.0;        ///< [-] 1 - exp(-dt / 5 s) of that step
 };
 
 class Autopilot {
@@ -353,7 +355,8 @@ class Autopilot {
   /// Scratch for the channel outputs of one Update() (every field rewritten each step).
   std::array<control::ArcChannelOutput, kChannelCount> outputs_;
   allocation::AllocationModel allocation_;  ///< the mixing of model_ and its rotor limits, once
-  double max_thrust_newton_ = 0.0;  ///< [N] every rotor of allocation_ at omega_max
+  double max_thrust_newton_ = 0.0;          ///< [N] every rotor of allocation_ at omega_max
+  double sin_max_tilt_ = 0.0;               ///< [-] sin(config_.max_tilt_rad), once
 };
 
 }  // namespace arclmi::controllers::arc_lmi
