@@ -2,7 +2,7 @@
 // inlined into the autopilot) and by a run-time-size loop otherwise. Both must give what the
 // straightforward Eigen formulation of (2.23)-(2.35) gives, bit for bit: the closed-loop logs
 // must not change. The oracle below is that formulation (the law as first written, before the
-// fixed-size paths), with Eigen's dot() on ParamVector.
+// fixed-size paths), with Eigen's dot() on ParamVector and the law's Tanh (control/tanh.hpp).
 #include <cmath>
 #include <limits>
 #include <random>
@@ -41,29 +41,28 @@ ArcChannelOutput Oracle(const ArcChannelConfig& config, const ArcChannelState& s
     const double r_raw = (config.theta_u_max - config.theta_u_min) / state.theta_u_hat;
     out.input_gain_ratio = std::min(r_raw, config.max_input_gain_ratio);
     out.input_gain_ratio_capped = r_raw > config.max_input_gain_ratio;
-    out.rho = (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) /
-              (1.0 - out.input_gain_ratio);
+    out.rho =
+        (rho0 + out.input_gain_ratio * std::abs(out.u_m + out.u_s)) / (1.0 - out.input_gain_ratio);
     gain *= state.theta_u_hat;
   } else {
     out.rho = rho0;
   }
-  out.u_r = config.robust_term ? -out.rho * std::tanh(config.kappa * out.rho * out.eta /
-                                                      config.epsilon)
-                               : 0.0;
+  out.u_r =
+      config.robust_term ? -out.rho * Tanh(config.kappa * out.rho * out.eta / config.epsilon) : 0.0;
   out.u_bar = out.u_m + out.u_s + out.u_r;
   out.u = out.u_bar / gain;
   out.valid = std::isfinite(out.u) && std::isfinite(out.rho) && std::isfinite(out.eta) &&
               input.delta >= 0.0 && gain != 0.0;
   if (!config.adaptation || !out.valid) return out;
   for (Eigen::Index i = 0; i < p; ++i) {
-    out.theta_hat_dot(i) = ProjectRate(state.theta_hat(i),
-                                       config.gamma(i) * input.phi_adapt(i) * out.eta,
-                                       config.theta_min(i), config.theta_max(i));
+    out.theta_hat_dot(i) =
+        ProjectRate(state.theta_hat(i), config.gamma(i) * input.phi_adapt(i) * out.eta,
+                    config.theta_min(i), config.theta_max(i));
   }
   if (config.input_gain_uncertain) {
-    out.theta_u_hat_dot = ProjectRate(state.theta_u_hat,
-                                      config.gamma_u * input.g_u * out.u * out.eta,
-                                      config.theta_u_min, config.theta_u_max);
+    out.theta_u_hat_dot =
+        ProjectRate(state.theta_u_hat, config.gamma_u * input.g_u * out.u * out.eta,
+                    config.theta_u_min, config.theta_u_max);
   }
   for (Eigen::Index i = 0; i < p; ++i) {
     if (!std::isfinite(out.theta_hat_dot(i))) out.valid = false;
@@ -152,8 +151,8 @@ TEST(EvaluateArcChannelFixedSizes, AgreeBitForBitWithTheEigenFormulation) {
                                       c.theta_min(i), c.theta_max(i));
         }
         if (c.input_gain_uncertain) {
-          b.theta_u_hat = std::clamp(b.theta_u_hat + 1e-3 * expected.theta_u_hat_dot,
-                                     c.theta_u_min, c.theta_u_max);
+          b.theta_u_hat = std::clamp(b.theta_u_hat + 1e-3 * expected.theta_u_hat_dot, c.theta_u_min,
+                                     c.theta_u_max);
         }
       }
       for (int i = 0; i < p; ++i) EXPECT_EQ(a.theta_hat(i), b.theta_hat(i)) << what;

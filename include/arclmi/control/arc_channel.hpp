@@ -34,6 +34,8 @@
 
 #include <Eigen/Core>
 
+#include "arclmi/control/tanh.hpp"
+
 namespace arclmi::control {
 
 /// kappa of (2.32): the smallest 4-digit value with max_y y (1 - tanh y) <= kappa.
@@ -159,8 +161,9 @@ void AdvanceEstimatesInPlace(const ArcChannelConfig& config, const ArcChannelOut
 /// u_r = -rho tanh(kappa rho eta / eps) (2.32).
 [[nodiscard]] inline double SmoothedRobustTerm(double rho, double eta, double epsilon,
                                                double kappa = kKappa) {
-  // (2.32): S(rho sgn eta) = rho tanh(kappa rho eta / eps); u_r = -S (2.28).
-  return -rho * std::tanh(kappa * rho * eta / epsilon);
+  // (2.32): S(rho sgn eta) = rho tanh(kappa rho eta / eps); u_r = -S (2.28). Tanh: within
+  // 1e-15 of std::tanh with (2.33) kept (control/tanh.hpp).
+  return -rho * Tanh(kappa * rho * eta / epsilon);
 }
 
 /// The estimate error of parameter i that rho covers: robust_cover(i) when given, else the
