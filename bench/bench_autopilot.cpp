@@ -16,7 +16,8 @@ using arclmi::controllers::arc_lmi::ControllerType;
 void BM_AutopilotUpdate(benchmark::State& state) {
   const auto type = static_cast<ControllerType>(state.range(0));
   const arclmi::vehicle::QuadrotorParams model = arclmi::vehicle::IrisTable31();
-  Autopilot ap = Autopilot::Build(arclmi::controllers::arc_lmi::DefaultAutopilotConfig(type), model);
+  Autopilot ap =
+      Autopilot::Build(arclmi::controllers::arc_lmi::DefaultAutopilotConfig(type), model);
   arclmi::controllers::arc_lmi::Measurement m;
   m.p_N_m = {0.0, 0.0, -10.0};
   m.omega_radps = arclmi::vehicle::HoverRotorSpeeds(model);
@@ -31,7 +32,7 @@ void BM_AutopilotUpdate(benchmark::State& state) {
     m.v_N_mps = {0.2 * s, 0.1 * c, -0.05 * s};
     m.euler_rad = {0.02 * s, -0.03 * c, 0.1 * s};
     m.w_B_radps = {0.1 * c, 0.05 * s, -0.02 * c};
-    const auto cmd = ap.Update(m, r, kDt);
+    const auto& cmd = ap.Update(m, r, kDt);  // written in place (Autopilot::last_output())
     benchmark::DoNotOptimize(cmd.omega_cmd_radps.data());
   }
   state.SetLabel(arclmi::controllers::arc_lmi::ToString(type));

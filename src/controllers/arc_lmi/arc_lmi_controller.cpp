@@ -100,8 +100,7 @@ std::vector<Binding> MakeBindings() {
       {{"gamma_c1", "", "adaptation gain Gamma of c1 = 1/m", kNonNegative}, &P::gamma_c1},
       {{"c2_min_ratio", "", "lower bound of c2 = k_s / m over the model's", kNonNegative},
        &P::c2_min_ratio},
-      {{"c2_max_ratio", "", "upper bound of c2 over the model's", kNonNegative},
-       &P::c2_max_ratio},
+      {{"c2_max_ratio", "", "upper bound of c2 over the model's", kNonNegative}, &P::c2_max_ratio},
       {{"gamma_c2", "", "adaptation gain Gamma of c2 (without the wind estimate)", kNonNegative},
        &P::gamma_c2},
       {{"wind_max_mps", "m/s",
@@ -109,10 +108,8 @@ std::vector<Binding> MakeBindings() {
         "adapted)",
         kNonNegative},
        &P::wind_max_mps},
-      {{"gamma_wind", "", "adaptation gain Gamma of the wind estimate", kPositive},
-       &P::gamma_wind},
-      {{"wind_error_cover_mps", "m/s", "wind-estimate error the robust term covers",
-        kNonNegative},
+      {{"gamma_wind", "", "adaptation gain Gamma of the wind estimate", kPositive}, &P::gamma_wind},
+      {{"wind_error_cover_mps", "m/s", "wind-estimate error the robust term covers", kNonNegative},
        &P::wind_error_cover_mps},
       {{"wind_sensitivity_floor_mps", "m/s", "floor on the air speed in the wind's regressor",
         kPositive},
@@ -280,7 +277,6 @@ ArcLmiController::ArcLmiController(const AutopilotConfig& config,
     : FlightController(period_s),
       autopilot_(Autopilot::Build(config, model)),
       design_(SummarizeDesign(autopilot_.design())),
-      last_(autopilot_.state().last_command),
       bound_check_(autopilot_.design()) {
   const bool adapts = SwitchesFor(config.type).adaptation;
   design_.details["told"] = {
@@ -295,20 +291,19 @@ ArcLmiController::ArcLmiController(const AutopilotConfig& config,
 
 controllers::Command ArcLmiController::Update(const Measurement& measurement,
                                               const Reference& reference) {
-  last_ = autopilot_.Update(measurement, reference, period_s());
-  if (last_.valid) bound_check_.Observe(measurement.t_s, last_.channels);
+  const arc_lmi::Command& out = autopilot_.Update(measurement, reference, period_s());
+  if (out.valid) bound_check_.Observe(measurement.t_s, out.channels);
   controllers::Command c;
-  c.thrust_newton = last_.thrust_newton;
-  c.torque_B_Nm = last_.torque_B_Nm;
-  c.allocation = last_.allocation;
-  c.euler_cmd_rad = last_.euler_cmd_rad;
-  c.valid = last_.valid;
+  c.thrust_newton = out.thrust_newton;
+  c.torque_B_Nm = out.torque_B_Nm;
+  c.allocation = out.allocation;
+  c.euler_cmd_rad = out.euler_cmd_rad;
+  c.valid = out.valid;
   return c;
 }
 
 void ArcLmiController::Reset() {
   autopilot_.Reset();
-  last_ = autopilot_.state().last_command;
   bound_check_.Reset();
 }
 
@@ -334,9 +329,10 @@ void ArcLmiController::Telemetry(std::span<double> values) const {
                                 " values for " + std::to_string(ArcTelemetryColumns().size()) +
                                 " columns");
   }
-  values[0] = last_.mass_estimate_kg;
-  values[1] = last_.horizontal_limited ? 1.0 : 0.0;
-  values[2] = last_.horizontal_limited_share;
+  const arc_lmi::Command& last = autopilot_.last_output();
+  values[0] = last.mass_estimate_kg;
+  values[1] = last.horizontal_limited ? 1.0 : 0.0;
+  values[2] = last.horizontal_limited_share;
 }
 
 std::vector<ControllerEntry> RegistryEntries() {

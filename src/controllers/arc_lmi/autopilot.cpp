@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -217,10 +218,9 @@ DesignReport DesignChannels(const AutopilotConfig& config, const vehicle::Quadro
 }
 
 /// The state before the first step: the estimates at the model's values (Table 3.1, no
-/// package: errata 23) and the model's hover trim as the fallback command.
+/// package: errata 23).
 AutopilotState InitialState(const AutopilotConfig& config, const vehicle::QuadrotorParams& model,
-                            const ChannelCoefficients& c,
-                            const allocation::AllocationModel& allocation) {
+                            const ChannelCoefficients& c) {
   const double m = model.mass_kg;
   AutopilotState st;
   st.estimates[kRoll].theta_hat = c.roll.head<3>();
@@ -237,7 +237,14 @@ AutopilotState InitialState(const AutopilotConfig& config, const vehicle::Quadro
     st.estimates[ch].theta_hat = Vec({wind ? 0.0 : model.k_s_kg_per_m / m});
     st.estimates[ch].theta_u_hat = 1.0 / m;
   }
-  Command& h = st.last_command;
+  return st;
+}
+
+/// The fallback command before the first valid step: the model's hover trim, valid false.
+Command HoverTrim(const vehicle::QuadrotorParams& model,
+                  const allocation::AllocationModel& allocation) {
+  const double m = model.mass_kg;
+  Command h;
   const allocation::Allocation rc =
       allocation::Allocate(m * model.g_mps2, Eigen::Vector3d::Zero(), allocation);
   h.allocation = rc;
@@ -247,7 +254,7 @@ AutopilotState InitialState(const AutopilotConfig& config, const vehicle::Quadro
   h.rotor_saturated = rc.rotor_saturated;
   h.any_rotor_saturated = rc.AnySaturated();
   h.valid = false;
-  return st;
+  return h;
 }
 
 }  // namespace
@@ -266,17 +273,21 @@ Autopilot Autopilot::Build(const AutopilotConfig& config,
                           ap.allocation_.omega_max_radps;
   ap.sin_max_tilt_ = std::sin(config.max_tilt_rad);
   ap.design_ = DesignChannels(config, nominal_model, ap.coefficients_);
-  ap.initial_state_ = InitialState(config, nominal_model, ap.coefficients_, ap.allocation_);
+  ap.initial_state_ = InitialState(config, nominal_model, ap.coefficients_);
   for (int ch = 0; ch < kChannelCount; ++ch) {
     const Eigen::Index p = ap.initial_state_.estimates[ch].theta_hat.size();
     ap.inputs_[ch].phi_model = control::ParamVector::Zero(p);
     ap.inputs_[ch].phi_adapt = control::ParamVector::Zero(p);
   }
-  ap.state_ = ap.initial_state_;
+  ap.Reset();
   return ap;
 }
 
-void Autopilot::Reset() { state_ = initial_state_; }
+void Autopilot::Reset() {
+  state_ = initial_state_;
+  slots_[0] = slots_[1] = HoverTrim(model_, allocation_);
+  valid_slot_ = output_slot_ = 0;
+}
 
 /// The measured attitude as the channels use it: Euler angles and rates, body rates, the
 /// relative rotor speed, and the trigonometry the laws share.
@@ -339,7 +350,7 @@ std::array<double, 3> FilterBandwidths(const CommandFilterConfig& fc) {
 /// altitude and drifts with the wind.
 void LimitHorizontalDemand(double u2, double u4, double vertical_force_newton,
                            double max_thrust_newton, double sin_max_tilt, Command* cmd) {
-  const double demand = std::hypot(u2, u4);
+  const double demand = std::sqrt(u2 * u2 + u4 * u4);  // |u| <= a few: no overflow to guard
   const double cos_min =
       std::clamp(vertical_force_newton / (kThrustReserve * max_thrust_newton), 0.0, 1.0);
   const double sin_for_altitude =
@@ -358,14 +369,19 @@ void LimitHorizontalDemand(double u2, double u4, double vertical_force_newton,
 
 }  // namespace
 
-Command Autopilot::Update(const Measurement& meas, const Reference& ref, double dt_s) {
-  // One Command object on every path, so it is built in the caller's (named return value).
-  Command cmd;
+const Command& Autopilot::Update(const Measurement& meas, const Reference& ref, double dt_s) {
+  // The step is written into the slot that does not hold the last valid command.
+  output_slot_ = 1 - valid_slot_;
+  Command& cmd = slots_[output_slot_];
+  const Command& last_valid = slots_[valid_slot_];
   if (!design_.ok || !InputsFinite(meas, ref, dt_s)) {
-    cmd = state_.last_command;
+    cmd = last_valid;
     cmd.valid = false;
     return cmd;
   }
+  // Every field back to its default in place (default-initialisation: one pass, no temporary).
+  cmd.~Command();
+  ::new (&cmd) Command;
   const AttitudeKinematics kin = MeasuredKinematics(meas);
   SetAltitudeInput(meas, ref, kin);
   SetPositionInputs(meas, ref);
@@ -377,7 +393,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   EvaluateAttitudeChannels(kin, xd, &cmd);
   if (!MixAndReport(&cmd)) {
     const std::array<ChannelTelemetry, kChannelCount> channels = cmd.channels;
-    cmd = state_.last_command;
+    cmd = last_valid;
     cmd.valid = false;
     cmd.channels = channels;
     return cmd;
@@ -386,7 +402,7 @@ Command Autopilot::Update(const Measurement& meas, const Reference& ref, double 
   TrackLimitedShare(dt_s, &cmd);
   Advance(cmd, dt_s);
   cmd.valid = true;
-  state_.last_command = cmd;
+  valid_slot_ = output_slot_;
   state_.has_command = true;
   return cmd;
 }
@@ -402,8 +418,10 @@ Autopilot::AttitudeKinematics Autopilot::MeasuredKinematics(const Measurement& m
   k.omega_r = vehicle::RelativeRotorSpeed(meas.omega_radps);  // errata 10
   // Euler rates (B.2): z2 of the attitude channels is the Euler-rate error, so z1_dot = z2 exactly
   // and the p_dot vs phi_ddot residual sits in Delta (errata 16).
-  const double sf = std::sin(k.phi), cf = std::cos(k.phi), ct = std::cos(k.theta);
-  const double tt = std::tan(k.theta);
+  // One sincos per angle; tan(theta) = sin / cos (within an ulp of std::tan).
+  const double sf = std::sin(k.phi), cf = std::cos(k.phi);
+  const double st = std::sin(k.theta), ct = std::cos(k.theta);
+  const double tt = st / ct;
   k.cos_phi = cf;
   k.cos_theta = ct;
   k.phi_dot = k.p + (k.q * sf + k.r * cf) * tt;

@@ -224,12 +224,15 @@ AngleCommand InvertAngleCommandsWithHeading(double u2, double u4, double cos_psi
   const double s_phi_c = std::clamp(s_phi, -1.0, 1.0);
   double phi = std::asin(s_phi_c);
   bool sat = s_phi_c != s_phi;
+  // cos(phi_d) >= 0 on |phi_d| <= pi/2: from its sine, without a cos call, unless clipped.
+  double cos_phi = std::sqrt((1.0 - s_phi_c) * (1.0 + s_phi_c));
   if (std::abs(phi) > max_tilt_rad) {
     phi = std::copysign(max_tilt_rad, phi);
+    cos_phi = std::cos(phi);
     sat = true;
   }
   // (3.78) corrected (errata 19): sin(theta) cos(phi_d) = c psi u2 + s psi u4, phi_d saturated.
-  const double s_theta = (cp * u2 + sp * u4) / std::cos(phi);
+  const double s_theta = (cp * u2 + sp * u4) / cos_phi;
   const double s_theta_c = std::clamp(s_theta, -1.0, 1.0);
   double theta = std::asin(s_theta_c);
   sat = sat || s_theta_c != s_theta;

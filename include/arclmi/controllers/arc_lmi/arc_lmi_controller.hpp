@@ -90,12 +90,11 @@ class ArcLmiController final : public FlightController {
   [[nodiscard]] const Autopilot& autopilot() const { return autopilot_; }
   [[nodiscard]] const CertifiedBoundCheck& bound_check() const { return bound_check_; }
   /// The cascade's own output of the last Update() (the hover fallback before the first).
-  [[nodiscard]] const arc_lmi::Command& last_command() const { return last_; }
+  [[nodiscard]] const arc_lmi::Command& last_command() const { return autopilot_.last_output(); }
 
  private:
   Autopilot autopilot_;
   DesignSummary design_;
-  arc_lmi::Command last_;
   CertifiedBoundCheck bound_check_;
 };
 

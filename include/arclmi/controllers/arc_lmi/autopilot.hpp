@@ -296,7 +296,6 @@ struct AutopilotState {
   double filter_decay_yaw = 1.0;         ///< exp(-w dt) for psi
   double tau_psi_prev_nm =
       0.0;  ///< [N m] last yaw torque realised (roll's cross-term compensation)
-  Command last_command;
   bool has_command = false;
   double horizontal_limited_share = 0.0;  ///< [-] Command::horizontal_limited_share
   double limited_share_dt_s = 0.0;        ///< [s] the step the cached gain below belongs to
@@ -319,8 +318,16 @@ class Autopilot {
   [[nodiscard]] const AutopilotState& state() const { return state_; }
 
   /// One controller step: measurement + reference -> rotor speed commands; then advances the
-  /// estimates (projection, clamped) and the command filter over dt_s. Never throws.
-  Command Update(const Measurement& measurement, const Reference& reference, double dt_s);
+  /// estimates (projection, clamped) and the command filter over dt_s. Never throws. The
+  /// command is written in place, not copied: the reference is last_output(), valid until the
+  /// next Update() or Reset() (copy it to keep it).
+  const Command& Update(const Measurement& measurement, const Reference& reference, double dt_s);
+
+  /// The command of the last Update() (before the first, and after Reset(): the hover trim
+  /// with valid false).
+  [[nodiscard]] const Command& last_output() const { return slots_[output_slot_]; }
+  /// The last valid command, which an invalid step repeats (the hover trim before any).
+  [[nodiscard]] const Command& last_valid_command() const { return slots_[valid_slot_]; }
 
   /// Estimates back to the nominal model, command filter re-initialised at the next Update().
   void Reset();
@@ -357,6 +364,12 @@ class Autopilot {
   allocation::AllocationModel allocation_;  ///< the mixing of model_ and its rotor limits, once
   double max_thrust_newton_ = 0.0;          ///< [N] every rotor of allocation_ at omega_max
   double sin_max_tilt_ = 0.0;               ///< [-] sin(config_.max_tilt_rad), once
+  /// Two command slots, so that no step copies a command: slots_[valid_slot_] holds the last
+  /// valid command, a step writes the other one, which becomes the valid slot when the step is
+  /// valid; output_slot_ is the one the last Update() returned.
+  std::array<Command, 2> slots_{};
+  int valid_slot_ = 0;
+  int output_slot_ = 0;
 };
 
 }  // namespace arclmi::controllers::arc_lmi
