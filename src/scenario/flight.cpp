@@ -185,6 +185,25 @@ const char* RunStatus(const FlightMetrics& m) {
   return "unknown";
 }
 
+namespace {
+
+// The loop's rates, windows and stop limits.
+void ValidateLoop(const FlightLoopConfig& loop) {
+  if (!std::isfinite(loop.duration_s) || loop.duration_s <= 0.0)
+    Fail("duration_s", loop.duration_s, "(0, inf)", "s");
+  if (!std::isfinite(loop.plant_dt_s) || loop.plant_dt_s <= 0.0 || loop.plant_dt_s > 0.01)
+    Fail("plant_dt_s", loop.plant_dt_s, "(0, 0.01]", "s");
+  (void)sim::LoopTiming::FromRates(loop.plant_dt_s, loop.controller_rate_hz);  // throws with its message
+  if (!std::isfinite(loop.log_period_s) || loop.log_period_s <= 0.0)
+    Fail("log_period_s", loop.log_period_s, "(0, inf)", "s");
+  if (!std::isfinite(loop.max_tilt_deg) || loop.max_tilt_deg <= 0.0 || loop.max_tilt_deg > 180.0)
+    Fail("max_tilt_deg", loop.max_tilt_deg, "(0, 180]", "deg");
+  if (!std::isfinite(loop.ground_altitude_m))
+    Fail("ground_altitude_m", loop.ground_altitude_m, "finite", "m");
+}
+
+}  // namespace
+
 void FlightConfig::Validate() const {
   plant.Validate();
   controller_model.Validate();
@@ -193,41 +212,40 @@ void FlightConfig::Validate() const {
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("flight.controller: ") + e.what());
   }
-  if (payload) payload->Validate();
-  if (!std::isfinite(duration_s) || duration_s <= 0.0)
-    Fail("duration_s", duration_s, "(0, inf)", "s");
-  if (!std::isfinite(plant_dt_s) || plant_dt_s <= 0.0 || plant_dt_s > 0.01)
-    Fail("plant_dt_s", plant_dt_s, "(0, 0.01]", "s");
-  (void)sim::LoopTiming::FromRates(plant_dt_s, controller_rate_hz);  // throws with its message
-  if (!std::isfinite(log_period_s) || log_period_s <= 0.0)
-    Fail("log_period_s", log_period_s, "(0, inf)", "s");
-  if (!std::isfinite(max_tilt_deg) || max_tilt_deg <= 0.0 || max_tilt_deg > 180.0)
-    Fail("max_tilt_deg", max_tilt_deg, "(0, 180]", "deg");
-  if (!std::isfinite(ground_altitude_m))
-    Fail("ground_altitude_m", ground_altitude_m, "finite", "m");
-  if (!initial_p_N_m.allFinite() || !initial_v_N_mps.allFinite() || !std::isfinite(initial_psi_rad))
+  ValidateFlight(PlantOf(*this), reference, LoopConfigOf(*this));
+}
+
+void ValidateFlight(const FlightPlant& plant, const ReferenceSource& reference,
+                    const FlightLoopConfig& loop) {
+  plant.params.Validate();
+  if (plant.payload) plant.payload->Validate();
+  ValidateLoop(loop);
+  const Eigen::Vector3d& initial_p_N_m = plant.initial_p_N_m;
+  if (!initial_p_N_m.allFinite() || !plant.initial_v_N_mps.allFinite() ||
+      !std::isfinite(plant.initial_psi_rad))
     throw std::invalid_argument(
         "flight.initial_*: the initial position, velocity and heading must be finite");
-  if (-initial_p_N_m.z() <= ground_altitude_m)
+  if (-initial_p_N_m.z() <= loop.ground_altitude_m)
     Fail("initial altitude", -initial_p_N_m.z(), "> ground_altitude_m", "m");
   if (const auto* plan = std::get_if<WaypointPlan>(&reference)) {
     plan->config.Validate();
     if (plan->waypoints.empty())
       throw std::invalid_argument("flight.waypoints: empty list (need >= 1)");
   }
-  if (gust_window_s && !(gust_window_s->second >= gust_window_s->first))
-    Fail("gust_window_s.end", gust_window_s->second, ">= start", "s");
+  if (loop.gust_window_s && !(loop.gust_window_s->second >= loop.gust_window_s->first))
+    Fail("gust_window_s.end", loop.gust_window_s->second, ">= start", "s");
   try {
-    navigation.sensors.Validate();
-    if (!navigation.Ideal()) {
-      (void)estimation::FilterConfigForFlight(navigation, plant.g_mps2, initial_p_N_m,
-                                              initial_v_N_mps);
-      estimation::RequireSensorsWithinPlantRate(navigation.sensors, plant_dt_s);
+    loop.navigation.sensors.Validate();
+    if (!loop.navigation.Ideal()) {
+      (void)estimation::FilterConfigForFlight(loop.navigation, plant.params.g_mps2, initial_p_N_m,
+                                              plant.initial_v_N_mps);
+      estimation::RequireSensorsWithinPlantRate(loop.navigation.sensors, loop.plant_dt_s);
     }
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("flight.") + e.what());
   }
 }
+
 
 // The plant's columns are the truth, with sensors too (phi_rad, theta_rad, psi_rad: the ZYX Euler
 // angles of B in N); the estimate the controller flew on is in EstimationLogColumns' *_est_*.
@@ -307,6 +325,18 @@ std::unique_ptr<controllers::FlightController> MakeController(const FlightConfig
       .make(model, config.design_values, period_s);
 }
 
+FlightPlant PlantOf(const FlightConfig& config) {
+  return {config.plant, config.payload, config.initial_p_N_m, config.initial_v_N_mps,
+          config.initial_psi_rad};
+}
+
+FlightLoopConfig LoopConfigOf(const FlightConfig& config) {
+  return {config.duration_s,        config.plant_dt_s,        config.controller_rate_hz,
+          config.log_period_s,      config.max_tilt_deg,      config.ground_altitude_m,
+          config.gust_window_s,     config.late_window_start_s, config.buildings,
+          config.navigation};
+}
+
 FlightResult FlyMission(const FlightConfig& config, const FlightMonitor& monitor) {
   config.Validate();
   const std::unique_ptr<controllers::FlightController> controller = MakeController(config);
@@ -318,23 +348,26 @@ namespace {
 // One flight on sim::RunZeroOrderHoldLoop: what the loop carries between its calls (the plant's
 // parameters, which the payload's release changes, the air, the guidance, the navigation, the
 // running metrics and the log row) and the loop's three steps (Control, Step, Observe).
+// `config` is the loop's (FlightLoopConfig), `plant` the vehicle and its start.
 struct Flight {
-  Flight(const FlightConfig& c, controllers::FlightController& controller,
-         const FlightMonitor& flight_monitor, FlightResult& flight_result)
-      : config(c),
+  Flight(const FlightPlant& flight_plant, env::WindField&& air, const ReferenceSource& ref_source,
+         controllers::FlightController& controller, const FlightLoopConfig& loop,
+         const FlightMonitor& flight_monitor, FlightRecord& flight_result)
+      : config(loop),
+        plant(flight_plant),
+        reference(ref_source),
         ap(controller),
         monitor(flight_monitor),
         result(flight_result),
         m(flight_result.metrics),
-        base(c.plant),
-        params(c.payload ? vehicle::ParamsWithPayload(base, *c.payload) : base),
-        released_params(c.payload ? vehicle::ParamsAfterRelease(base, *c.payload) : base),
-        payload_on_board(c.payload.has_value() && c.payload->mass_kg > 0.0),
+        base(flight_plant.params),
+        params(plant.payload ? vehicle::ParamsWithPayload(base, *plant.payload) : base),
+        released_params(plant.payload ? vehicle::ParamsAfterRelease(base, *plant.payload) : base),
+        payload_on_board(plant.payload.has_value() && plant.payload->mass_kg > 0.0),
         derived(vehicle::DeriveParams(params)),
         omega_max(base.omega_max_radps),
-        wind(c.wind),
-        min_cos_tilt(std::cos(c.max_tilt_deg / kRadToDeg)) {
-    result.config = config;
+        wind(std::move(air)),
+        min_cos_tilt(std::cos(loop.max_tilt_deg / kRadToDeg)) {
     std::vector<std::string> columns = FlightLogColumns();
     if (!config.navigation.Ideal()) {
       for (std::string& col : EstimationLogColumns()) columns.push_back(std::move(col));
@@ -342,7 +375,7 @@ struct Flight {
     result.log = report::TimeSeriesLog(columns);
     result.design = ap.design();
     m.true_mass_final_kg = params.mass_kg;
-    if (const auto* plan = std::get_if<WaypointPlan>(&config.reference))
+    if (const auto* plan = std::get_if<WaypointPlan>(&reference))
       m.waypoints_total = plan->waypoints.size();
   }
 
@@ -396,11 +429,11 @@ struct Flight {
     mass_column = controllers::FindTelemetryColumn(ap, controllers::kMassEstimateColumn);
     limited_share_column =
         controllers::FindTelemetryColumn(ap, controllers::kHorizontalLimitedShareColumn);
-    s0 = vehicle::HoverState(config.initial_p_N_m, config.initial_psi_rad, params);
-    s0.v_N = config.initial_v_N_mps;
-    sinusoid = std::get_if<guidance::SinusoidalAltitudeReference>(&config.reference);
-    if (const auto* plan = std::get_if<WaypointPlan>(&config.reference)) {
-      waypoints.emplace(plan->config, plan->waypoints, 0.0, s0.p_N, s0.v_N, config.initial_psi_rad);
+    s0 = vehicle::HoverState(plant.initial_p_N_m, plant.initial_psi_rad, params);
+    s0.v_N = plant.initial_v_N_mps;
+    sinusoid = std::get_if<guidance::SinusoidalAltitudeReference>(&reference);
+    if (const auto* plan = std::get_if<WaypointPlan>(&reference)) {
+      waypoints.emplace(plan->config, plan->waypoints, 0.0, s0.p_N, s0.v_N, plant.initial_psi_rad);
       planned_path = guidance::PlannedPath(s0.p_N, plan->waypoints);
     }
     // The start (the log's first row) counts: the observer sees only the states after a step.
@@ -434,7 +467,7 @@ struct Flight {
 
   // The controller's call at t_s: measure, guide, command, record.
   ControlOutput Control(double t_s, const vehicle::QuadrotorState& s) {
-    if (payload_on_board && t_s >= config.payload->release_time_s) Release(t_s);
+    if (payload_on_board && t_s >= plant.payload->release_time_s) Release(t_s);
     const controllers::Measurement meas =
         nav ? Measure(t_s, nav->Output(), s) : Measure(t_s, s, last_wind_N, params, derived);
     if (nav) nav->AccumulateErrors(TruthMotion(t_s, s));
@@ -715,16 +748,18 @@ struct Flight {
     if (!waypoints && m.completed) m.completion_time_s = t_s;
     if (!m.completed) m.completion_time_s = kNaN;
     if (m.status == FlightStatus::kOk) {
-      m.reason = waypoints ? WaypointOutcomeReason(m, std::get<WaypointPlan>(config.reference),
+      m.reason = waypoints ? WaypointOutcomeReason(m, std::get<WaypointPlan>(reference),
                                                    *waypoints, config.duration_s)
                            : "ran " + FormatNumber(t_s) + " s";
     }
   }
 
-  const FlightConfig& config;
+  const FlightLoopConfig& config;
+  const FlightPlant& plant;
+  const ReferenceSource& reference;
   controllers::FlightController& ap;
   const FlightMonitor& monitor;
-  FlightResult& result;
+  FlightRecord& result;
   FlightMetrics& m;
   // The plant, with the payload on board from the start (errata 23), and its parameter
   // constants, recomputed only when the parameters change (the release).
@@ -764,11 +799,12 @@ struct Flight {
 
 }  // namespace
 
-FlightResult FlyMission(const FlightConfig& config, controllers::FlightController& ap,
-                        const FlightMonitor& monitor) {
-  config.Validate();
-  FlightResult result;
-  Flight flight(config, ap, monitor, result);
+FlightRecord FlyMission(const FlightPlant& plant, env::WindField wind,
+                        const ReferenceSource& reference, controllers::FlightController& ap,
+                        const FlightLoopConfig& config, const FlightMonitor& monitor) {
+  ValidateFlight(plant, reference, config);
+  FlightRecord result;
+  Flight flight(plant, std::move(wind), reference, ap, config, monitor, result);
   if (!flight.Feasible()) return result;
   flight.Start();
   const auto loop = sim::RunZeroOrderHoldLoop(
@@ -783,6 +819,14 @@ FlightResult FlyMission(const FlightConfig& config, controllers::FlightControlle
       });
   flight.Finish(loop.t_s);
   return result;
+}
+
+FlightResult FlyMission(const FlightConfig& config, controllers::FlightController& controller,
+                        const FlightMonitor& monitor) {
+  config.Validate();
+  FlightRecord record = FlyMission(PlantOf(config), env::WindField(config.wind), config.reference,
+                                   controller, LoopConfigOf(config), monitor);
+  return FlightResult{std::move(record), config};
 }
 
 }  // namespace arclmi::scenario

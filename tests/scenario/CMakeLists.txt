@@ -25,3 +25,5 @@ arclmi_add_test(controller_model_test SOURCES controller_model_test.cpp
 arclmi_add_test(sensors_bounds_test SOURCES sensors_bounds_test.cpp LIBS arclmi_mission_file)
 # The flight figures' data, thinned to their pixels.
 arclmi_add_test(flight_figures_test SOURCES flight_figures_test.cpp LIBS arclmi_runner)
+# The loop on its parts (plant, wind, reference, controller, loop config).
+arclmi_add_test(flight_parts_test SOURCES flight_parts_test.cpp LIBS arclmi_scenario)

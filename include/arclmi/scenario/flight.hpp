@@ -1,11 +1,16 @@
 #pragma once
 /// @file
-/// The closed loop of a mission: quadrotor plant (RK4 at plant_dt_s), the air (constant wind +
-/// Dryden + gusts, sampled once per plant step and held over it), the cascaded ARC-LMI autopilot
-/// (called every plant_steps_per_control plant steps, its rotor commands held in between: ZOH),
-/// and the guidance (waypoints with restarts, or the comparison's sinusoidal altitude).
-/// Built on sim::RunZeroOrderHoldLoop. Deterministic; no clock, no file: the runner times the
-/// flights and writes their outputs (runner/timed_flight.hpp, runner/mission_runs.hpp).
+/// The closed loop of a mission: quadrotor plant (RK4 at plant_dt_s), the air (an env::WindField,
+/// sampled once per plant step and held over it), a flight controller (called every
+/// plant_steps_per_control plant steps, its rotor commands held in between: ZOH), and the
+/// reference (waypoints with restarts, or the comparison's sinusoidal altitude). Built on
+/// sim::RunZeroOrderHoldLoop. Deterministic; no clock, no file: the runner times the flights and
+/// writes their outputs (runner/timed_flight.hpp, runner/mission_runs.hpp).
+///
+/// The loop, FlyMission(plant, wind, reference, controller, loop, monitor), is given its parts and
+/// returns a FlightRecord; it does not read the mission's FlightConfig. FlyMission(config, ...)
+/// builds the parts from a FlightConfig (PlantOf, env::WindField(config.wind), config.reference,
+/// MakeController, LoopConfigOf) and returns the record with the config (FlightResult).
 ///
 /// Payload: carried from the start (ParamsWithPayload, errata 23) and released at
 /// payload.release_time_s or when a waypoint's release action fires (ParamsAfterRelease,
@@ -56,6 +61,35 @@ struct Building {
 
 /// Where the reference comes from.
 using ReferenceSource = std::variant<WaypointPlan, guidance::SinusoidalAltitudeReference>;
+
+/// The vehicle a flight flies: the plant's base parameters, the payload it carries from t = 0 and
+/// its start. The rotors start at the zero-torque hover trim of the true (loaded) mass.
+struct FlightPlant {
+  vehicle::QuadrotorParams params;          ///< base plant parameters (Table 3.1 + rotor limits)
+  std::optional<vehicle::Payload> payload;  ///< carried from t = 0 (none: bare vehicle)
+  Eigen::Vector3d initial_p_N_m{0.0, 0.0, -10.0};             ///< [m] start position (NED)
+  Eigen::Vector3d initial_v_N_mps = Eigen::Vector3d::Zero();  ///< [m/s] start velocity
+  double initial_psi_rad = 0.0;                               ///< [rad] start heading
+};
+
+/// How the loop runs and what it measures with and records, the vehicle, the air, the reference
+/// and the controller aside (the fields of FlightConfig of the same names).
+struct FlightLoopConfig {
+  double duration_s = 60.0;          ///< [s] simulated time
+  double plant_dt_s = 1e-3;          ///< [s] RK4 step of the plant
+  double controller_rate_hz = 1000;  ///< [Hz] controller rate; 1/(N plant_dt_s)
+  double log_period_s = 0.01;        ///< [s] row spacing of the log (metrics use every step)
+  double max_tilt_deg = 90.0;        ///< [deg] stop when the tilt exceeds this
+  double ground_altitude_m = 0.0;    ///< [m] stop when h <= this (ground contact)
+  /// [s] window for max_altitude_error_gust_m; none if empty.
+  std::optional<std::pair<double, double>> gust_window_s;
+  /// [s] start of the window of mean_altitude_error_after_m; none if empty.
+  std::optional<double> late_window_start_s;
+  /// Buildings near the path: the smallest distance flown from them is reported.
+  std::vector<Building> buildings;
+  /// What the controller and the guidance measure with (FlightConfig::navigation).
+  estimation::NavigationSpec navigation;
+};
 
 /// Everything that defines one closed-loop flight.
 struct FlightConfig {
@@ -226,9 +260,9 @@ struct FlightMetrics {
 /// the GPS fixes rejected so far.
 [[nodiscard]] std::vector<std::string> EstimationLogColumns();
 
-/// Result of FlyMission.
-struct FlightResult {
-  FlightConfig config;
+/// What the loop returns: the metrics, the log, the guidance's events, the controller's design
+/// summary and checks.
+struct FlightRecord {
   FlightMetrics metrics;
   report::TimeSeriesLog log{FlightLogColumns()};  ///< rows every log_period_s
   std::vector<guidance::GuidanceEvent> events;    ///< waypoint events (empty otherwise)
@@ -236,6 +270,11 @@ struct FlightResult {
   /// What the controller checked about the flight (FlightController::FlightChecks(); empty for
   /// one that checks nothing, or when the design failed).
   nlohmann::json checks = nlohmann::json::object();
+};
+
+/// A flight's record with the mission config it was flown from (FlyMission(config, ...)).
+struct FlightResult : FlightRecord {
+  FlightConfig config;
 };
 
 /// Called by FlyMission every kFlightMonitorPeriodS of simulated time with the time reached [s];
@@ -255,10 +294,28 @@ inline constexpr double kFlightMonitorPeriodS = 0.05;
 [[nodiscard]] std::unique_ptr<controllers::FlightController> MakeController(
     const FlightConfig& config);
 
-/// Flies one mission with `controller` (built for it: its period the config's controller
-/// period; config.controller and design_values are not read). No clock, no file. Throws
-/// std::invalid_argument for an invalid config; a failed design, a crash or an abort by `monitor`
-/// is a result (metrics.status), not an exception.
+/// The parts of a FlightConfig the loop takes (copies of its fields).
+[[nodiscard]] FlightPlant PlantOf(const FlightConfig& config);
+[[nodiscard]] FlightLoopConfig LoopConfigOf(const FlightConfig& config);
+
+/// Throws std::invalid_argument (naming field, value, allowed range and unit) unless the loop
+/// can fly these parts (FlightConfig::Validate checks them, and the controller's fields).
+void ValidateFlight(const FlightPlant& plant, const ReferenceSource& reference,
+                    const FlightLoopConfig& loop);
+
+/// The loop: flies `plant` in `wind` after `reference` with `controller` (built for this flight:
+/// its period 1 / loop.controller_rate_hz) as `loop` says. No clock, no file, no mission config.
+/// Throws std::invalid_argument for invalid parts (ValidateFlight); a failed design, a crash or
+/// an abort by `monitor` is a record (metrics.status), not an exception.
+[[nodiscard]] FlightRecord FlyMission(const FlightPlant& plant, env::WindField wind,
+                                      const ReferenceSource& reference,
+                                      controllers::FlightController& controller,
+                                      const FlightLoopConfig& loop,
+                                      const FlightMonitor& monitor = {});
+
+/// The loop on the parts of `config` with `controller` (built for it: its period the config's
+/// controller period; config.controller and design_values are not read). Throws
+/// std::invalid_argument for an invalid config.
 [[nodiscard]] FlightResult FlyMission(const FlightConfig& config,
                                       controllers::FlightController& controller,
                                       const FlightMonitor& monitor = {});
