@@ -47,11 +47,13 @@ void AddSection(const char* section, Section AutopilotConfig::*member,
   }
 }
 
-std::vector<Binding> MakeBindings() {
+template <class Section>
+using Fields = std::vector<std::pair<FieldInfo, double Section::*>>;
+
+// The design values of one attitude channel (roll, pitch and yaw share them).
+Fields<AttitudeChannelConfig> AttitudeFields() {
   using A = AttitudeChannelConfig;
-  using H = AltitudeChannelConfig;
-  using P = PositionChannelConfig;
-  const std::vector<std::pair<FieldInfo, double A::*>> attitude = {
+  return {
       {{"alpha_per_s", "1/s", "LMI decay rate alpha", kPositive}, &A::alpha_per_s},
       {{"epsilon", "rad^2/s^3", "eps of (3.50): bound on eta times the smoothing loss", kPositive},
        &A::epsilon},
@@ -65,7 +67,12 @@ std::vector<Binding> MakeBindings() {
        &A::gamma_coefficients},
       {{"gamma_input_gain", "", "adaptation gain Gamma of c4", kNonNegative}, &A::gamma_input_gain},
   };
-  const std::vector<std::pair<FieldInfo, double H::*>> altitude = {
+}
+
+// The design values of the altitude channel.
+Fields<AltitudeChannelConfig> AltitudeFields() {
+  using H = AltitudeChannelConfig;
+  return {
       {{"alpha_per_s", "1/s", "LMI decay rate alpha", kPositive}, &H::alpha_per_s},
       {{"epsilon", "m^2/s^3", "eps of (3.50)", kPositive}, &H::epsilon},
       {{"delta_mps2", "m/s^2", "bound on |Delta_h|", kNonNegative}, &H::delta_mps2},
@@ -82,7 +89,12 @@ std::vector<Binding> MakeBindings() {
        &H::c_h_max_ratio},
       {{"gamma_c_h", "", "adaptation gain Gamma of c_h", kNonNegative}, &H::gamma_c_h},
   };
-  const std::vector<std::pair<FieldInfo, double P::*>> position = {
+}
+
+// The design values of the north or east position channel.
+Fields<PositionChannelConfig> PositionFields() {
+  using P = PositionChannelConfig;
+  return {
       {{"k_position_per_s", "1/s", "backstepping gain k1 (N) or k3 (E)", kPositive},
        &P::k_position_per_s},
       {{"k_velocity_per_s", "1/s", "backstepping gain k2 (N) or k4 (E) of (3.70), (3.71)",
@@ -123,11 +135,16 @@ std::vector<Binding> MakeBindings() {
         kFraction},
        &P::mass_error_cover},
   };
+}
+
+std::vector<Binding> MakeBindings() {
+  const auto attitude = AttitudeFields();
+  const auto position = PositionFields();
   std::vector<Binding> b;
   AddSection("roll", &AutopilotConfig::roll, attitude, b);
   AddSection("pitch", &AutopilotConfig::pitch, attitude, b);
   AddSection("yaw", &AutopilotConfig::yaw, attitude, b);
-  AddSection("altitude", &AutopilotConfig::altitude, altitude, b);
+  AddSection("altitude", &AutopilotConfig::altitude, AltitudeFields(), b);
   AddSection("north", &AutopilotConfig::north, position, b);
   AddSection("east", &AutopilotConfig::east, position, b);
   return b;
