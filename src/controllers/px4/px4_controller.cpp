@@ -27,8 +27,9 @@ Binding Bind(std::string section, std::string key, std::string unit, std::string
           std::move(field)};
 }
 
-std::vector<Binding> MakeBindings() {
-  std::vector<Binding> b = {
+// mc_pos_control: the position P and velocity PID gains, the tilt limit, the hover thrust.
+std::vector<Binding> PositionBindings() {
+  return {
       Bind("position", "mpc_xy_p", "1/s", "MPC_XY_P: velocity per horizontal position error",
            [](Px4Params& p) -> double& { return p.mpc_xy_p; }),
       Bind("position", "mpc_z_p", "1/s", "MPC_Z_P: velocity per vertical position error",
@@ -51,6 +52,12 @@ std::vector<Binding> MakeBindings() {
       Bind("position", "mpc_thr_hover", "norm",
            "MPC_THR_HOVER: hover thrust; 0 = the nominal model's m g / T_max",
            [](Px4Params& p) -> double& { return p.mpc_thr_hover; }),
+  };
+}
+
+// mc_att_control's P gains, the hover-thrust estimator and the IMU filters.
+std::vector<Binding> AttitudeHoverSensorBindings() {
+  return {
       Bind("attitude", "mc_roll_p", "1/s", "MC_ROLL_P: roll rate per roll error",
            [](Px4Params& p) -> double& { return p.mc_roll_p; }),
       Bind("attitude", "mc_pitch_p", "1/s", "MC_PITCH_P: pitch rate per pitch error",
@@ -70,6 +77,10 @@ std::vector<Binding> MakeBindings() {
       Bind("sensors", "imu_dgyro_cutoff_hz", "Hz", "IMU_DGYRO_CUTOFF: D-term low-pass (0 = none)",
            [](Px4Params& p) -> double& { return p.imu_dgyro_cutoff_hz; }),
   };
+}
+
+// mc_rate_control's PID gains, appended per axis (roll, pitch, yaw).
+void AppendRateBindings(std::vector<Binding>& b) {
   const char* axis[3] = {"roll", "pitch", "yaw"};
   const char* upper[3] = {"ROLL", "PITCH", "YAW"};
   for (int i = 0; i < 3; ++i) {
@@ -81,6 +92,12 @@ std::vector<Binding> MakeBindings() {
     b.push_back(Bind("rate", a + "_d", "norm/(rad/s^2)", "MC_" + u + "RATE_D",
                      [i](Px4Params& p) -> double& { return p.rate_d(i); }));
   }
+}
+
+std::vector<Binding> MakeBindings() {
+  std::vector<Binding> b = PositionBindings();
+  for (Binding& x : AttitudeHoverSensorBindings()) b.push_back(std::move(x));
+  AppendRateBindings(b);
   return WithDefaults(std::move(b), Px4Params{});
 }
 
