@@ -22,9 +22,10 @@ void RequireFinite(const std::string& field, double value) {
   if (!std::isfinite(value)) Fail(field, value, "finite");
 }
 
-}  // namespace
-
-void ArcChannelConfig::Validate() const {
+// K, P, alpha, lambda_min(P), epsilon, kappa: the design's numbers.
+void ValidateDesign(const ArcChannelConfig& c) {
+  const auto& K = c.K;
+  const auto& P = c.P;
   for (int j = 0; j < 2; ++j) RequireFinite("K(" + std::to_string(j) + ")", K(j));
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 2; ++j) {
@@ -38,17 +39,26 @@ void ArcChannelConfig::Validate() const {
   }
   const double eig_min = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(P).eigenvalues()(0);
   if (!(eig_min > 0.0)) Fail("lambda_min(P)", eig_min, "> 0 (P positive definite)");
-  if (!(alpha > 0.0) || !std::isfinite(alpha)) Fail("alpha", alpha, "> 0 and finite [1/s]");
-  if (!(lambda_min_P > 0.0)) Fail("lambda_min_P", lambda_min_P, "> 0");
+  if (!(c.alpha > 0.0) || !std::isfinite(c.alpha)) Fail("alpha", c.alpha, "> 0 and finite [1/s]");
+  if (!(c.lambda_min_P > 0.0)) Fail("lambda_min_P", c.lambda_min_P, "> 0");
   // A value above the true eigenvalue would make ErrorBound() promise too much.
   constexpr double kEigRelTol = 1e-9;
-  if (lambda_min_P > eig_min * (1.0 + kEigRelTol)) {
-    Fail("lambda_min_P", lambda_min_P,
+  if (c.lambda_min_P > eig_min * (1.0 + kEigRelTol)) {
+    Fail("lambda_min_P", c.lambda_min_P,
          "<= the smallest eigenvalue of P (" + std::to_string(eig_min) + ")");
   }
-  if (!(epsilon > 0.0) || !std::isfinite(epsilon)) Fail("epsilon", epsilon, "> 0 and finite");
-  if (!(kappa > 0.0) || !std::isfinite(kappa)) Fail("kappa", kappa, "> 0 and finite");
+  if (!(c.epsilon > 0.0) || !std::isfinite(c.epsilon)) {
+    Fail("epsilon", c.epsilon, "> 0 and finite");
+  }
+  if (!(c.kappa > 0.0) || !std::isfinite(c.kappa)) Fail("kappa", c.kappa, "> 0 and finite");
+}
 
+// The parameter box [theta_min, theta_max], Gamma and the robust term's cover.
+void ValidateParameterBox(const ArcChannelConfig& c) {
+  const auto& theta_min = c.theta_min;
+  const auto& theta_max = c.theta_max;
+  const auto& gamma = c.gamma;
+  const auto& robust_cover = c.robust_cover;
   const auto p = theta_min.size();
   if (theta_max.size() != p) {
     Fail("theta_max.size()", static_cast<double>(theta_max.size()),
@@ -80,22 +90,33 @@ void ArcChannelConfig::Validate() const {
     Fail("robust_cover.size()", static_cast<double>(robust_cover.size()),
          "0 (the whole box) or theta_min.size() = " + std::to_string(p));
   }
-  if (input_gain_uncertain) {
-    RequireFinite("theta_u_max", theta_u_max);
-    if (!(theta_u_min > 0.0) || !std::isfinite(theta_u_min)) {
-      Fail("theta_u_min", theta_u_min, "> 0 (the input gain must keep its sign)");
-    }
-    if (theta_u_max < theta_u_min) {
-      Fail("theta_u_max", theta_u_max, ">= theta_u_min = " + std::to_string(theta_u_min));
-    }
-    if (!(gamma_u >= 0.0) || !std::isfinite(gamma_u)) Fail("gamma_u", gamma_u, ">= 0");
-    if (!(max_input_gain_ratio > 0.0 && max_input_gain_ratio < 1.0)) {
-      Fail("max_input_gain_ratio", max_input_gain_ratio, "in (0, 1)");
-    }
-    if (!(input_gain_cover_ratio >= 0.0 && input_gain_cover_ratio < 1.0)) {
-      Fail("input_gain_cover_ratio", input_gain_cover_ratio, "in [0, 1) (0: the box)");
-    }
+}
+
+// The bounds and gain of an uncertain input gain (checked only when it is uncertain).
+void ValidateInputGain(const ArcChannelConfig& c) {
+  if (!c.input_gain_uncertain) return;
+  RequireFinite("theta_u_max", c.theta_u_max);
+  if (!(c.theta_u_min > 0.0) || !std::isfinite(c.theta_u_min)) {
+    Fail("theta_u_min", c.theta_u_min, "> 0 (the input gain must keep its sign)");
   }
+  if (c.theta_u_max < c.theta_u_min) {
+    Fail("theta_u_max", c.theta_u_max, ">= theta_u_min = " + std::to_string(c.theta_u_min));
+  }
+  if (!(c.gamma_u >= 0.0) || !std::isfinite(c.gamma_u)) Fail("gamma_u", c.gamma_u, ">= 0");
+  if (!(c.max_input_gain_ratio > 0.0 && c.max_input_gain_ratio < 1.0)) {
+    Fail("max_input_gain_ratio", c.max_input_gain_ratio, "in (0, 1)");
+  }
+  if (!(c.input_gain_cover_ratio >= 0.0 && c.input_gain_cover_ratio < 1.0)) {
+    Fail("input_gain_cover_ratio", c.input_gain_cover_ratio, "in [0, 1) (0: the box)");
+  }
+}
+
+}  // namespace
+
+void ArcChannelConfig::Validate() const {
+  ValidateDesign(*this);
+  ValidateParameterBox(*this);
+  ValidateInputGain(*this);
 }
 
 double ErrorBound(const ArcChannelConfig& config, double t_s) {
