@@ -34,9 +34,11 @@ struct LimitEntry {
 // of 1-200 Hz, a GNSS receiver of 1-50 Hz; latencies up to a few of their periods; densities,
 // sigmas and resolutions from zero to about 100 times the profiles' parts; ranges covering the
 // consumer and tactical parts (gyros 115-4000 deg/s, accelerometers 2-200 g).
-const std::vector<LimitEntry>& Limits() {
-  using S = const SensorSuiteSpec&;
-  static const std::vector<LimitEntry> kLimits = {
+using S = const SensorSuiteSpec&;
+
+// The IMU's keys: rate, latency, then the gyro's and the accelerometer's triads.
+std::vector<LimitEntry> ImuLimits() {
+  return {
       {"imu.rate_hz", {100.0, 10000.0, "Hz"}, 1, [](S s, int) { return s.imu.rate_hz; }},
       {"imu.latency_s", {0.0, 0.05, "s"}, 1, [](S s, int) { return s.imu.latency_s; }},
       {"imu.bias_update_period_s", {1e-4, 1.0, "s"}, 1,
@@ -68,6 +70,12 @@ const std::vector<LimitEntry>& Limits() {
        [](S s, int) { return s.imu.accel.bias_correlation_time_s; }},
       {"imu.accel.turn_on_bias_mps2", {0.0, 1.0, "m/s^2"}, 3,
        [](S s, int i) { return s.imu.accel.turn_on_bias_sigma(i); }},
+  };
+}
+
+// The barometer's and the magnetometer's keys.
+std::vector<LimitEntry> BaroMagLimits() {
+  return {
       {"baro.rate_hz", {1.0, 200.0, "Hz"}, 1, [](S s, int) { return s.baro.rate_hz; }},
       {"baro.latency_s", {0.0, 0.3, "s"}, 1, [](S s, int) { return s.baro.latency_s; }},
       {"baro.noise_pa", {0.0, 100.0, "Pa"}, 1, [](S s, int) { return s.baro.noise_pa; }},
@@ -92,6 +100,12 @@ const std::vector<LimitEntry>& Limits() {
        [](S s, int) { return s.mag.hard_iron_sigma_gauss; }},
       {"mag.field_ned_gauss", {-1.0, 1.0, "G"}, 3,
        [](S s, int i) { return s.mag.field_N_gauss(i); }},
+  };
+}
+
+// The GNSS receiver's keys.
+std::vector<LimitEntry> GpsLimits() {
+  return {
       {"gps.rate_hz", {1.0, 50.0, "Hz"}, 1, [](S s, int) { return s.gps.rate_hz; }},
       {"gps.latency_s", {0.0, 0.5, "s"}, 1, [](S s, int) { return s.gps.latency_s; }},
       {"gps.horizontal_white_m", {0.0, 100.0, "m"}, 1,
@@ -118,6 +132,16 @@ const std::vector<LimitEntry>& Limits() {
        [](S s, int) { return s.gps.velocity_resolution_mps; }},
       {"gps.outages_s", {0.0, 1e7, "s"}, 0, nullptr},  // both ends of each interval
   };
+}
+
+// In this order: BoundedKeys() and BoundedValues() list them so.
+const std::vector<LimitEntry>& Limits() {
+  static const std::vector<LimitEntry> kLimits = [] {
+    std::vector<LimitEntry> all = ImuLimits();
+    for (const auto& part : {BaroMagLimits(), GpsLimits()})
+      all.insert(all.end(), part.begin(), part.end());
+    return all;
+  }();
   return kLimits;
 }
 
