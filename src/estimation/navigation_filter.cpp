@@ -141,22 +141,10 @@ void FilterConfig::Validate() const {
   RequireRange("accel_bias_limit_mps2", accel_bias_limit_mps2, 1e-3, 50.0, "m/s^2");
 }
 
-FilterConfig FilterConfigForSensors(const sensors::SensorSuiteSpec& spec, double g_mps2,
-                                    const Vector3d& start_p_N_m) {
-  spec.Validate();
-  if (spec.Ideal())
-    throw std::invalid_argument("FilterConfigForSensors: the ideal profile has no sensors");
-  FilterConfig c;
-  c.g_mps2 = g_mps2;
-  c.start_p_N_m = start_p_N_m;
-  c.gps_delay_s = spec.gps.latency_s;
-  c.baro_delay_s = spec.baro.latency_s;
-  c.mag_delay_s = spec.mag.latency_s;
-  // The horizon lags the newest frame by at least the largest delay plus half a frame.
-  c.delay_horizon_s =
-      std::max({c.gps_delay_s, c.baro_delay_s, c.mag_delay_s}) + 0.5 * c.predict_period_s;
+namespace {
 
-  const sensors::ImuSpec& imu = spec.imu;
+// The IMU's white-noise and bias PSDs and the accelerometer bias's sigma.
+void SetImuNoise(const sensors::ImuSpec& imu, FilterConfig& c) {
   auto white_psd = [&](const sensors::TriadSpec& t) {
     // ND one-sided -> two-sided PSD ND^2 / 2, plus quantisation as white noise of LSB^2 / 12.
     return 0.5 * t.noise_density * t.noise_density +
@@ -175,21 +163,25 @@ FilterConfig FilterConfigForSensors(const sensors::SensorSuiteSpec& spec, double
     c.accel_bias_sigma_mps2(i) =
         std::hypot(imu.accel.turn_on_bias_sigma(i), imu.accel.bias_instability_sigma);
   }
+}
 
-  const sensors::BaroSpec& b = spec.baro;
+// The barometer's pressure sigma and its offset's drift as an altitude PSD; the magnetometer's
+// field and sigma.
+void SetBaroMagNoise(const sensors::BaroSpec& b, const sensors::MagSpec& m, FilterConfig& c) {
   c.baro_home_altitude_msl_m = b.home_altitude_msl_m;
   c.baro_pressure_sigma_pa =
       std::sqrt(b.noise_pa * b.noise_pa + b.resolution_pa * b.resolution_pa / 12.0);
   const double m_per_pa = AltitudePerPascal(sensors::IsaPressurePa(b.home_altitude_msl_m));
   c.baro_bias_psd = std::pow(b.offset_random_walk_pa_per_sqrt_s * m_per_pa, 2);
 
-  const sensors::MagSpec& m = spec.mag;
   c.mag_field_N_gauss = m.field_N_gauss;
   c.mag_sigma_gauss =
       std::sqrt(m.noise_gauss * m.noise_gauss + m.resolution_gauss * m.resolution_gauss / 12.0 +
                 m.hard_iron_sigma_gauss * m.hard_iron_sigma_gauss);
+}
 
-  const sensors::GpsSpec& g = spec.gps;
+// The GNSS position and velocity sigmas (white plus quantisation) and its Gauss-Markov bias.
+void SetGpsNoise(const sensors::GpsSpec& g, FilterConfig& c) {
   const Vector3d res(g.north_resolution_m, g.east_resolution_m, g.down_resolution_m);
   const Vector3d white(g.horizontal_white_m, g.horizontal_white_m, g.vertical_white_m);
   const Vector3d vel(g.horizontal_velocity_sigma_mps, g.horizontal_velocity_sigma_mps,
@@ -205,6 +197,27 @@ FilterConfig FilterConfigForSensors(const sensors::SensorSuiteSpec& spec, double
       Vector3d(g.horizontal_gm_sigma_m, g.horizontal_gm_sigma_m, g.vertical_gm_sigma_m)
           .cwiseMax(1e-3);
   c.gps_bias_correlation_time_s = g.gm_correlation_time_s;
+}
+
+}  // namespace
+
+FilterConfig FilterConfigForSensors(const sensors::SensorSuiteSpec& spec, double g_mps2,
+                                    const Vector3d& start_p_N_m) {
+  spec.Validate();
+  if (spec.Ideal())
+    throw std::invalid_argument("FilterConfigForSensors: the ideal profile has no sensors");
+  FilterConfig c;
+  c.g_mps2 = g_mps2;
+  c.start_p_N_m = start_p_N_m;
+  c.gps_delay_s = spec.gps.latency_s;
+  c.baro_delay_s = spec.baro.latency_s;
+  c.mag_delay_s = spec.mag.latency_s;
+  // The horizon lags the newest frame by at least the largest delay plus half a frame.
+  c.delay_horizon_s =
+      std::max({c.gps_delay_s, c.baro_delay_s, c.mag_delay_s}) + 0.5 * c.predict_period_s;
+  SetImuNoise(spec.imu, c);
+  SetBaroMagNoise(spec.baro, spec.mag, c);
+  SetGpsNoise(spec.gps, c);
   c.Validate();
   return c;
 }
