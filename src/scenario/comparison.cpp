@@ -195,6 +195,151 @@ double MetricValue(const FlightResult& f, const ComparisonMetric& metric) {
   return it->second(m);
 }
 
+namespace {
+
+// Metric values as shown (scaled), [flight][metric]; NaN where undefined.
+using ShownValues = std::vector<std::vector<double>>;
+
+bool Better(const ComparisonMetric& m, double a, double b) {
+  return m.lower_is_better ? a < b : a > b;
+}
+
+json MetricsJson(const std::vector<ComparisonMetric>& metrics) {
+  json out = json::array();
+  for (const ComparisonMetric& m : metrics) {
+    out.push_back({{"key", m.key},
+                   {"label", m.label},
+                   {"unit", m.unit},
+                   {"lower_is_better", m.lower_is_better},
+                   {"ranked", m.ranked}});
+  }
+  return out;
+}
+
+// What each controller was told about the mass (its design summary's "told"), from its first
+// flight: the same design for every seed.
+json ToldAboutMassJson(std::span<const FlightResult> flights, std::size_t per_seed) {
+  json out = json::object();
+  for (std::size_t c = 0; c < std::min(per_seed, flights.size()); ++c) {
+    const json& details = flights[c].design.details;
+    if (!details.contains("told")) continue;
+    const json& told = details.at("told");
+    out[flights[c].config.controller] = {{"mass_kg", told.value("mass_kg", kNan)},
+                                         {"mass", told.value("mass", std::string())}};
+  }
+  return out;
+}
+
+ShownValues Shown(std::span<const FlightResult> flights,
+                  const std::vector<ComparisonMetric>& metrics) {
+  ShownValues shown(flights.size(), std::vector<double>(metrics.size()));
+  for (std::size_t i = 0; i < flights.size(); ++i) {
+    for (std::size_t k = 0; k < metrics.size(); ++k)
+      shown[i][k] = MetricValue(flights[i], metrics[k]) * metrics[k].scale;
+  }
+  return shown;
+}
+
+// Flight i's value of metric k is the best of its seed's group among those that ran to the end.
+bool IsBestOfGroup(std::span<const FlightResult> flights, const ShownValues& shown,
+                   const ComparisonMetric& metric, std::size_t per_seed, std::size_t i,
+                   std::size_t k) {
+  const std::size_t group = i / per_seed;
+  for (std::size_t j = group * per_seed; j < std::min(flights.size(), (group + 1) * per_seed);
+       ++j) {
+    if (j != i && RanToEnd(flights[j]) && std::isfinite(shown[j][k]) &&
+        Better(metric, shown[j][k], shown[i][k])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+json RowJson(std::span<const FlightResult> flights, const ShownValues& shown,
+             const std::vector<ComparisonMetric>& metrics, const ComparisonPlan& plan,
+             std::size_t i) {
+  const std::size_t per_seed = plan.controllers.size();
+  const FlightResult& f = flights[i];
+  json row;
+  row["controller"] = f.config.controller;
+  if (!plan.seeds.empty()) row["seed"] = plan.seeds[i / per_seed];
+  row["status"] = RunStatus(f.metrics);
+  row["reason"] = f.metrics.reason;
+  row["completed"] = f.metrics.completed;
+  row["ran_to_end"] = RanToEnd(f);
+  row["waypoints_reached"] = f.metrics.waypoints_reached;
+  row["waypoints_total"] = f.metrics.waypoints_total;
+  json values = json::object();
+  json best = json::array();
+  for (std::size_t k = 0; k < metrics.size(); ++k) {
+    const double v = shown[i][k];
+    values[metrics[k].key] = std::isfinite(v) ? json(v) : json(nullptr);
+    if (!metrics[k].ranked || !RanToEnd(f) || !std::isfinite(v)) continue;
+    if (IsBestOfGroup(flights, shown, metrics[k], per_seed, i, k))
+      best.push_back(metrics[k].key);
+  }
+  row["values"] = values;
+  row["best"] = best;
+  return row;
+}
+
+// Over controller c's flights (every per_seed-th from c) that ran to the end: the mean, median
+// and worst of each metric (null if none has a value).
+void AddMetricStatistics(std::span<const FlightResult> flights, const ShownValues& shown,
+                         const std::vector<ComparisonMetric>& metrics, std::size_t per_seed,
+                         std::size_t c, json& agg) {
+  json mean = json::object(), median = json::object(), worst = json::object();
+  for (std::size_t k = 0; k < metrics.size(); ++k) {
+    double sum = 0.0, w = kNan;
+    std::vector<double> values;
+    for (std::size_t i = c; i < flights.size(); i += per_seed) {
+      const double v = shown[i][k];
+      if (!RanToEnd(flights[i]) || !std::isfinite(v)) continue;
+      sum += v;
+      values.push_back(v);
+      if (!std::isfinite(w) || Better(metrics[k], w, v)) w = v;
+    }
+    const std::size_t n = values.size();
+    std::sort(values.begin(), values.end());
+    const double mid = n == 0 ? kNan
+                       : n % 2 == 1 ? values[n / 2]
+                                    : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+    mean[metrics[k].key] = n > 0 ? json(sum / static_cast<double>(n)) : json(nullptr);
+    median[metrics[k].key] = n > 0 ? json(mid) : json(nullptr);
+    worst[metrics[k].key] = n > 0 ? json(w) : json(nullptr);
+  }
+  agg["mean"] = mean;
+  agg["median"] = median;
+  agg["worst"] = worst;
+}
+
+// Controller c over the seeds: its flights' outcomes and its metrics' statistics.
+json AggregateJson(std::span<const FlightResult> flights, const ShownValues& shown,
+                   const std::vector<ComparisonMetric>& metrics, const ComparisonPlan& plan,
+                   std::size_t c) {
+  const std::size_t per_seed = plan.controllers.size();
+  json agg;
+  agg["controller"] = plan.controllers[c];
+  std::size_t count = 0, ran = 0, completed = 0, unfinished = 0, crashed = 0;
+  for (std::size_t i = c; i < flights.size(); i += per_seed) {
+    ++count;
+    if (RanToEnd(flights[i])) ++ran;
+    const std::string status = RunStatus(flights[i].metrics);
+    completed += status == "completed" ? 1 : 0;
+    unfinished += status == "unfinished" ? 1 : 0;
+    crashed += status == "crashed" ? 1 : 0;
+  }
+  agg["flights"] = count;
+  agg["ran_to_end"] = ran;
+  agg["completed"] = completed;
+  agg["unfinished"] = unfinished;
+  agg["crashed"] = crashed;
+  AddMetricStatistics(flights, shown, metrics, per_seed, c, agg);
+  return agg;
+}
+
+}  // namespace
+
 json ComparisonTableJson(const std::string& mission, std::span<const FlightResult> flights,
                          const ComparisonPlan& plan) {
   plan.Validate();
@@ -213,114 +358,16 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
   table["controllers"] = json::array();
   for (const std::string& controller : plan.controllers) table["controllers"].push_back(controller);
   if (!plan.seeds.empty()) table["seeds"] = plan.seeds;
-  table["metrics"] = json::array();
-  for (const ComparisonMetric& m : metrics) {
-    table["metrics"].push_back({{"key", m.key},
-                                {"label", m.label},
-                                {"unit", m.unit},
-                                {"lower_is_better", m.lower_is_better},
-                                {"ranked", m.ranked}});
-  }
-
-  // What each controller was told about the mass (its design summary's "told"), from its first
-  // flight: the same design for every seed.
-  table["told_about_mass"] = json::object();
-  for (std::size_t c = 0; c < std::min(per_seed, flights.size()); ++c) {
-    const json& details = flights[c].design.details;
-    if (!details.contains("told")) continue;
-    const json& told = details.at("told");
-    table["told_about_mass"][flights[c].config.controller] = {
-        {"mass_kg", told.value("mass_kg", kNan)}, {"mass", told.value("mass", std::string())}};
-  }
-
-  // Shown values, [flight][metric]; NaN where undefined.
-  std::vector<std::vector<double>> shown(flights.size(), std::vector<double>(metrics.size()));
-  for (std::size_t i = 0; i < flights.size(); ++i) {
-    for (std::size_t k = 0; k < metrics.size(); ++k)
-      shown[i][k] = MetricValue(flights[i], metrics[k]) * metrics[k].scale;
-  }
-  auto better = [](const ComparisonMetric& m, double a, double b) {
-    return m.lower_is_better ? a < b : a > b;
-  };
-
+  table["metrics"] = MetricsJson(metrics);
+  table["told_about_mass"] = ToldAboutMassJson(flights, per_seed);
+  const ShownValues shown = Shown(flights, metrics);
   table["rows"] = json::array();
-  for (std::size_t i = 0; i < flights.size(); ++i) {
-    const FlightResult& f = flights[i];
-    const std::size_t group = i / per_seed;
-    json row;
-    row["controller"] = f.config.controller;
-    if (!plan.seeds.empty()) row["seed"] = plan.seeds[group];
-    row["status"] = RunStatus(f.metrics);
-    row["reason"] = f.metrics.reason;
-    row["completed"] = f.metrics.completed;
-    row["ran_to_end"] = RanToEnd(f);
-    row["waypoints_reached"] = f.metrics.waypoints_reached;
-    row["waypoints_total"] = f.metrics.waypoints_total;
-    json values = json::object();
-    json best = json::array();
-    for (std::size_t k = 0; k < metrics.size(); ++k) {
-      const double v = shown[i][k];
-      values[metrics[k].key] = std::isfinite(v) ? json(v) : json(nullptr);
-      if (!metrics[k].ranked || !RanToEnd(f) || !std::isfinite(v)) continue;
-      bool is_best = true;
-      for (std::size_t j = group * per_seed; j < std::min(flights.size(), (group + 1) * per_seed);
-           ++j) {
-        if (j != i && RanToEnd(flights[j]) && std::isfinite(shown[j][k]) &&
-            better(metrics[k], shown[j][k], v)) {
-          is_best = false;
-        }
-      }
-      if (is_best) best.push_back(metrics[k].key);
-    }
-    row["values"] = values;
-    row["best"] = best;
-    table["rows"].push_back(row);
-  }
-
+  for (std::size_t i = 0; i < flights.size(); ++i)
+    table["rows"].push_back(RowJson(flights, shown, metrics, plan, i));
   if (plan.seeds.size() > 1) {
     table["aggregate"] = json::array();
-    for (std::size_t c = 0; c < per_seed; ++c) {
-      json agg;
-      agg["controller"] = plan.controllers[c];
-      std::size_t count = 0, ran = 0, completed = 0, unfinished = 0, crashed = 0;
-      json mean = json::object(), median = json::object(), worst = json::object();
-      for (std::size_t k = 0; k < metrics.size(); ++k) {
-        double sum = 0.0, w = kNan;
-        std::vector<double> values;
-        for (std::size_t i = c; i < flights.size(); i += per_seed) {
-          const double v = shown[i][k];
-          if (!RanToEnd(flights[i]) || !std::isfinite(v)) continue;
-          sum += v;
-          values.push_back(v);
-          if (!std::isfinite(w) || better(metrics[k], w, v)) w = v;
-        }
-        const std::size_t n = values.size();
-        std::sort(values.begin(), values.end());
-        const double mid = n == 0 ? kNan
-                           : n % 2 == 1 ? values[n / 2]
-                                        : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-        mean[metrics[k].key] = n > 0 ? json(sum / static_cast<double>(n)) : json(nullptr);
-        median[metrics[k].key] = n > 0 ? json(mid) : json(nullptr);
-        worst[metrics[k].key] = n > 0 ? json(w) : json(nullptr);
-      }
-      for (std::size_t i = c; i < flights.size(); i += per_seed) {
-        ++count;
-        if (RanToEnd(flights[i])) ++ran;
-        const std::string status = RunStatus(flights[i].metrics);
-        completed += status == "completed" ? 1 : 0;
-        unfinished += status == "unfinished" ? 1 : 0;
-        crashed += status == "crashed" ? 1 : 0;
-      }
-      agg["flights"] = count;
-      agg["ran_to_end"] = ran;
-      agg["completed"] = completed;
-      agg["unfinished"] = unfinished;
-      agg["crashed"] = crashed;
-      agg["mean"] = mean;
-      agg["median"] = median;
-      agg["worst"] = worst;
-      table["aggregate"].push_back(agg);
-    }
+    for (std::size_t c = 0; c < per_seed; ++c)
+      table["aggregate"].push_back(AggregateJson(flights, shown, metrics, plan, c));
   }
   return table;
 }
