@@ -372,9 +372,10 @@ json ComparisonTableJson(const std::string& mission, std::span<const FlightResul
   return table;
 }
 
-std::string ComparisonTableMarkdown(const json& table) {
-  std::ostringstream md;
-  const bool seeded = table.contains("seeds");
+namespace {
+
+// The title and the paragraph saying who flew what and how to read the table.
+void WriteIntro(const json& table, bool seeded, std::ostringstream& md) {
   md << "# Controller comparison: " << table.at("mission").get<std::string>() << "\n\n";
   md << "Controllers: ";
   for (std::size_t i = 0; i < table.at("controllers").size(); ++i)
@@ -390,7 +391,10 @@ std::string ComparisonTableMarkdown(const json& table) {
         "3-D position error, |h_e| the altitude error; status: completed (every waypoint and "
         "hold done), unfinished (ran to the end, the mission not done), crashed, infeasible "
         "(nothing flown) or aborted.\n\n";
+}
 
+// One row per flight, the best values bold.
+void WriteFlightTable(const json& table, bool seeded, std::ostringstream& md) {
   const json& metrics = table.at("metrics");
   md << "| controller |" << (seeded ? " seed |" : "") << " status |";
   for (const json& m : metrics) md << " " << Heading(m) << " |";
@@ -410,52 +414,71 @@ std::string ComparisonTableMarkdown(const json& table) {
     }
     md << "\n";
   }
-  if (table.contains("told_about_mass") && !table.at("told_about_mass").empty()) {
-    md << "\nWhat each controller was told about the mass (every one the nominal model's; "
-          "no controller is told the payload):\n\n";
-    for (const json& controller : table.at("controllers")) {
-      const std::string name = controller.get<std::string>();
-      if (!table.at("told_about_mass").contains(name)) continue;
-      const json& told = table.at("told_about_mass").at(name);
-      md << "- " << name << ": " << Cell(told.at("mass_kg")) << " kg; "
-         << MarkdownEscape(told.at("mass").get<std::string>()) << "\n";
-    }
+}
+
+void WriteToldAboutMass(const json& table, std::ostringstream& md) {
+  if (!table.contains("told_about_mass") || table.at("told_about_mass").empty()) return;
+  md << "\nWhat each controller was told about the mass (every one the nominal model's; "
+        "no controller is told the payload):\n\n";
+  for (const json& controller : table.at("controllers")) {
+    const std::string name = controller.get<std::string>();
+    if (!table.at("told_about_mass").contains(name)) continue;
+    const json& told = table.at("told_about_mass").at(name);
+    md << "- " << name << ": " << Cell(told.at("mass_kg")) << " kg; "
+       << MarkdownEscape(told.at("mass").get<std::string>()) << "\n";
   }
+}
+
+void WriteFailedFlights(const json& table, bool seeded, std::ostringstream& md) {
   bool any_failed = false;
   for (const json& row : table.at("rows")) any_failed = any_failed || !row.at("completed");
-  if (any_failed) {
-    md << "\nFlights that did not complete their mission:\n\n";
-    for (const json& row : table.at("rows")) {
-      if (row.at("completed")) continue;
-      md << "- " << row.at("controller").get<std::string>();
-      if (seeded) md << ", seed " << row.at("seed").get<std::uint64_t>();
-      md << ": " << StatusCell(row) << ", " << MarkdownEscape(row.at("reason").get<std::string>())
-         << "\n";
-    }
+  if (!any_failed) return;
+  md << "\nFlights that did not complete their mission:\n\n";
+  for (const json& row : table.at("rows")) {
+    if (row.at("completed")) continue;
+    md << "- " << row.at("controller").get<std::string>();
+    if (seeded) md << ", seed " << row.at("seed").get<std::uint64_t>();
+    md << ": " << StatusCell(row) << ", " << MarkdownEscape(row.at("reason").get<std::string>())
+       << "\n";
   }
-  if (seeded && table.contains("aggregate")) {
-    md << "\nOver the seeds, median (worst) of the flights that ran to the end (completed or "
-          "unfinished; not crashed, infeasible or aborted):\n\n"
-       << "| controller | ran to the end | completed | unfinished | crashed |";
-    for (const json& m : metrics) md << " " << Heading(m) << " |";
-    md << "\n|---|---:|---:|---:|---:|";
-    for (std::size_t k = 0; k < metrics.size(); ++k) md << "---:|";
+}
+
+// One row per controller over the seeds: outcomes, then each metric's median (worst).
+void WriteAggregateTable(const json& table, std::ostringstream& md) {
+  const json& metrics = table.at("metrics");
+  md << "\nOver the seeds, median (worst) of the flights that ran to the end (completed or "
+        "unfinished; not crashed, infeasible or aborted):\n\n"
+     << "| controller | ran to the end | completed | unfinished | crashed |";
+  for (const json& m : metrics) md << " " << Heading(m) << " |";
+  md << "\n|---|---:|---:|---:|---:|";
+  for (std::size_t k = 0; k < metrics.size(); ++k) md << "---:|";
+  md << "\n";
+  for (const json& agg : table.at("aggregate")) {
+    const std::string of = "/" + std::to_string(agg.at("flights").get<std::size_t>());
+    md << "| " << agg.at("controller").get<std::string>() << " | "
+       << agg.at("ran_to_end").get<std::size_t>() << of << " | "
+       << agg.at("completed").get<std::size_t>() << of << " | "
+       << agg.value("unfinished", std::size_t{0}) << of << " | "
+       << agg.value("crashed", std::size_t{0}) << of << " |";
+    for (const json& m : metrics) {
+      const std::string key = m.at("key").get<std::string>();
+      md << " " << Cell(agg.at("median").at(key)) << " (" << Cell(agg.at("worst").at(key))
+         << ") |";
+    }
     md << "\n";
-    for (const json& agg : table["aggregate"]) {
-      const std::string of = "/" + std::to_string(agg.at("flights").get<std::size_t>());
-      md << "| " << agg.at("controller").get<std::string>() << " | "
-         << agg.at("ran_to_end").get<std::size_t>() << of << " | "
-         << agg.at("completed").get<std::size_t>() << of << " | "
-         << agg.value("unfinished", std::size_t{0}) << of << " | "
-         << agg.value("crashed", std::size_t{0}) << of << " |";
-      for (const json& m : metrics) {
-        const std::string key = m.at("key").get<std::string>();
-        md << " " << Cell(agg.at("median").at(key)) << " (" << Cell(agg.at("worst").at(key))
-           << ") |";
-      }
-      md << "\n";
-    }
   }
+}
+
+}  // namespace
+
+std::string ComparisonTableMarkdown(const json& table) {
+  std::ostringstream md;
+  const bool seeded = table.contains("seeds");
+  WriteIntro(table, seeded, md);
+  WriteFlightTable(table, seeded, md);
+  WriteToldAboutMass(table, md);
+  WriteFailedFlights(table, seeded, md);
+  if (seeded && table.contains("aggregate")) WriteAggregateTable(table, md);
   return md.str();
 }
 
