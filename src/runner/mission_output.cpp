@@ -323,39 +323,52 @@ std::vector<std::string> FlightFigureScripts(const FlightResult& f) {
   return scripts;
 }
 
-nlohmann::json SummaryJson(const FlightResult& f) {
-  const FlightMetrics& m = f.metrics;
-  nlohmann::json j;
-  // Every metric is a finite number or null, and a null says why (in "null_metrics"): a
-  // non-finite value is never summarised as a number.
-  nlohmann::json null_metrics = nlohmann::json::object();
-  const std::string status = RunStatus(m);
-  std::ostringstream ended;
-  ended << "the flight ended (" << status << ") at t = " << m.stop_time_s << " s";
+namespace {
+
+// Writes a metric into the summary as a finite number or null, and a null's reason into
+// "null_metrics": a non-finite value is never summarised as a number.
+class MetricWriter {
+ public:
+  MetricWriter(const FlightMetrics& m, nlohmann::json& j) : m_(m), j_(j), status_(RunStatus(m)) {
+    std::ostringstream ended;
+    ended << "the flight ended (" << status_ << ") at t = " << m.stop_time_s << " s";
+    ended_ = ended.str();
+  }
+
   // window_start_s: the start of the metric's time window, if it has one [s].
-  auto metric = [&](const std::string& key, double v, std::optional<double> window_start_s = {}) {
-    j[key] = NumberOrNull(v);
-    if (std::isfinite(v)) return;
-    if (!Flown(m.status)) {
-      null_metrics[key] = "nothing flown (" + status + "): " + m.reason;
-    } else if (window_start_s && m.stop_time_s < *window_start_s) {
+  void operator()(const std::string& key, double v, std::optional<double> window_start_s = {}) {
+    j_[key] = NumberOrNull(v);
+    if (!std::isfinite(v)) null_metrics_[key] = WhyNull(key, v, window_start_s);
+  }
+
+  [[nodiscard]] const nlohmann::json& null_metrics() const { return null_metrics_; }
+
+ private:
+  std::string WhyNull(const std::string& key, double v, std::optional<double> window_start_s) {
+    if (!Flown(m_.status)) return "nothing flown (" + status_ + "): " + m_.reason;
+    if (window_start_s && m_.stop_time_s < *window_start_s) {
       std::ostringstream why;
-      why << ended.str() << ", before this metric's window (from " << *window_start_s << " s)";
-      null_metrics[key] = why.str();
-    } else if (!m.non_finite_error_reason.empty() &&
-               (key.find("_error_") != std::string::npos ||
-                key.find("path_deviation") != std::string::npos ||
-                key.rfind("mean_altitude_error", 0) == 0)) {
-      null_metrics[key] = m.non_finite_error_reason;
-    } else {
-      null_metrics[key] = std::isnan(v) ? "not a number (no value)" : "infinite";
+      why << ended_ << ", before this metric's window (from " << *window_start_s << " s)";
+      return why.str();
     }
-  };
-  j["mission"] = f.config.name;
-  j["controller"] = f.config.controller;
-  // What the controller was designed for (controller.model; by default the flown vehicle
-  // without the payload), with the plant's rotor limits as the controller is given them.
-  j["controller_model"] = ModelJson(ControllerModel(f.config));
+    if (!m_.non_finite_error_reason.empty() &&
+        (key.find("_error_") != std::string::npos ||
+         key.find("path_deviation") != std::string::npos ||
+         key.rfind("mean_altitude_error", 0) == 0)) {
+      return m_.non_finite_error_reason;
+    }
+    return std::isnan(v) ? "not a number (no value)" : "infinite";
+  }
+
+  const FlightMetrics& m_;
+  nlohmann::json& j_;
+  nlohmann::json null_metrics_ = nlohmann::json::object();
+  std::string status_;
+  std::string ended_;
+};
+
+// The tracking errors, the path metrics and the rotors' and tilt's extremes.
+void AddTrackingMetrics(const FlightMetrics& m, nlohmann::json& j, MetricWriter& metric) {
   metric("max_position_error_m", m.max_position_error_m);
   metric("rms_position_error_m", m.rms_position_error_m);
   metric("max_altitude_error_m", m.max_altitude_error_m);
@@ -367,19 +380,26 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   metric("rotor_saturation_fraction", m.rotor_saturation_fraction);
   metric("max_roll_pitch_torque_shortfall_nm", m.max_roll_pitch_torque_shortfall_nm);
   metric("max_tilt_deg", m.max_tilt_deg);
-  if (!f.config.buildings.empty()) {
-    metric("min_building_clearance_m", m.min_building_clearance_m);
-    // For the report's 3-D scene: the box as [N, E, h] corners.
-    auto box = [](const Building& b) {
-      return nlohmann::json{{"min_m", {b.north_min_m, b.east_min_m, 0.0}},
-                            {"max_m", {b.north_max_m, b.east_max_m, b.height_m}}};
-    };
-    if (f.config.buildings.size() == 1) {
-      j["building"] = box(f.config.buildings.front());
-    } else {
-      for (const Building& b : f.config.buildings) j["buildings"].push_back(box(b));
-    }
+}
+
+// The clearance, and for the report's 3-D scene each box as [N, E, h] corners.
+void AddBuildings(const FlightResult& f, nlohmann::json& j, MetricWriter& metric) {
+  if (f.config.buildings.empty()) return;
+  metric("min_building_clearance_m", f.metrics.min_building_clearance_m);
+  auto box = [](const Building& b) {
+    return nlohmann::json{{"min_m", {b.north_min_m, b.east_min_m, 0.0}},
+                          {"max_m", {b.north_max_m, b.east_max_m, b.height_m}}};
+  };
+  if (f.config.buildings.size() == 1) {
+    j["building"] = box(f.config.buildings.front());
+  } else {
+    for (const Building& b : f.config.buildings) j["buildings"].push_back(box(b));
   }
+}
+
+// The payload, the mass estimate against the truth, the release and the estimate's errors.
+void AddMass(const FlightResult& f, nlohmann::json& j, MetricWriter& metric) {
+  const FlightMetrics& m = f.metrics;
   if (f.config.payload) j["payload_mass_kg"] = f.config.payload->mass_kg;
   metric("mass_estimate_final_kg", m.mass_estimate_final_kg);
   metric("true_mass_final_kg", m.true_mass_final_kg);
@@ -392,11 +412,14 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   } else {
     j["mass_estimate_error_5s_after_release"] = nullptr;  // no release: no window
   }
-  // One outcome: completed | unfinished | crashed (+ time_s) | infeasible (+ channel for a
-  // design) | aborted (+ time_s); `completed` is true exactly for "completed"; `stop` is the
-  // flight's own finer reason (ok, ground-contact, attitude-limit, hover-beyond-rotor-limit, ...).
+}
+
+// One outcome: completed | unfinished | crashed (+ time_s) | infeasible (+ channel for a
+// design) | aborted (+ time_s); `completed` is true exactly for "completed"; `stop` is the
+// flight's own finer reason (ok, ground-contact, attitude-limit, hover-beyond-rotor-limit, ...).
+void AddOutcome(const FlightMetrics& m, nlohmann::json& j) {
   j["completed"] = m.completed;
-  j["status"] = status;
+  j["status"] = RunStatus(m);
   j["stop"] = ToString(m.status);
   j["reason"] = m.reason;
   if (m.status == FlightStatus::kNonFiniteState || m.status == FlightStatus::kGroundContact ||
@@ -415,6 +438,11 @@ nlohmann::json SummaryJson(const FlightResult& f) {
   j["beyond_tilt_authority_wind_mps"] = NumberOrNull(m.beyond_tilt_authority_wind_mps);
   j["waypoints_reached"] = m.waypoints_reached;
   j["waypoints_total"] = m.waypoints_total;
+}
+
+// The run's times and rates, the thesis's claim, and the window metrics of the mission.
+void AddRunAndWindows(const FlightResult& f, nlohmann::json& j, MetricWriter& metric) {
+  const FlightMetrics& m = f.metrics;
   j["sim_time_s"] = m.sim_time_s;
   j["wall_time_s"] = m.wall_time_s;
   j["cpu_time_s"] = m.cpu_time_s;
@@ -432,27 +460,49 @@ nlohmann::json SummaryJson(const FlightResult& f) {
     metric(LateKey(*f.config.late_window_start_s), m.mean_altitude_error_after_m,
            *f.config.late_window_start_s);
   }
-  // What the flight measured with; with sensors, the estimate's errors against the truth (the
-  // tracking errors above are the truth's, whatever the controller was told).
+}
+
+// What the flight measured with; with sensors, the estimate's errors against the truth (the
+// tracking errors are the truth's, whatever the controller was told).
+void AddSensors(const FlightResult& f, nlohmann::json& j) {
+  const FlightMetrics& m = f.metrics;
   j["sensors"] = f.config.navigation.sensors.profile;
-  if (const auto& e = m.estimation_errors) {
-    j["sensors_seed"] = f.config.navigation.sensors.seed;
-    j["max_position_estimate_error_m"] = e->max_position_error_m;
-    j["rms_position_estimate_error_m"] = e->rms_position_error_m;
-    j["max_velocity_estimate_error_mps"] = e->max_velocity_error_mps;
-    j["rms_velocity_estimate_error_mps"] = e->rms_velocity_error_mps;
-    j["max_attitude_estimate_error_deg"] = e->max_attitude_error_deg;
-    j["rms_attitude_estimate_error_deg"] = e->rms_attitude_error_deg;
-    j["gps_rejected"] = m.gps_rejected;
-    j["baro_rejected"] = m.baro_rejected;
-    j["mag_rejected"] = m.mag_rejected;
-  }
+  const auto& e = m.estimation_errors;
+  if (!e) return;
+  j["sensors_seed"] = f.config.navigation.sensors.seed;
+  j["max_position_estimate_error_m"] = e->max_position_error_m;
+  j["rms_position_estimate_error_m"] = e->rms_position_error_m;
+  j["max_velocity_estimate_error_mps"] = e->max_velocity_error_mps;
+  j["rms_velocity_estimate_error_mps"] = e->rms_velocity_error_mps;
+  j["max_attitude_estimate_error_deg"] = e->max_attitude_error_deg;
+  j["rms_attitude_estimate_error_deg"] = e->rms_attitude_error_deg;
+  j["gps_rejected"] = m.gps_rejected;
+  j["baro_rejected"] = m.baro_rejected;
+  j["mag_rejected"] = m.mag_rejected;
+}
+
+}  // namespace
+
+nlohmann::json SummaryJson(const FlightResult& f) {
+  nlohmann::json j;
+  MetricWriter metric(f.metrics, j);
+  j["mission"] = f.config.name;
+  j["controller"] = f.config.controller;
+  // What the controller was designed for (controller.model; by default the flown vehicle
+  // without the payload), with the plant's rotor limits as the controller is given them.
+  j["controller_model"] = ModelJson(ControllerModel(f.config));
+  AddTrackingMetrics(f.metrics, j, metric);
+  AddBuildings(f, j, metric);
+  AddMass(f, j, metric);
+  AddOutcome(f.metrics, j);
+  AddRunAndWindows(f, j, metric);
+  AddSensors(f, j);
   // The controller's design summary (e.g. the ARC-LMI's gains and certified radii).
   nlohmann::json design = f.design.details;
   design["ok"] = f.design.ok;
   if (!f.design.ok) design["reason"] = f.design.reason;
   j["design"] = design;
-  if (!null_metrics.empty()) j["null_metrics"] = null_metrics;
+  if (!metric.null_metrics().empty()) j["null_metrics"] = metric.null_metrics();
   // What the controller checked over the flight (the ARC-LMI: each channel against (2.40)).
   if (!f.checks.empty()) j["flight_checks"] = f.checks;
   return j;
