@@ -223,17 +223,10 @@ scenario::Building ReadBuilding(const YamlView& b) {
 
 }  // namespace
 
-MissionFile ReadMissionFile(const YamlView& root) {
-  root.RequireMap();
-  root.CheckKeys({"name", "description", "vehicle", "payload", "wind", "controller", "guidance",
-                  "waypoints", "reference", "start", "simulation", "metrics", "buildings",
-                  "sensors"});
-  MissionFile m;
-  m.name = root.String("name", "mission");
-  m.description = root.String("description", "");
+namespace {
 
-  scenario::FlightConfig c;
-  c.name = m.name;
+// The flown vehicle, the controller's model and the payload (a vehicle entry's or the file's).
+void ReadVehicleAndPayload(const YamlView& root, scenario::FlightConfig& c) {
   std::optional<vehicle::Payload> vehicle_payload;
   c.plant = root.Has("vehicle") ? ReadVehicleEntry(root.Child("vehicle"), vehicle_payload)
                                 : *NamedVehicle(NamedVehicleNames().front());
@@ -246,8 +239,10 @@ MissionFile ReadMissionFile(const YamlView& root) {
   }
   c.payload = vehicle_payload;
   if (auto p = root.OptionalChild("payload")) c.payload = ReadPayload(*p);
-  if (auto w = root.OptionalChild("wind")) c.wind = ParseWindSection(*w);
+}
 
+// Waypoints (with their guidance) or a reference: exactly one of the two.
+void ReadPlan(const YamlView& root, scenario::FlightConfig& c) {
   const bool has_waypoints = root.Has("waypoints"), has_reference = root.Has("reference");
   if (has_waypoints == has_reference) {
     throw root.Error(has_waypoints ? "give either waypoints or reference, not both"
@@ -265,93 +260,102 @@ MissionFile ReadMissionFile(const YamlView& root) {
       throw root.Child("guidance").Error("guidance applies to waypoints, not to a reference");
     c.reference = ReadReference(root.Child("reference"));
   }
+}
 
-  if (auto s = root.OptionalChild("start")) {
-    s->RequireMap();
-    s->CheckKeys({"n_m", "e_m", "h_m", "v_ned_mps", "psi_deg"});
-    c.initial_p_N_m = {s->Double("n_m", 0.0, Range::Any("m")),
-                       s->Double("e_m", 0.0, Range::Any("m")),
-                       -s->Double("h_m", 10.0, Range::Any("m"))};
-    if (auto v = s->OptionalChild("v_ned_mps"))
-      c.initial_v_N_mps = v->AsVector(3, Range::Any("m/s"));
-    c.initial_psi_rad = kDegToRad * s->Double("psi_deg", 0.0, {-360.0, 360.0, false, false, "deg"});
-  }
-  if (auto s = root.OptionalChild("simulation")) {
-    s->RequireMap();
-    s->CheckKeys({"duration_s", "plant_dt_s", "controller_rate_hz", "log_period_s", "max_tilt_deg",
-                  "ground_altitude_m"});
-    c.duration_s = s->Double("duration_s", c.duration_s, {0.0, 1e6, true, false, "s"});
-    c.plant_dt_s = s->Double("plant_dt_s", c.plant_dt_s, {kMinPlantDtS, 0.01, false, false, "s"});
-    // At least one plant step (a shorter duration rounds to a flight of no step at all).
-    if (s->Has("duration_s") && c.duration_s < c.plant_dt_s) {
-      throw s->Child("duration_s")
-          .Error("duration_s = " + FormatNumber(c.duration_s) +
-                 " is shorter than one plant step (" + FormatNumber(c.plant_dt_s) +
-                 "); allowed: value >= plant_dt_s [s]");
-    }
-    c.controller_rate_hz =
-        s->Double("controller_rate_hz", c.controller_rate_hz, {1.0, kInf, false, false, "Hz"});
-    // The loop calls the controller every N plant steps (sim::LoopTiming::FromRates, same
-    // tolerance), so the rate must be 1/(N plant_dt_s); 1 Hz <= rate and dt >= 1 us keep N an int.
-    const double ratio = 1.0 / (c.controller_rate_hz * c.plant_dt_s);
-    const double n = std::round(ratio);
-    if (n < 1.0 || std::abs(ratio - n) > 1e-9 * n) {
-      const YamlView at =
-          s->Has("controller_rate_hz") ? s->Child("controller_rate_hz") : s->Child("plant_dt_s");
-      throw at.Error("controller_rate_hz = " + FormatNumber(c.controller_rate_hz) +
-                     " Hz is not 1/(N plant_dt_s) for an integer N >= 1 (plant_dt_s = " +
-                     FormatNumber(c.plant_dt_s) + " s, 1/plant_dt_s = " +
-                     FormatNumber(1.0 / c.plant_dt_s) + " Hz); allowed: 1/(N plant_dt_s) [Hz]");
-    }
-    c.log_period_s = s->Double("log_period_s", c.log_period_s, Range::Positive("s"));
-    // The runner reserves duration_s / log_period_s rows up front and logs at most once a plant
-    // step: a shorter period only over-allocates (1e-300 s: a size_t overflow).
-    if (c.log_period_s < c.plant_dt_s || c.duration_s / c.log_period_s > kMaxLogRows) {
-      const YamlView at =
-          s->Has("log_period_s") ? s->Child("log_period_s") : s->Child("duration_s");
-      throw at.Error("log_period_s = " + FormatNumber(c.log_period_s) +
-                     " s with duration_s = " + FormatNumber(c.duration_s) +
-                     " s; allowed: plant_dt_s (" + FormatNumber(c.plant_dt_s) +
-                     ") <= log_period_s and duration_s / log_period_s <= " +
-                     FormatNumber(kMaxLogRows) + " rows [s]");
-    }
-    c.max_tilt_deg = s->Double("max_tilt_deg", c.max_tilt_deg, {0.0, 180.0, true, false, "deg"});
-    c.ground_altitude_m = s->Double("ground_altitude_m", c.ground_altitude_m, Range::Any("m"));
-  }
-  if (auto s = root.OptionalChild("metrics")) {
-    s->RequireMap();
-    s->CheckKeys({"thesis_max_position_error_m", "gust_window_s", "late_window_start_s"});
-    c.claimed_max_position_error_m =
-        s->Double("thesis_max_position_error_m", 0.0, Range::NonNegative("m"));
-    if (auto g = s->OptionalChild("gust_window_s")) {
-      const Eigen::VectorXd w = g->AsVector(2, Range::NonNegative("s"));
-      if (!(w(1) >= w(0))) throw g->Error("the window's end must not precede its start");
-      c.gust_window_s = std::make_pair(w(0), w(1));
-    }
-    if (s->Has("late_window_start_s"))
-      c.late_window_start_s = s->Double("late_window_start_s", Range::NonNegative("s"));
-  }
-  if (auto b = root.OptionalChild("buildings")) {
-    for (const YamlView& e : b->Elements()) c.buildings.push_back(ReadBuilding(e));
-  }
-  if (auto s = root.OptionalChild("sensors")) {
-    c.navigation = ParseSensorsSection(*s);
-    // With the flight's own step: each sensor samples at most once a plant step.
-    if (!c.navigation.Ideal()) {
-      try {
-        estimation::RequireSensorsWithinPlantRate(c.navigation.sensors, c.plant_dt_s);
-      } catch (const std::invalid_argument& e) {
-        // Located at the rate the message names if the file sets it, else at the section.
-        throw config::SensorsRuleError(*s, e.what());
-      }
-    }
-  }
+void ReadStart(const YamlView& s, scenario::FlightConfig& c) {
+  s.RequireMap();
+  s.CheckKeys({"n_m", "e_m", "h_m", "v_ned_mps", "psi_deg"});
+  c.initial_p_N_m = {s.Double("n_m", 0.0, Range::Any("m")), s.Double("e_m", 0.0, Range::Any("m")),
+                     -s.Double("h_m", 10.0, Range::Any("m"))};
+  if (auto v = s.OptionalChild("v_ned_mps")) c.initial_v_N_mps = v->AsVector(3, Range::Any("m/s"));
+  c.initial_psi_rad = kDegToRad * s.Double("psi_deg", 0.0, {-360.0, 360.0, false, false, "deg"});
+}
 
-  // Without a controller section: the registry's first controller with its defaults.
+// The loop calls the controller every N plant steps (sim::LoopTiming::FromRates, same
+// tolerance), so the rate must be 1/(N plant_dt_s); 1 Hz <= rate and dt >= 1 us keep N an int.
+void RequireWholeStepsPerControl(const YamlView& s, const scenario::FlightConfig& c) {
+  const double ratio = 1.0 / (c.controller_rate_hz * c.plant_dt_s);
+  const double n = std::round(ratio);
+  if (n < 1.0 || std::abs(ratio - n) > 1e-9 * n) {
+    const YamlView at =
+        s.Has("controller_rate_hz") ? s.Child("controller_rate_hz") : s.Child("plant_dt_s");
+    throw at.Error("controller_rate_hz = " + FormatNumber(c.controller_rate_hz) +
+                   " Hz is not 1/(N plant_dt_s) for an integer N >= 1 (plant_dt_s = " +
+                   FormatNumber(c.plant_dt_s) + " s, 1/plant_dt_s = " +
+                   FormatNumber(1.0 / c.plant_dt_s) + " Hz); allowed: 1/(N plant_dt_s) [Hz]");
+  }
+}
+
+// The runner reserves duration_s / log_period_s rows up front and logs at most once a plant
+// step: a shorter period only over-allocates (1e-300 s: a size_t overflow).
+void RequireLogPeriod(const YamlView& s, const scenario::FlightConfig& c) {
+  if (c.log_period_s < c.plant_dt_s || c.duration_s / c.log_period_s > kMaxLogRows) {
+    const YamlView at = s.Has("log_period_s") ? s.Child("log_period_s") : s.Child("duration_s");
+    throw at.Error("log_period_s = " + FormatNumber(c.log_period_s) + " s with duration_s = " +
+                   FormatNumber(c.duration_s) + " s; allowed: plant_dt_s (" +
+                   FormatNumber(c.plant_dt_s) +
+                   ") <= log_period_s and duration_s / log_period_s <= " +
+                   FormatNumber(kMaxLogRows) + " rows [s]");
+  }
+}
+
+void ReadSimulation(const YamlView& s, scenario::FlightConfig& c) {
+  s.RequireMap();
+  s.CheckKeys({"duration_s", "plant_dt_s", "controller_rate_hz", "log_period_s", "max_tilt_deg",
+               "ground_altitude_m"});
+  c.duration_s = s.Double("duration_s", c.duration_s, {0.0, 1e6, true, false, "s"});
+  c.plant_dt_s = s.Double("plant_dt_s", c.plant_dt_s, {kMinPlantDtS, 0.01, false, false, "s"});
+  // At least one plant step (a shorter duration rounds to a flight of no step at all).
+  if (s.Has("duration_s") && c.duration_s < c.plant_dt_s) {
+    throw s.Child("duration_s")
+        .Error("duration_s = " + FormatNumber(c.duration_s) +
+               " is shorter than one plant step (" + FormatNumber(c.plant_dt_s) +
+               "); allowed: value >= plant_dt_s [s]");
+  }
+  c.controller_rate_hz =
+      s.Double("controller_rate_hz", c.controller_rate_hz, {1.0, kInf, false, false, "Hz"});
+  RequireWholeStepsPerControl(s, c);
+  c.log_period_s = s.Double("log_period_s", c.log_period_s, Range::Positive("s"));
+  RequireLogPeriod(s, c);
+  c.max_tilt_deg = s.Double("max_tilt_deg", c.max_tilt_deg, {0.0, 180.0, true, false, "deg"});
+  c.ground_altitude_m = s.Double("ground_altitude_m", c.ground_altitude_m, Range::Any("m"));
+}
+
+void ReadMetrics(const YamlView& s, scenario::FlightConfig& c) {
+  s.RequireMap();
+  s.CheckKeys({"thesis_max_position_error_m", "gust_window_s", "late_window_start_s"});
+  c.claimed_max_position_error_m =
+      s.Double("thesis_max_position_error_m", 0.0, Range::NonNegative("m"));
+  if (auto g = s.OptionalChild("gust_window_s")) {
+    const Eigen::VectorXd w = g->AsVector(2, Range::NonNegative("s"));
+    if (!(w(1) >= w(0))) throw g->Error("the window's end must not precede its start");
+    c.gust_window_s = std::make_pair(w(0), w(1));
+  }
+  if (s.Has("late_window_start_s"))
+    c.late_window_start_s = s.Double("late_window_start_s", Range::NonNegative("s"));
+}
+
+void ReadSensors(const YamlView& s, scenario::FlightConfig& c) {
+  c.navigation = ParseSensorsSection(s);
+  // With the flight's own step: each sensor samples at most once a plant step.
+  if (c.navigation.Ideal()) return;
+  try {
+    estimation::RequireSensorsWithinPlantRate(c.navigation.sensors, c.plant_dt_s);
+  } catch (const std::invalid_argument& e) {
+    // Located at the rate the message names if the file sets it, else at the section.
+    throw config::SensorsRuleError(s, e.what());
+  }
+}
+
+// One flight per controller of the file (without a controller section: the registry's first
+// controller with its defaults), each validated.
+std::vector<scenario::FlightConfig> FlightsPerController(const YamlView& root,
+                                                         scenario::FlightConfig c) {
   std::pair<std::vector<std::string>, controllers::DesignValues> controller = {
       {controllers::Registry().front().name}, {}};
   if (auto ctl = root.OptionalChild("controller")) controller = ReadController(*ctl);
   c.design_values = controller.second;
+  std::vector<scenario::FlightConfig> flights;
   for (const std::string& name : controller.first) {
     scenario::FlightConfig f = c;
     f.controller = name;
@@ -360,8 +364,35 @@ MissionFile ReadMissionFile(const YamlView& root) {
     } catch (const std::invalid_argument& e) {
       throw root.Error(std::string("inconsistent mission: ") + e.what());
     }
-    m.flights.push_back(std::move(f));
+    flights.push_back(std::move(f));
   }
+  return flights;
+}
+
+}  // namespace
+
+MissionFile ReadMissionFile(const YamlView& root) {
+  root.RequireMap();
+  root.CheckKeys({"name", "description", "vehicle", "payload", "wind", "controller", "guidance",
+                  "waypoints", "reference", "start", "simulation", "metrics", "buildings",
+                  "sensors"});
+  MissionFile m;
+  m.name = root.String("name", "mission");
+  m.description = root.String("description", "");
+
+  scenario::FlightConfig c;
+  c.name = m.name;
+  ReadVehicleAndPayload(root, c);
+  if (auto w = root.OptionalChild("wind")) c.wind = ParseWindSection(*w);
+  ReadPlan(root, c);
+  if (auto s = root.OptionalChild("start")) ReadStart(*s, c);
+  if (auto s = root.OptionalChild("simulation")) ReadSimulation(*s, c);
+  if (auto s = root.OptionalChild("metrics")) ReadMetrics(*s, c);
+  if (auto b = root.OptionalChild("buildings")) {
+    for (const YamlView& e : b->Elements()) c.buildings.push_back(ReadBuilding(e));
+  }
+  if (auto s = root.OptionalChild("sensors")) ReadSensors(*s, c);
+  m.flights = FlightsPerController(root, std::move(c));
   return m;
 }
 
