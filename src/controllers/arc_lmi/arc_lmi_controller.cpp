@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "arclmi/controllers/design_binding.hpp"
+
 namespace arclmi::controllers::arc_lmi {
 namespace {
 
@@ -15,17 +17,14 @@ constexpr ValueRange kPositive{0.0, kInf, true, false};
 constexpr ValueRange kNonNegative{0.0, kInf, false, false};
 constexpr ValueRange kFraction{0.0, 1.0, false, true};  // [0, 1)
 
+using Binding = DesignBinding<AutopilotConfig>;
+
 /// A field of one channel's configuration inside AutopilotConfig.
-using Accessor = std::function<double&(AutopilotConfig&)>;
 template <class Section>
-Accessor Member(Section AutopilotConfig::*section, double Section::*field) {
+std::function<double&(AutopilotConfig&)> Member(Section AutopilotConfig::*section,
+                                                double Section::*field) {
   return [section, field](AutopilotConfig& c) -> double& { return (c.*section).*field; };
 }
-
-struct Binding {
-  DesignValueSpec spec;
-  Accessor field;
-};
 
 struct FieldInfo {
   const char* key;
@@ -38,12 +37,9 @@ template <class Section>
 void AddSection(const char* section, Section AutopilotConfig::*member,
                 const std::vector<std::pair<FieldInfo, double Section::*>>& fields,
                 std::vector<Binding>& out) {
-  AutopilotConfig defaults = DefaultAutopilotConfig();
   for (const auto& [info, field] : fields) {
-    Binding b{{section, info.key, info.unit, info.description, 0.0, info.range},
-              Member(member, field)};
-    b.spec.default_value = b.field(defaults);
-    out.push_back(std::move(b));
+    out.push_back({{section, info.key, info.unit, info.description, 0.0, info.range},
+                   Member(member, field)});
   }
 }
 
@@ -147,7 +143,7 @@ std::vector<Binding> MakeBindings() {
   AddSection("altitude", &AutopilotConfig::altitude, AltitudeFields(), b);
   AddSection("north", &AutopilotConfig::north, position, b);
   AddSection("east", &AutopilotConfig::east, position, b);
-  return b;
+  return WithDefaults(std::move(b), DefaultAutopilotConfig());
 }
 
 const std::vector<Binding>& Bindings() {
@@ -169,7 +165,7 @@ ControllerEntry Entry(ControllerType type, const char* description) {
   ControllerEntry e;
   e.name = ToString(type);
   e.description = description;
-  for (const Binding& b : Bindings()) e.design_values.push_back(b.spec);
+  e.design_values = DesignValueSchema();
   e.check = [type](const DesignValues& values) { (void)ConfigFromDesignValues(type, values); };
   e.make = [type](const vehicle::QuadrotorParams& model, const DesignValues& values,
                   double period_s) -> std::unique_ptr<FlightController> {
@@ -182,19 +178,12 @@ ControllerEntry Entry(ControllerType type, const char* description) {
 }  // namespace
 
 const std::vector<DesignValueSpec>& DesignValueSchema() {
-  static const std::vector<DesignValueSpec> kSchema = [] {
-    std::vector<DesignValueSpec> s;
-    for (const Binding& b : Bindings()) s.push_back(b.spec);
-    return s;
-  }();
+  static const std::vector<DesignValueSpec> kSchema = SchemaOf(Bindings());
   return kSchema;
 }
 
 AutopilotConfig ConfigFromDesignValues(ControllerType type, const DesignValues& values) {
-  AutopilotConfig c = DefaultAutopilotConfig(type);
-  for (const Binding& b : Bindings()) {
-    if (const auto it = values.find(b.spec.Path()); it != values.end()) b.field(c) = it->second;
-  }
+  const AutopilotConfig c = ApplyDesignValues(DefaultAutopilotConfig(type), Bindings(), values);
   c.Validate();
   return c;
 }
