@@ -147,47 +147,46 @@ void AppendPathBlock(std::ostringstream& gp, const std::string& name, const std:
   AppendBlock(gp, name, {&e, &n, &h}, rows);
 }
 
-}  // namespace
+constexpr int kWidthPx = 1000;  // GnuplotPngPreamble's default
 
-std::vector<std::string> FlightFigureScripts(const FlightResult& f) {
-  std::vector<std::string> scripts;
-  const bool has_waypoints = std::holds_alternative<WaypointPlan>(f.config.reference);
-  std::ostringstream gp;
-  const std::vector<double> t = f.log.Column("t_s");
-  constexpr int kWidthPx = 1000;  // GnuplotPngPreamble's default
-  // The time figures' curves: one data block each, named after the column.
-  auto curve = [&](const std::string& column, const std::string& style) {
-    AppendSeriesBlock(gp, column, f.log, t, column, kWidthPx);
-    return "$" + column + " using 1:2 " + style;
-  };
+// A time figure's curve: its data block (named after the column) appended to gp, and the plot
+// clause that draws it.
+std::string Curve(std::ostringstream& gp, const FlightResult& f, const std::vector<double>& t,
+                  const std::string& column, const std::string& style) {
+  AppendSeriesBlock(gp, column, f.log, t, column, kWidthPx);
+  return "$" + column + " using 1:2 " + style;
+}
 
-  // Figure 3.9 / 3.18: three-dimensional path with waypoints, release line and start.
-  // Equal scales on N and E, and a span of at least 6 m, so a straight leg looks straight.
-  const auto n = f.log.Column("n_m"), e = f.log.Column("e_m"), h = f.log.Column("h_m");
-  auto lo_hi = [](const std::vector<double>& v) {
-    double lo = v.front(), hi = v.front();
-    for (double x : v) {
-      if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
-    }
-    return std::make_pair(lo, hi);
-  };
-  const auto [n_lo, n_hi] = lo_hi(n);
-  const auto [e_lo, e_hi] = lo_hi(e);
-  const auto [h_lo, h_hi] = lo_hi(h);
-  (void)h_lo;
-  const double span = std::max({n_hi - n_lo, e_hi - e_lo, 6.0}) + 2.0;
-  const double n_mid = 0.5 * (n_lo + n_hi), e_mid = 0.5 * (e_lo + e_hi);
-  const int path_width_px = 1000;
-  gp << report::GnuplotPngPreamble("path_3d.png", path_width_px, 800) << Title(f, "3-D trajectory")
-     << "set xlabel 'East [m]'\nset ylabel 'North [m]'\nset zlabel 'h [m]' rotate parallel\n"
-     << "set view 55, 135\nset ticslevel 0\nset key outside right top\nset view equal xy\n"
-     << "set xrange [" << e_mid - span / 2 << ":" << e_mid + span / 2 << "]\n"
-     << "set yrange [" << n_mid - span / 2 << ":" << n_mid + span / 2 << "]\n"
-     << "set zrange [0:" << std::ceil(h_hi + 1.0) << "]\n";
-  // Buildings: the walls' outlines at the ground, at flight height and at the top of the plot.
+// The finite extremes of v (the first sample where none is finite).
+std::pair<double, double> FiniteRange(const std::vector<double>& v) {
+  double lo = v.front(), hi = v.front();
+  for (double x : v) {
+    if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+  }
+  return std::make_pair(lo, hi);
+}
+
+// The 3-D path's box: equal scales on N and E, and a span of at least 6 m, so a straight leg
+// looks straight.
+struct PathBox {
+  double span_m, n_mid_m, e_mid_m, h_top_m;
+};
+
+PathBox PathBoxOf(const std::vector<double>& n, const std::vector<double>& e,
+                  const std::vector<double>& h) {
+  const auto [n_lo, n_hi] = FiniteRange(n);
+  const auto [e_lo, e_hi] = FiniteRange(e);
+  const double h_hi = FiniteRange(h).second;
+  return {std::max({n_hi - n_lo, e_hi - e_lo, 6.0}) + 2.0, 0.5 * (n_lo + n_hi),
+          0.5 * (e_lo + e_hi), std::ceil(h_hi + 1.0)};
+}
+
+// Buildings: the walls' outlines at the ground, at flight height and at the top of the plot.
+void AppendBuildingOutlines(std::ostringstream& gp, const FlightResult& f, const PathBox& box) {
+  const double span = box.span_m, n_mid = box.n_mid_m, e_mid = box.e_mid_m;
   int obj = 1;
   for (const Building& b : f.config.buildings) {
-    const double top = std::min(b.height_m, std::ceil(h_hi + 1.0));
+    const double top = std::min(b.height_m, box.h_top_m);
     const double x0 = std::max(b.east_min_m, e_mid - span / 2),
                  x1 = std::min(b.east_max_m, e_mid + span / 2);
     const double y0 = std::max(b.north_min_m, n_mid - span / 2),
@@ -203,6 +202,22 @@ std::vector<std::string> FlightFigureScripts(const FlightResult& f) {
     gp << "set label " << obj++ << " 'building corner' at " << x0 + 0.3 << "," << y1 - 0.3 << ","
        << top << " tc rgb '#8c564b'\n";
   }
+}
+
+// Figure 3.9 / 3.18: three-dimensional path with waypoints, release line and start.
+std::string PathFigure(const FlightResult& f) {
+  std::ostringstream gp;
+  const auto n = f.log.Column("n_m"), e = f.log.Column("e_m"), h = f.log.Column("h_m");
+  const PathBox box = PathBoxOf(n, e, h);
+  const double span = box.span_m;
+  const int path_width_px = 1000;
+  gp << report::GnuplotPngPreamble("path_3d.png", path_width_px, 800) << Title(f, "3-D trajectory")
+     << "set xlabel 'East [m]'\nset ylabel 'North [m]'\nset zlabel 'h [m]' rotate parallel\n"
+     << "set view 55, 135\nset ticslevel 0\nset key outside right top\nset view equal xy\n"
+     << "set xrange [" << box.e_mid_m - span / 2 << ":" << box.e_mid_m + span / 2 << "]\n"
+     << "set yrange [" << box.n_mid_m - span / 2 << ":" << box.n_mid_m + span / 2 << "]\n"
+     << "set zrange [0:" << box.h_top_m << "]\n";
+  AppendBuildingOutlines(gp, f, box);
   const double tol_m = span / path_width_px;
   AppendPathBlock(gp, "flown", e, n, h, tol_m);
   AppendPathBlock(gp, "desired", f.log.Column("e_d_m"), f.log.Column("n_d_m"),
@@ -210,7 +225,7 @@ std::vector<std::string> FlightFigureScripts(const FlightResult& f) {
   gp << "splot $flown using 1:2:3 with lines lw 2 lc rgb '#1f4e9c' title 'flown', "
      << "$desired using 1:2:3 with lines dt 2 lc rgb 'black' title 'desired', "
      << "$flown using 1:2:(0) with lines lc rgb '#bbbbbb' title 'ground track'";
-  if (has_waypoints) {
+  if (std::holds_alternative<WaypointPlan>(f.config.reference)) {
     gp << ", 'waypoints.csv' using 'e_m':'n_m':'h_m' with impulses dt 3 lc rgb '#2ca02c' notitle"
        << ", 'waypoints.csv' using 'e_m':'n_m':'h_m' with points pt 7 ps 2.5 lc rgb '#2ca02c' "
           "title 'waypoints'";
@@ -220,42 +235,45 @@ std::vector<std::string> FlightFigureScripts(const FlightResult& f) {
           "title 'package drop'";
   }
   gp << ", $flown every ::0::0 using 1:2:3 with points pt 3 ps 3 lc rgb 'black' title 'start'\n";
-  scripts.push_back(gp.str());
+  return gp.str();
+}
 
-  // Figure 3.10: altitude and reference.
-  gp.str("");
+// Figure 3.10: altitude and reference.
+std::string AltitudeFigure(const FlightResult& f, const std::vector<double>& t) {
+  std::ostringstream gp;
   gp << report::GnuplotPngPreamble("altitude.png") << Title(f, "altitude")
      << "set xlabel 't [s]'\nset ylabel 'h [m]'\n";
-  {
-    const std::string h_curve = curve("h_m", "with lines lw 2 lc rgb '#1f4e9c' title 'h'");
-    const std::string h_d_curve = curve("h_d_m", "with lines dt 2 lc rgb 'black' title 'h_d'");
-    gp << "plot " << h_curve << ", " << h_d_curve << "\n";
-  }
-  scripts.push_back(gp.str());
+  const std::string h_curve = Curve(gp, f, t, "h_m", "with lines lw 2 lc rgb '#1f4e9c' title 'h'");
+  const std::string h_d_curve =
+      Curve(gp, f, t, "h_d_m", "with lines dt 2 lc rgb 'black' title 'h_d'");
+  gp << "plot " << h_curve << ", " << h_d_curve << "\n";
+  return gp.str();
+}
 
-  // Figure 3.11 / 3.19: error norm and altitude error, with the thesis's claim.
-  gp.str("");
+// Figure 3.11 / 3.19: error norm and altitude error, with the thesis's claim.
+std::string ErrorsFigure(const FlightResult& f, const std::vector<double>& t) {
+  std::ostringstream gp;
   const double top =
       1.25 * std::max(f.config.claimed_max_position_error_m, f.metrics.max_position_error_m);
   gp << report::GnuplotPngPreamble("errors.png") << Title(f, "tracking errors")
      << "set xlabel 't [s]'\nset ylabel 'error [m]'\nset yrange [0:" << top << "]\n";
-  {
-    const std::string e_curve =
-        curve("position_error_m", "with lines lw 2 lc rgb '#1f4e9c' title '||{/Symbol x}_e||'");
-    const std::string h_curve =
-        curve("altitude_error_m", "with lines lc rgb '#d62728' title '|h_e|'");
-    gp << "plot " << e_curve << ", " << h_curve;
-  }
+  const std::string e_curve = Curve(gp, f, t, "position_error_m",
+                                    "with lines lw 2 lc rgb '#1f4e9c' title '||{/Symbol x}_e||'");
+  const std::string h_curve =
+      Curve(gp, f, t, "altitude_error_m", "with lines lc rgb '#d62728' title '|h_e|'");
+  gp << "plot " << e_curve << ", " << h_curve;
   if (f.config.claimed_max_position_error_m > 0) {
     gp << ", " << f.config.claimed_max_position_error_m
        << " with lines dt 3 lc rgb 'black' title 'thesis bound'";
   }
   gp << "\n";
-  scripts.push_back(gp.str());
+  return gp.str();
+}
 
-  // Figure 3.12 / 3.20: roll, pitch, yaw (the truth) and their commands; with sensors also the
-  // navigation filter's estimate the controller flew on.
-  gp.str("");
+// Figure 3.12 / 3.20: roll, pitch, yaw (the truth) and their commands; with sensors also the
+// navigation filter's estimate the controller flew on.
+std::string AnglesFigure(const FlightResult& f, const std::vector<double>& t) {
+  std::ostringstream gp;
   const auto& columns = f.log.columns();
   const bool estimated = std::find(columns.begin(), columns.end(), "phi_est_rad") != columns.end();
   gp << report::GnuplotPngPreamble("angles.png", 1000, 900) << "set multiplot layout 3,1 title '"
@@ -280,47 +298,55 @@ std::vector<std::string> FlightFigureScripts(const FlightResult& f) {
     gp << "\n";
   }
   gp << "unset multiplot\n";
-  scripts.push_back(gp.str());
+  return gp.str();
+}
 
-  // Figure 3.13 / 3.21: the air velocity in N.
-  gp.str("");
+// Figure 3.13 / 3.21: the air velocity in N.
+std::string WindFigure(const FlightResult& f, const std::vector<double>& t) {
+  std::ostringstream gp;
   gp << report::GnuplotPngPreamble("wind.png") << Title(f, "air velocity in N")
      << "set xlabel 't [s]'\nset ylabel 'wind [m/s]'\n";
-  {
-    const std::string n_curve = curve("wind_n_mps", "with lines title 'north'");
-    const std::string e_curve = curve("wind_e_mps", "with lines title 'east'");
-    const std::string d_curve = curve("wind_d_mps", "with lines title 'down'");
-    gp << "plot " << n_curve << ", " << e_curve << ", " << d_curve << "\n";
-  }
-  scripts.push_back(gp.str());
+  const std::string n_curve = Curve(gp, f, t, "wind_n_mps", "with lines title 'north'");
+  const std::string e_curve = Curve(gp, f, t, "wind_e_mps", "with lines title 'east'");
+  const std::string d_curve = Curve(gp, f, t, "wind_d_mps", "with lines title 'down'");
+  gp << "plot " << n_curve << ", " << e_curve << ", " << d_curve << "\n";
+  return gp.str();
+}
 
-  // Figure 3.14 / 3.22: rotor speeds normalised by the limit.
-  gp.str("");
+// Figure 3.14 / 3.22: rotor speeds normalised by the limit.
+std::string RotorsFigure(const FlightResult& f, const std::vector<double>& t) {
+  std::ostringstream gp;
   gp << report::GnuplotPngPreamble("rotors.png") << Title(f, "rotor speeds / limit")
      << "set xlabel 't [s]'\nset ylabel '{/Symbol W}_i / {/Symbol W}_{max}'\nset yrange [0:1.05]\n";
-  {
-    std::string rotors;
-    for (int i = 1; i <= 4; ++i) {
-      const std::string rotor = std::to_string(i);
-      rotors += ", " + curve("omega" + rotor + "_ratio", "with lines title 'rotor " + rotor + "'");
-    }
-    gp << "plot 1 with lines dt 3 lc rgb 'black' title 'limit'" << rotors << "\n";
+  std::string rotors;
+  for (int i = 1; i <= 4; ++i) {
+    const std::string rotor = std::to_string(i);
+    const std::string style = "with lines title 'rotor " + rotor + "'";
+    rotors += ", " + Curve(gp, f, t, "omega" + rotor + "_ratio", style);
   }
-  scripts.push_back(gp.str());
+  gp << "plot 1 with lines dt 3 lc rgb 'black' title 'limit'" << rotors << "\n";
+  return gp.str();
+}
 
-  // Figure 3.15 / 3.23: mass estimate and true total mass.
-  gp.str("");
+// Figure 3.15 / 3.23: mass estimate and true total mass.
+std::string MassFigure(const FlightResult& f, const std::vector<double>& t) {
+  std::ostringstream gp;
   gp << report::GnuplotPngPreamble("mass.png") << Title(f, "total mass")
      << "set xlabel 't [s]'\nset ylabel 'mass [kg]'\n";
-  {
-    const std::string estimate =
-        curve("mass_estimate_kg", "with lines lw 2 lc rgb '#1f4e9c' title 'estimate'");
-    const std::string truth =
-        curve("mass_true_kg", "with lines dt 2 lw 2 lc rgb '#d62728' title 'true'");
-    gp << "plot " << estimate << ", " << truth << "\n";
-  }
-  scripts.push_back(gp.str());
-  return scripts;
+  const std::string estimate =
+      Curve(gp, f, t, "mass_estimate_kg", "with lines lw 2 lc rgb '#1f4e9c' title 'estimate'");
+  const std::string truth =
+      Curve(gp, f, t, "mass_true_kg", "with lines dt 2 lw 2 lc rgb '#d62728' title 'true'");
+  gp << "plot " << estimate << ", " << truth << "\n";
+  return gp.str();
+}
+
+}  // namespace
+
+std::vector<std::string> FlightFigureScripts(const FlightResult& f) {
+  const std::vector<double> t = f.log.Column("t_s");
+  return {PathFigure(f),      AltitudeFigure(f, t), ErrorsFigure(f, t), AnglesFigure(f, t),
+          WindFigure(f, t),   RotorsFigure(f, t),   MassFigure(f, t)};
 }
 
 namespace {
