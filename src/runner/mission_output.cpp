@@ -544,17 +544,31 @@ void WriteFlightOutputs(const fs::path& dir, const FlightResult& f, bool plots,
   if (plots && f.log.rows() > 1) report::RunGnuplot(FlightFigureScripts(f), dir);
 }
 
-report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
-                                             std::span<const FlightResult> flights, bool plots) {
-  if (flights.empty()) return report::TimeSeriesLog({"t_s"});
-  std::vector<std::string> cols{"t_s", "h_d_m"};
-  std::vector<std::string> keys, names;
+namespace {
+
+// The controllers' names and the column keys made of them ('-' is '_' in a column name).
+struct OverlayNames {
+  std::vector<std::string> names, keys;
+};
+
+OverlayNames OverlayNamesOf(std::span<const FlightResult> flights) {
+  OverlayNames o;
   for (const FlightResult& f : flights) {
-    names.push_back(f.config.controller);
-    std::string key = names.back();
+    o.names.push_back(f.config.controller);
+    std::string key = o.names.back();
     for (char& ch : key)
       if (ch == '-') ch = '_';
-    keys.push_back(key);
+    o.keys.push_back(key);
+  }
+  return o;
+}
+
+// The flights' altitude, errors and mass estimates side by side on the time grid of the longest
+// flight (all share it; a crashed one stops early: NaN after its end).
+report::TimeSeriesLog ComparisonLog(std::span<const FlightResult> flights,
+                                    const OverlayNames& o) {
+  std::vector<std::string> cols{"t_s", "h_d_m"};
+  for (const std::string& key : o.keys) {
     cols.push_back("h_" + key + "_m");
     cols.push_back("altitude_error_" + key + "_m");
     cols.push_back("position_error_" + key + "_m");
@@ -562,7 +576,6 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
   }
   cols.push_back("mass_true_kg");
   report::TimeSeriesLog log(cols);
-  // The time grid of the longest flight (all share it; a crashed one stops early).
   const FlightResult& longest = *std::max_element(
       flights.begin(), flights.end(),
       [](const FlightResult& a, const FlightResult& b) { return a.log.rows() < b.log.rows(); });
@@ -593,11 +606,19 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
     row[c++] = mt[r];
     log.Append(row);
   }
-  log.WriteCsv(dir / "log.csv");
-  if (!plots || rows < 2) return log;
+  return log;
+}
 
-  // Context drawn on every overlay: the gust window shaded, the release as a red dashed line
-  // (of the first flight that released; by a clock they coincide), the mission's name.
+// Context drawn on every overlay: the gust window shaded, the release as a red dashed line
+// (of the first flight that released; by a clock they coincide), the mission's name.
+struct OverlayContext {
+  std::string context;  // gnuplot commands
+  std::string note;     // " (gust shaded, release dashed)", or empty
+  std::string title;
+  std::string csv = "'log.csv'";
+};
+
+OverlayContext OverlayContextOf(std::span<const FlightResult> flights) {
   const FlightConfig& base = flights.front().config;
   std::ostringstream context;
   if (base.gust_window_s) {
@@ -614,104 +635,132 @@ report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
   if (base.gust_window_s) marks += "gust shaded";
   if (context.str().find("arrow") != std::string::npos)
     marks += std::string(marks.empty() ? "" : ", ") + "release dashed";
-  const std::string note = marks.empty() ? "" : " (" + marks + ")";
-  const std::string title = base.name.empty() ? "comparison" : base.name;
-  const std::string csv = "'log.csv'";
-  std::ostringstream gp;
-  std::vector<std::string> scripts;  // drawn by one gnuplot process at the end
+  OverlayContext c;
+  c.context = context.str();
+  c.note = marks.empty() ? "" : " (" + marks + ")";
+  c.title = base.name.empty() ? "comparison" : base.name;
+  return c;
+}
 
-  // Altitude tracking (the thesis's Figure 3.16 for the controller comparison).
-  gp << report::GnuplotPngPreamble("comparison_altitude.png") << "set title '" << title
-     << ": altitude" << note << "' noenhanced\nset xlabel 't [s]'\nset ylabel 'h [m]'\n"
-     << context.str() << "plot " << csv
+// Altitude tracking (the thesis's Figure 3.16 for the controller comparison).
+std::string AltitudeOverlay(const OverlayContext& c, const OverlayNames& o) {
+  std::ostringstream gp;
+  gp << report::GnuplotPngPreamble("comparison_altitude.png") << "set title '" << c.title
+     << ": altitude" << c.note << "' noenhanced\nset xlabel 't [s]'\nset ylabel 'h [m]'\n"
+     << c.context << "plot " << c.csv
      << " using 't_s':'h_d_m' with lines dt 2 lw 2 lc rgb 'black' title 'h_d'";
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    gp << ", " << csv << " using 't_s':'h_" << keys[i] << "_m' with lines title '" << names[i]
+  for (std::size_t i = 0; i < o.keys.size(); ++i) {
+    gp << ", " << c.csv << " using 't_s':'h_" << o.keys[i] << "_m' with lines title '"
+       << o.names[i] << "' noenhanced";
+  }
+  gp << "\n";
+  return gp.str();
+}
+
+// An error overlaid, linear above and logarithmic below (Figure 3.17 for |h_e|).
+std::string ErrorOverlay(const OverlayContext& c, const OverlayNames& o, const std::string& png,
+                         const std::string& column, const std::string& symbol, double bound_m) {
+  std::ostringstream gp;
+  gp << report::GnuplotPngPreamble(png, 1000, 900) << "max(a,b) = (a > b ? a : b)\n"
+     << "set multiplot layout 2,1 title '" << c.title << ": " << symbol << c.note
+     << "' noenhanced\n"
+     << c.context << "set ylabel '" << symbol << " [m]' noenhanced\nunset xlabel\n";
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      gp << "set logscale y\nset ylabel '" << symbol
+         << " [m] (log)' noenhanced\nset xlabel 't [s]'\n";
+    }
+    gp << "plot ";
+    for (std::size_t i = 0; i < o.keys.size(); ++i) {
+      gp << (i ? ", " : "") << c.csv << " using 't_s':(max(column('" << column << o.keys[i]
+         << "_m'),1e-7)) with lines title '" << o.names[i] << "' noenhanced";
+    }
+    if (bound_m > 0.0) {
+      gp << ", " << bound_m << " with lines dt 2 lw 2 lc rgb 'red' title 'thesis bound "
+         << bound_m << " m'";
+    }
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+  return gp.str();
+}
+
+// Mass estimates.
+std::string MassOverlay(const OverlayContext& c, const OverlayNames& o) {
+  std::ostringstream gp;
+  gp << report::GnuplotPngPreamble("comparison_mass.png") << "set title '" << c.title
+     << ": total mass estimate' noenhanced\nset xlabel 't [s]'\nset ylabel 'mass [kg]'\n"
+     << c.context << "plot " << c.csv
+     << " using 't_s':'mass_true_kg' with lines dt 2 lw 2 lc rgb 'black' title 'true'";
+  for (std::size_t i = 0; i < o.keys.size(); ++i) {
+    gp << ", " << c.csv << " using 't_s':'mass_estimate_" << o.keys[i]
+       << "_kg' with lines title '" << o.names[i] << "' noenhanced";
+  }
+  gp << "\n";
+  return gp.str();
+}
+
+// The horizontal paths of a waypoint mission, from each controller's own log.csv (written by
+// the runner into <controller>/ beside this directory's log) and the buildings.
+std::string PathOverlay(const fs::path& dir, const FlightConfig& base, const OverlayContext& c,
+                        const OverlayNames& o) {
+  std::ostringstream gp;
+  gp << report::GnuplotPngPreamble("comparison_path.png", 900, 800) << "set title '" << c.title
+     << ": horizontal path' noenhanced\nset xlabel 'E [m]'\nset ylabel 'N [m]'\n"
+     << "set size ratio -1\nset key outside right\n";
+  // gnuplot's autoscale ignores objects: frame the waypoints and the buildings, 1 m margin.
+  const auto& wps = std::get<WaypointPlan>(base.reference).waypoints;
+  double n_lo = base.initial_p_N_m.x(), n_hi = n_lo, e_lo = base.initial_p_N_m.y(), e_hi = e_lo;
+  auto extend = [&](double n, double e) {
+    n_lo = std::min(n_lo, n), n_hi = std::max(n_hi, n);
+    e_lo = std::min(e_lo, e), e_hi = std::max(e_hi, e);
+  };
+  for (const guidance::Waypoint& w : wps) extend(w.north_m, w.east_m);
+  for (const Building& b : base.buildings) {
+    extend(b.north_min_m, b.east_min_m);
+    extend(b.north_max_m, b.east_max_m);
+  }
+  gp << "set xrange [" << e_lo - 1.0 << ":" << e_hi + 1.0 << "]\nset yrange [" << n_lo - 1.0
+     << ":" << n_hi + 1.0 << "]\n";
+  int object = 10;
+  for (const Building& b : base.buildings) {
+    gp << "set object " << object++ << " rect from " << b.east_min_m << ", " << b.north_min_m
+       << " to " << b.east_max_m << ", " << b.north_max_m
+       << " fc rgb '#cccccc' fs solid 0.5 border lc rgb '#888888' behind\n";
+  }
+  gp << "plot 'waypoints.csv' using 'e_m':'n_m' with points pt 7 ps 1.5 lc rgb 'black' "
+        "title 'waypoints'";
+  for (const std::string& name : o.names) {
+    if (!fs::exists(dir / name / "log.csv")) continue;
+    gp << ", '" << name << "/log.csv' using 'e_m':'n_m' with lines title '" << name
        << "' noenhanced";
   }
   gp << "\n";
-  scripts.push_back(gp.str());
+  return gp.str();
+}
 
-  // An error overlaid, linear above and logarithmic below (Figure 3.17 for |h_e|).
-  auto error_figure = [&](const std::string& png, const std::string& column,
-                          const std::string& symbol, double bound_m) {
-    gp.str("");
-    gp << report::GnuplotPngPreamble(png, 1000, 900) << "max(a,b) = (a > b ? a : b)\n"
-       << "set multiplot layout 2,1 title '" << title << ": " << symbol << note << "' noenhanced\n"
-       << context.str() << "set ylabel '" << symbol << " [m]' noenhanced\nunset xlabel\n";
-    for (int pass = 0; pass < 2; ++pass) {
-      if (pass == 1) {
-        gp << "set logscale y\nset ylabel '" << symbol
-           << " [m] (log)' noenhanced\nset xlabel 't [s]'\n";
-      }
-      gp << "plot ";
-      for (std::size_t i = 0; i < keys.size(); ++i) {
-        gp << (i ? ", " : "") << csv << " using 't_s':(max(column('" << column << keys[i]
-           << "_m'),1e-7)) with lines title '" << names[i] << "' noenhanced";
-      }
-      if (bound_m > 0.0) {
-        gp << ", " << bound_m << " with lines dt 2 lw 2 lc rgb 'red' title 'thesis bound "
-           << bound_m << " m'";
-      }
-      gp << "\n";
-    }
-    gp << "unset multiplot\n";
-    scripts.push_back(gp.str());
-  };
-  error_figure("comparison_altitude_error.png", "altitude_error_", "|h_e| = |h - h_d|", 0.0);
-  error_figure("comparison_position_error.png", "position_error_", "||xi_d - xi||",
-               base.claimed_max_position_error_m);
+}  // namespace
 
-  // Mass estimates.
-  gp.str("");
-  gp << report::GnuplotPngPreamble("comparison_mass.png") << "set title '" << title
-     << ": total mass estimate' noenhanced\nset xlabel 't [s]'\nset ylabel 'mass [kg]'\n"
-     << context.str() << "plot " << csv
-     << " using 't_s':'mass_true_kg' with lines dt 2 lw 2 lc rgb 'black' title 'true'";
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    gp << ", " << csv << " using 't_s':'mass_estimate_" << keys[i] << "_kg' with lines title '"
-       << names[i] << "' noenhanced";
-  }
-  gp << "\n";
-  scripts.push_back(gp.str());
+report::TimeSeriesLog WriteComparisonOutputs(const fs::path& dir,
+                                             std::span<const FlightResult> flights, bool plots) {
+  if (flights.empty()) return report::TimeSeriesLog({"t_s"});
+  const OverlayNames o = OverlayNamesOf(flights);
+  report::TimeSeriesLog log = ComparisonLog(flights, o);
+  log.WriteCsv(dir / "log.csv");
+  if (!plots || log.rows() < 2) return log;
 
-  // The horizontal paths of a waypoint mission, from each controller's own log.csv (written by
-  // the runner into <controller>/ beside this directory's log) and the buildings.
+  const FlightConfig& base = flights.front().config;
+  const OverlayContext c = OverlayContextOf(flights);
+  std::vector<std::string> scripts;  // drawn by one gnuplot process at the end
+  scripts.push_back(AltitudeOverlay(c, o));
+  scripts.push_back(ErrorOverlay(c, o, "comparison_altitude_error.png", "altitude_error_",
+                                 "|h_e| = |h - h_d|", 0.0));
+  scripts.push_back(ErrorOverlay(c, o, "comparison_position_error.png", "position_error_",
+                                 "||xi_d - xi||", base.claimed_max_position_error_m));
+  scripts.push_back(MassOverlay(c, o));
   if (std::holds_alternative<WaypointPlan>(base.reference)) {
-    gp.str("");
-    gp << report::GnuplotPngPreamble("comparison_path.png", 900, 800) << "set title '" << title
-       << ": horizontal path' noenhanced\nset xlabel 'E [m]'\nset ylabel 'N [m]'\n"
-       << "set size ratio -1\nset key outside right\n";
-    // gnuplot's autoscale ignores objects: frame the waypoints and the buildings, 1 m margin.
-    const auto& wps = std::get<WaypointPlan>(base.reference).waypoints;
-    double n_lo = base.initial_p_N_m.x(), n_hi = n_lo, e_lo = base.initial_p_N_m.y(), e_hi = e_lo;
-    auto extend = [&](double n, double e) {
-      n_lo = std::min(n_lo, n), n_hi = std::max(n_hi, n);
-      e_lo = std::min(e_lo, e), e_hi = std::max(e_hi, e);
-    };
-    for (const guidance::Waypoint& w : wps) extend(w.north_m, w.east_m);
-    for (const Building& b : base.buildings) {
-      extend(b.north_min_m, b.east_min_m);
-      extend(b.north_max_m, b.east_max_m);
-    }
-    gp << "set xrange [" << e_lo - 1.0 << ":" << e_hi + 1.0 << "]\nset yrange [" << n_lo - 1.0
-       << ":" << n_hi + 1.0 << "]\n";
-    int object = 10;
-    for (const Building& b : base.buildings) {
-      gp << "set object " << object++ << " rect from " << b.east_min_m << ", " << b.north_min_m
-         << " to " << b.east_max_m << ", " << b.north_max_m
-         << " fc rgb '#cccccc' fs solid 0.5 border lc rgb '#888888' behind\n";
-    }
-    gp << "plot 'waypoints.csv' using 'e_m':'n_m' with points pt 7 ps 1.5 lc rgb 'black' "
-          "title 'waypoints'";
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (!fs::exists(dir / names[i] / "log.csv")) continue;
-      gp << ", '" << names[i] << "/log.csv' using 'e_m':'n_m' with lines title '" << names[i]
-         << "' noenhanced";
-    }
-    gp << "\n";
+    scripts.push_back(PathOverlay(dir, base, c, o));
     WriteWaypointsCsv(dir, flights.front());
-    scripts.push_back(gp.str());
   }
   report::RunGnuplot(scripts, dir);
   return log;
