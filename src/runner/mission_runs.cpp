@@ -3,6 +3,9 @@
 #include "arclmi/runner/mission_runs.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <optional>
+#include <span>
 #include <sstream>
 
 #include "arclmi/report/html_report.hpp"
@@ -223,101 +226,148 @@ MissionRunReport RunFlights(const std::string& name, std::vector<FlightConfig> c
   return RunComparison(name, configs.front(), plan, options);
 }
 
-MissionRunReport RunComparison(const std::string& name, const FlightConfig& base,
-                               const ComparisonPlan& plan, const MissionRunOptions& options) {
-  std::vector<FlightConfig> configs = ComparisonFlights(base, plan);  // validates the plan
-  const bool seeded = !plan.seeds.empty();
+namespace {
+
+// One job per flight of the plan, labelled by its controller (and seed).
+std::vector<FlightJob> ComparisonJobs(std::vector<FlightConfig> configs, const ComparisonPlan& plan,
+                                      const MissionRunOptions& options) {
   const std::size_t per_seed = plan.controllers.size();
-  auto seed_of = [&](std::size_t i) { return plan.seeds[i / per_seed]; };
   std::vector<FlightJob> jobs;
   for (std::size_t i = 0; i < configs.size(); ++i) {
     ApplyOptions(options, configs[i]);
     std::string label = configs[i].controller;
-    if (seeded) label = "seed " + std::to_string(seed_of(i)) + " " + label;
+    if (!plan.seeds.empty())
+      label = "seed " + std::to_string(plan.seeds[i / per_seed]) + " " + label;
     jobs.push_back({label, std::move(configs[i])});
   }
+  return jobs;
+}
+
+// What writing the flights gathers for the run's summary and message.
+struct ComparisonNotes {
+  std::ostringstream details;  // the message's lines per flight
+  std::ostringstream reasons;  // why each flight that did not complete did not
+  std::vector<std::filesystem::path> report_dirs;  // every directory that gets a report.html
+};
+
+// A flight's lines in the run's message: its outcome and its window metrics.
+std::string FlightDetails(const FlightResult& f, const std::string& label) {
+  std::ostringstream details;
+  details << " " << label << ":\n" << OneLine(f);
+  if (f.config.gust_window_s) {
+    details << "  max |h_e| in the gust (" << f.config.gust_window_s->first << "-"
+            << f.config.gust_window_s->second << " s) " << f.metrics.max_altitude_error_gust_m
+            << " m\n";
+  }
+  if (f.config.late_window_start_s) {
+    details << "  mean |h_e| after " << *f.config.late_window_start_s << " s "
+            << f.metrics.mean_altitude_error_after_m << " m\n";
+  }
+  return details.str();
+}
+
+// One seed's flights (all of them without seeds) into dir: each controller's directory, the
+// overlay log and figures, and with seeds the seed's own summary and comparison table.
+void WriteSeedGroup(const std::string& name, std::span<const FlightResult> group,
+                    const std::filesystem::path& dir, std::optional<std::uint64_t> seed,
+                    const ComparisonPlan& plan, const MissionRunOptions& options, bool plots,
+                    nlohmann::json& summary, ComparisonNotes& notes) {
+  std::filesystem::create_directories(dir);
+  nlohmann::json group_summary = nlohmann::json::object();
+  if (seed) {
+    group_summary["mission"] = name;
+    group_summary["dryden_seed"] = *seed;
+  }
+  nlohmann::json& per_controller = seed ? group_summary : summary;
+  std::ostringstream group_reasons;
+  for (const FlightResult& f : group) {
+    const std::string& controller = f.config.controller;
+    nlohmann::json s = SummaryJson(f);
+    if (f.config.wind.turbulence) s["dryden_seed"] = f.config.wind.turbulence->seed;
+    per_controller[controller] = s;
+    const std::filesystem::path sub = dir / controller;
+    std::filesystem::create_directories(sub);
+    WriteFlightOutputs(sub, f, plots, &s);
+    if (options.mat) WriteMat(sub, f.log);
+    notes.report_dirs.push_back(sub);
+    const std::string label =
+        seed ? "seed " + std::to_string(*seed) + " " + controller : controller;
+    if (!f.metrics.completed) {
+      notes.reasons << (notes.reasons.tellp() > 0 ? "; " : "") << label << ": "
+                    << f.metrics.reason;
+      group_reasons << (group_reasons.tellp() > 0 ? "; " : "") << controller << ": "
+                    << f.metrics.reason;
+    }
+    notes.details << FlightDetails(f, label);
+  }
+  const report::TimeSeriesLog combined = WriteComparisonOutputs(dir, group, plots);
+  if (options.mat && combined.rows() > 0) WriteMat(dir, combined);
+  if (!seed) return;
+  group_summary["status"] = WorstStatus(group);
+  group_summary["reason"] =
+      group_reasons.str().empty() ? "every flight completed" : group_reasons.str();
+  report::WriteJsonFile(dir / "summary.json", group_summary);
+  const ComparisonPlan one_seed{plan.controllers, {*seed}};
+  report::WriteJsonFile(dir / "comparison.json", ComparisonTableJson(name, group, one_seed));
+  notes.report_dirs.push_back(dir);
+}
+
+// The run's top summary before the flights' outcomes: the mission and, with seeds, the plan.
+nlohmann::json ComparisonSummaryHead(const std::string& name, const ComparisonPlan& plan) {
+  nlohmann::json summary = nlohmann::json::object();
+  summary["mission"] = name;
+  if (plan.seeds.empty()) return summary;
+  summary["controllers"] = nlohmann::json::array();
+  for (const std::string& controller : plan.controllers)
+    summary["controllers"].push_back(controller);
+  summary["seeds"] = plan.seeds;
+  return summary;
+}
+
+// The table over every flight (comparison.json, comparison.md) and the run's summary.json.
+void WriteComparisonTables(const std::string& name, std::span<const FlightResult> flights,
+                           const ComparisonPlan& plan, const std::filesystem::path& out,
+                           bool aborted, const ComparisonNotes& notes, nlohmann::json& summary) {
+  const nlohmann::json table = ComparisonTableJson(name, flights, plan);
+  report::WriteJsonFile(out / "comparison.json", table);
+  report::WriteTextFile(out / "comparison.md", ComparisonTableMarkdown(table));
+  summary["status"] = aborted ? std::string("aborted") : WorstStatus(flights);
+  summary["reason"] = aborted                       ? "interrupted"
+                      : notes.reasons.str().empty() ? "every flight completed"
+                                                    : notes.reasons.str();
+  report::WriteJsonFile(out / "summary.json", summary);
+}
+
+}  // namespace
+
+MissionRunReport RunComparison(const std::string& name, const FlightConfig& base,
+                               const ComparisonPlan& plan, const MissionRunOptions& options) {
+  // ComparisonFlights validates the plan.
+  const std::vector<FlightJob> jobs = ComparisonJobs(ComparisonFlights(base, plan), plan, options);
+  const std::size_t per_seed = plan.controllers.size();
   report::StagedDirectory staged(options.out_dir);
   WriteExtraFiles(staged, options);
   bool aborted = false;
   const std::vector<FlightResult> flights = FlyAll(jobs, options, aborted);
   const bool plots = options.plots && !aborted;
 
-  nlohmann::json summary = nlohmann::json::object();
-  summary["mission"] = name;
-  if (seeded) {
-    summary["controllers"] = nlohmann::json::array();
-    for (const std::string& controller : plan.controllers) summary["controllers"].push_back(controller);
-    summary["seeds"] = plan.seeds;
-  }
-  std::ostringstream details, reasons;
-  std::vector<std::filesystem::path> report_dirs;  // every directory that gets a report.html
+  nlohmann::json summary = ComparisonSummaryHead(name, plan);
+  ComparisonNotes notes;
   for (std::size_t first = 0; first < flights.size(); first += per_seed) {
     // This seed's flights, in place (each holds its whole log).
     const std::span<const FlightResult> group =
         std::span(flights).subspan(first, std::min(per_seed, flights.size() - first));
+    std::optional<std::uint64_t> seed;
+    if (!plan.seeds.empty()) seed = plan.seeds[first / per_seed];
     const std::filesystem::path dir =
-        seeded ? staged.path() / ("seed-" + std::to_string(seed_of(first))) : staged.path();
-    std::filesystem::create_directories(dir);
-    nlohmann::json group_summary = nlohmann::json::object();
-    if (seeded) {
-      group_summary["mission"] = name;
-      group_summary["dryden_seed"] = seed_of(first);
-    }
-    nlohmann::json& per_controller = seeded ? group_summary : summary;
-    std::ostringstream group_reasons;
-    for (const FlightResult& f : group) {
-      const std::string& controller = f.config.controller;
-      nlohmann::json s = SummaryJson(f);
-      if (f.config.wind.turbulence) s["dryden_seed"] = f.config.wind.turbulence->seed;
-      per_controller[controller] = s;
-      const std::filesystem::path sub = dir / controller;
-      std::filesystem::create_directories(sub);
-      WriteFlightOutputs(sub, f, plots, &s);
-      if (options.mat) WriteMat(sub, f.log);
-      report_dirs.push_back(sub);
-      const std::string label = seeded ? "seed " + std::to_string(seed_of(first)) + " " +
-                                             controller
-                                       : controller;
-      if (!f.metrics.completed) {
-        reasons << (reasons.tellp() > 0 ? "; " : "") << label << ": " << f.metrics.reason;
-        group_reasons << (group_reasons.tellp() > 0 ? "; " : "") << controller << ": "
-                      << f.metrics.reason;
-      }
-      details << " " << label << ":\n" << OneLine(f);
-      if (f.config.gust_window_s) {
-        details << "  max |h_e| in the gust (" << f.config.gust_window_s->first << "-"
-                << f.config.gust_window_s->second << " s) "
-                << f.metrics.max_altitude_error_gust_m << " m\n";
-      }
-      if (f.config.late_window_start_s) {
-        details << "  mean |h_e| after " << *f.config.late_window_start_s << " s "
-                << f.metrics.mean_altitude_error_after_m << " m\n";
-      }
-    }
-    const report::TimeSeriesLog combined = WriteComparisonOutputs(dir, group, plots);
-    if (options.mat && combined.rows() > 0) WriteMat(dir, combined);
-    if (seeded) {
-      group_summary["status"] = WorstStatus(group);
-      group_summary["reason"] =
-          group_reasons.str().empty() ? "every flight completed" : group_reasons.str();
-      report::WriteJsonFile(dir / "summary.json", group_summary);
-      const ComparisonPlan one_seed{plan.controllers, {seed_of(first)}};
-      report::WriteJsonFile(dir / "comparison.json", ComparisonTableJson(name, group, one_seed));
-      report_dirs.push_back(dir);
-    }
+        seed ? staged.path() / ("seed-" + std::to_string(*seed)) : staged.path();
+    WriteSeedGroup(name, group, dir, seed, plan, options, plots, summary, notes);
   }
-  const nlohmann::json table = ComparisonTableJson(name, flights, plan);
-  report::WriteJsonFile(staged.path() / "comparison.json", table);
-  report::WriteTextFile(staged.path() / "comparison.md", ComparisonTableMarkdown(table));
-  summary["status"] = aborted ? std::string("aborted") : WorstStatus(flights);
-  summary["reason"] = aborted                 ? "interrupted"
-                      : reasons.str().empty() ? "every flight completed"
-                                              : reasons.str();
-  report::WriteJsonFile(staged.path() / "summary.json", summary);
+  WriteComparisonTables(name, flights, plan, staged.path(), aborted, notes, summary);
   std::vector<std::string> warnings;
   if (!aborted && options.html_report) {
-    report_dirs.push_back(staged.path());
-    for (const std::filesystem::path& d : report_dirs)
+    notes.report_dirs.push_back(staged.path());
+    for (const std::filesystem::path& d : notes.report_dirs)
       TryHtmlReport(d, d == staged.path() ? name : d.lexically_relative(staged.path()).string(),
                     warnings);
   }
@@ -328,7 +378,7 @@ MissionRunReport RunComparison(const std::string& name, const FlightConfig& base
     summary["reason"] = "interrupted after the flights, while writing the results";
     report::WriteJsonFile(staged.path() / "summary.json", summary);
   }
-  return Finish(name, staged, summary, flights, aborted, details.str(), std::move(warnings),
+  return Finish(name, staged, summary, flights, aborted, notes.details.str(), std::move(warnings),
                 Success::kEveryFlightRanToTheEnd);
 }
 
