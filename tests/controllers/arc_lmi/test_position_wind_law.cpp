@@ -120,9 +120,7 @@ TEST(PositionWindLaw, DeltaBoundsTheDragLeftToTheRobustTerm) {
 }
 
 TEST(PositionWindLaw, DeltaBoundsTheDragCoefficientErrorAtAnExactWindEstimate) {
-  // The c2 error alone (w = w_hat). Joined with a wind error the remainder also holds the
-  // cross term 2 (c2 - c2_hat) |v - w_hat| (w - w_hat), up to 2 drag_cover c2_hat |v - w_hat|
-  // cover_w, which the bound does not carry (docs/autopilot.md "Wind in the model").
+  // The c2 error alone (w = w_hat); both errors at once are checked below.
   constexpr double kDragCover = 0.2;
   constexpr double kRoundTol = 1e-9;  // [m/s^2] rounding of drags up to ~50 m/s^2
   std::mt19937 rng(17);
@@ -138,6 +136,36 @@ TEST(PositionWindLaw, DeltaBoundsTheDragCoefficientErrorAtAnExactWindEstimate) {
     ASSERT_LE(std::abs(total), t.delta_mps2 - in.delta_mps2 + kRoundTol)
         << "v " << v << " v_d " << v_d << " w_hat " << w_hat << " c2 " << c2;
   }
+}
+
+TEST(PositionWindLaw, DeltaBoundsBothErrorsAtOnceWithTheCrossTerm) {
+  // |c2 - c2_hat| <= drag_cover c2_hat and |w - w_hat| <= cover_w together: the remainder holds
+  // the cross term 2 (c2 - c2_hat) |v - w_hat| (w - w_hat), which Delta carries as
+  // 2 drag_cover c2_hat |v - w_hat| cover_w (docs/autopilot.md "Wind in the model").
+  constexpr double kCoverMps = 1.0, kDragCover = 0.2, kFloorMps = 1.0;
+  constexpr double kRoundTol = 1e-9;  // [m/s^2] rounding of drags up to ~50 m/s^2
+  std::mt19937 rng(2026121702);
+  std::uniform_real_distribution<double> speed(-12.0, 12.0), unit(-1.0, 1.0);
+  const double c2_hat = 0.195;  // [1/m] the nominal IRIS's k_s / m
+  int short_without_cross_term = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double v = speed(rng), v_d = speed(rng), w_hat = speed(rng);
+    const double w = w_hat + kCoverMps * unit(rng);
+    const double c2 = c2_hat * (1.0 + kDragCover * unit(rng));
+    PositionWindLawInput in = LawInput(c2_hat, v, v_d, w_hat);
+    in.drag_coefficient_cover = kDragCover;
+    in.wind_error_cover_mps = kCoverMps;
+    in.wind_sensitivity_floor_mps = kFloorMps;
+    const PositionWindLawTerms t = PositionWindLaw(in);
+    const double total = -c2 * (v - w) * std::abs(v - w) - t.f_known_mps2;
+    const double rho0 = t.delta_mps2 - in.delta_mps2 + t.phi_w_per_s * kCoverMps;
+    ASSERT_LE(std::abs(total), rho0 + kRoundTol)
+        << "v " << v << " v_d " << v_d << " w_hat " << w_hat << " w " << w << " c2 " << c2;
+    const double cross_term_cover = 2.0 * kDragCover * c2_hat * std::abs(v - w_hat) * kCoverMps;
+    if (std::abs(total) > rho0 - cross_term_cover + kRoundTol) ++short_without_cross_term;
+  }
+  // The term is needed: without it the bound fails on some of the states.
+  EXPECT_GT(short_without_cross_term, 0);
 }
 
 }  // namespace

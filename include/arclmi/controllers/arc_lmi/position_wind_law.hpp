@@ -28,8 +28,9 @@ struct PositionWindLawTerms {
   /// w = w_hat, floored so that zero air speed is no rest point of the adaptation.
   double phi_w_per_s = 0.0;
   /// [m/s^2] the Delta bound: delta + c2_hat (drag_cover (v - w_hat)^2 + (1 + drag_cover)
-  /// cover_w^2) + c2_hat (|v - w_hat| + |v_d - w_hat|) |v - v_d|, the last term bounding the
-  /// air's damping by |g(a) - g(b)| <= (|a| + |b|) |a - b|.
+  /// cover_w^2 + 2 drag_cover |v - w_hat| cover_w) + c2_hat (|v - w_hat| + |v_d - w_hat|)
+  /// |v - v_d|: the c2 error, the linearisation remainder, the two errors' cross term, and the
+  /// air's damping bounded by |g(a) - g(b)| <= (|a| + |b|) |a - b|.
   double delta_mps2 = 0.0;
 };
 
