@@ -17,14 +17,26 @@ Vector3d InertialDragNed(const Vector3d& v_rel_N, const QuadrotorParams& p) {
   return -(k.array() * v_rel_N.array() * v_rel_N.array().abs()).matrix();
 }
 
-// [m/s^2] (R (-T e3) + F_drag) / m of (3.4): everything but gravity, the specific force in N.
-Vector3d NonGravitationalAccelerationNed(const Matrix3d& R_NB, double thrust_newton,
-                                         const Vector3d& v_N, const Vector3d& v_wind_N,
-                                         const QuadrotorParams& p) {
-  const Vector3d f_drag_N = p.drag_frame == DragFrame::kBody
-                                ? DragForceNed(v_N - v_wind_N, R_NB, p)
-                                : InertialDragNed(v_N - v_wind_N, p);  // R not needed
-  return (R_NB.col(2) * (-thrust_newton) + f_drag_N) / p.mass_kg;
+// [m/s^2] (R (-T e3) + F_drag) / m of (3.4): everything but gravity, the specific force in N;
+// z_B_N = R_NB e3 is the thrust axis.
+Vector3d NonGravitationalAccelerationNed(const Vector3d& z_B_N, double thrust_newton,
+                                         const Vector3d& f_drag_N, const QuadrotorParams& p) {
+  return (z_B_N * (-thrust_newton) + f_drag_N) / p.mass_kg;
+}
+
+// The thrust axis z_B_N = R_NB e3 and the drag force in N at the unit attitude q_unit.
+struct AxisAndDrag {
+  Vector3d z_B_N;
+  Vector3d f_drag_N;
+};
+AxisAndDrag ThrustAxisAndDragNed(const Eigen::Quaterniond& q_unit, const Vector3d& v_rel_N,
+                                 const QuadrotorParams& p) {
+  if (p.drag_frame == DragFrame::kBody) {
+    const Matrix3d R_NB = q_unit.toRotationMatrix();
+    return {R_NB.col(2), DragForceNed(v_rel_N, R_NB, p)};
+  }
+  // Drag in N needs no rotation: only R's third column is formed.
+  return {q_unit.toRotationMatrix().col(2), InertialDragNed(v_rel_N, p)};
 }
 
 // Rotation (3.8): J w_dot = tau - w x J w, with the rotors' torques and the gyroscopic moment
@@ -59,8 +71,9 @@ Vector3d SpecificForceBody(const QuadrotorState& s, const Vector3d& v_wind_N,
                            const QuadrotorParams& p, const QuadrotorDerivedParams& derived) {
   const Matrix3d R_NB = s.q_NB.normalized().toRotationMatrix();
   const double thrust_newton = derived.mixing.row(0).dot(s.omega_radps.array().square().matrix());
-  return R_NB.transpose() *
-         NonGravitationalAccelerationNed(R_NB, thrust_newton, s.v_N, v_wind_N, p);
+  return R_NB.transpose() * NonGravitationalAccelerationNed(R_NB.col(2), thrust_newton,
+                                                            DragForceNed(s.v_N - v_wind_N, R_NB, p),
+                                                            p);
 }
 
 Vector3d QuadrotorState::VelocityBody() const {
@@ -173,8 +186,9 @@ QuadrotorStateVector QuadrotorDerivativeClampedCommand(const QuadrotorStateVecto
   const Vector3d w_B = x.segment<3>(si::kBodyRate);
   const Vector4d omega = x.segment<4>(si::kRotorSpeed);
 
-  // Rotation from the normalised quaternion: the physics ignores norm drift.
-  const Matrix3d R_NB = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
+  // The attitude from the normalised quaternion: the physics ignores norm drift.
+  const AxisAndDrag attitude =
+      ThrustAxisAndDragNed(Eigen::Quaterniond(qw, qx, qy, qz).normalized(), v_N - v_wind_N, p);
 
   // Motors (3.23) driven by the clamped command (errata 14).
   const Vector4d omega_dot = p.k_m_per_s * (omega_cmd - omega);
@@ -184,8 +198,9 @@ QuadrotorStateVector QuadrotorDerivativeClampedCommand(const QuadrotorStateVecto
   const double thrust_newton = wrench(0);
 
   // Translation (3.4): m a = m g e3 + R (-T e3) + F_drag.
-  const Vector3d a_N = Vector3d(0.0, 0.0, p.g_mps2) +
-                       NonGravitationalAccelerationNed(R_NB, thrust_newton, v_N, v_wind_N, p);
+  const Vector3d a_N =
+      Vector3d(0.0, 0.0, p.g_mps2) +
+      NonGravitationalAccelerationNed(attitude.z_B_N, thrust_newton, attitude.f_drag_N, p);
 
   QuadrotorStateVector dx;
   dx.segment<3>(si::kPosition) = v_N;

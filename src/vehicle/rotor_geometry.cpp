@@ -27,6 +27,4 @@ Eigen::Matrix4d InverseMixingMatrix(const QuadrotorParams& p) {
   return Minv;
 }
 
-double RelativeRotorSpeed(const Eigen::Vector4d& o) { return o(0) - o(1) + o(2) - o(3); }
-
 }  // namespace arclmi::vehicle

@@ -18,6 +18,8 @@ namespace arclmi::vehicle {
 [[nodiscard]] Eigen::Matrix4d InverseMixingMatrix(const QuadrotorParams& params);
 
 /// [rad/s] Omega_r = Omega1 - Omega2 + Omega3 - Omega4 (errata 10).
-[[nodiscard]] double RelativeRotorSpeed(const Eigen::Vector4d& omega_radps);
+[[nodiscard]] inline double RelativeRotorSpeed(const Eigen::Vector4d& omega_radps) {
+  return omega_radps(0) - omega_radps(1) + omega_radps(2) - omega_radps(3);
+}
 
 }  // namespace arclmi::vehicle
