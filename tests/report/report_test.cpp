@@ -2,6 +2,7 @@
 #include <matio.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -63,6 +64,34 @@ TEST(TimeSeriesLog, CsvRoundTripIsExact) {
     for (std::size_t j = 0; j < log.columns().size(); ++j) {
       EXPECT_EQ(back.Row(i)[j], log.Row(i)[j]) << "row " << i << " column " << j;  // 17 digits round-trip
     }
+  }
+}
+
+// Each cell is std::to_chars(double)'s shortest text, whole numbers (written by a faster path)
+// included: around the path's bound 10^4, the signed zeros, halves, huge and non-finite values.
+TEST(TimeSeriesLog, CsvCellsAreTheShortestRoundTripText) {
+  std::vector<double> values;
+  for (int i = -10001; i <= 10001; ++i) {
+    values.push_back(i);
+    values.push_back(i + 0.5);
+  }
+  for (double v :
+       {-0.0, 0.0, 1e4, -1e4, 1e5, 123456.0, 1e15, 1e16, 1e300, 4.9e-324, 0.1,
+        std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+        std::numeric_limits<double>::quiet_NaN()})
+    values.push_back(v);
+  const fs::path dir = FreshTempDir("cells");
+  TimeSeriesLog log({"v"});
+  for (double v : values) log.Append({v});
+  log.WriteCsv(dir / "log.csv");
+  std::ifstream in(dir / "log.csv");
+  std::string line;
+  std::getline(in, line);
+  for (double v : values) {
+    ASSERT_TRUE(std::getline(in, line));
+    char text[32];
+    const std::to_chars_result r = std::to_chars(text, text + sizeof text, v);
+    EXPECT_EQ(line, std::string(text, r.ptr)) << "value " << v;
   }
 }
 
