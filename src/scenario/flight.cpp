@@ -27,6 +27,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   throw std::invalid_argument(msg.str());
 }
 
+// [rad] (phi, theta, psi), the ZYX Euler angles of q_NB.
+Eigen::Vector3d EulerVector(const Eigen::Quaterniond& q_NB) {
+  const vehicle::EulerAngles e = vehicle::EulerFromQuaternion(q_NB);
+  return {e.phi_rad, e.theta_rad, e.psi_rad};
+}
+
 /// The plant's state as measured, and the accelerometer's specific force R^T (a - g e3) of the
 /// plant's forces (vehicle::SpecificForceBody) in the air of the last step.
 controllers::Measurement Measure(double t_s, const vehicle::QuadrotorState& s,
@@ -37,8 +43,7 @@ controllers::Measurement Measure(double t_s, const vehicle::QuadrotorState& s,
   m.t_s = t_s;
   m.p_N_m = s.p_N;
   m.v_N_mps = s.v_N;
-  const vehicle::EulerAngles e = vehicle::EulerFromQuaternion(s.q_NB);
-  m.euler_rad = {e.phi_rad, e.theta_rad, e.psi_rad};
+  m.euler_rad = EulerVector(s.q_NB);
   m.q_NB = s.q_NB.normalized();
   m.w_B_radps = s.w_B;
   m.omega_radps = s.omega_radps;
@@ -56,8 +61,7 @@ controllers::Measurement Measure(double t_s, const estimation::NavigationOutput&
   m.p_N_m = nav.p_N_m;
   m.v_N_mps = nav.v_N_mps;
   m.q_NB = nav.q_NB.normalized();
-  const vehicle::EulerAngles e = vehicle::EulerFromQuaternion(m.q_NB);
-  m.euler_rad = {e.phi_rad, e.theta_rad, e.psi_rad};
+  m.euler_rad = EulerVector(m.q_NB);
   m.w_B_radps = nav.w_B_radps;
   m.omega_radps = s.omega_radps;
   m.specific_force_B_mps2 = nav.f_B_mps2;
@@ -600,12 +604,10 @@ struct Flight {
     row[c++] = s.v_N.x();
     row[c++] = s.v_N.y();
     row[c++] = -s.v_N.z();
-    // The true attitude, as the ideal measurement computes it (with sensors the controller's
-    // is the estimate: phi_est_rad, ...).
-    const vehicle::EulerAngles euler = vehicle::EulerFromQuaternion(s.q_NB);
-    row[c++] = euler.phi_rad;
-    row[c++] = euler.theta_rad;
-    row[c++] = euler.psi_rad;
+    // The true attitude: the ideal measurement's, computed from s.q_NB (with sensors the
+    // controller's is the estimate: phi_est_rad, ...).
+    const Eigen::Vector3d euler_rad = nav ? EulerVector(s.q_NB) : meas.euler_rad;
+    for (int i = 0; i < 3; ++i) row[c++] = euler_rad[i];
     for (int i = 0; i < 3; ++i) row[c++] = cmd.euler_cmd_rad[i];
     for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i];
     for (int i = 0; i < 4; ++i) row[c++] = s.omega_radps[i] / omega_max;
