@@ -320,7 +320,7 @@ void NavigationFilter::Average(Averaging* acc, double t_s, const Vector3d& value
   o.weight = static_cast<double>(acc->n);
   o.t_s = acc->sum_t_s / o.weight - delay_s;
   o.a = acc->sum / o.weight;
-  out->Push(o);
+  out->push_back(o);
   *acc = Averaging{};
 }
 
@@ -348,7 +348,7 @@ void NavigationFilter::AddGps(const sensors::GpsSample& s) {
   o.t_s = s.t_s - config_.gps_delay_s;
   o.a = s.p_N_m;
   o.b = s.v_N_mps;
-  gps_obs_.Push(o);
+  gps_obs_.push_back(o);
 }
 
 void NavigationFilter::AddImu(const sensors::ImuSample& s) {
@@ -481,12 +481,12 @@ void NavigationFilter::Downsample(const sensors::ImuSample& s) {
   if (fr.dt_s < config_.predict_period_s - 0.5 * s.dt_s) return;
 
   output_.q_NB.normalize();
-  frames_.Push(fr);
-  outputs_.Push({output_.q_NB, output_.v_N_mps, output_.p_N_m});
+  frames_.push_back(fr);
+  outputs_.push_back({output_.q_NB, output_.v_N_mps, output_.p_N_m});
   accumulating_ = Frame{};
-  if (frames_.Size() <= static_cast<std::size_t>(frame_lag_)) return;
-  const Frame oldest = frames_.Front();
-  frames_.Pop();
+  if (frames_.size() <= static_cast<std::size_t>(frame_lag_)) return;
+  const Frame oldest = frames_.front();
+  frames_.pop_front();
   Predict(oldest);
   t_horizon_s_ = oldest.t_end_s;
   FuseDue();
@@ -707,24 +707,24 @@ void NavigationFilter::FuseDue() {
   if (phase_ == Phase::kFine) FuseAlignment();
   // Each observation is fused at the horizon frame nearest its validity time.
   const double t_due = t_horizon_s_ + 0.5 * config_.predict_period_s;
-  while (!gps_obs_.Empty() && gps_obs_.Front().t_s <= t_due) {
-    FuseGps(gps_obs_.Front());
-    gps_obs_.Pop();
+  while (!gps_obs_.empty() && gps_obs_.front().t_s <= t_due) {
+    FuseGps(gps_obs_.front());
+    gps_obs_.pop_front();
   }
-  while (!baro_obs_.Empty() && baro_obs_.Front().t_s <= t_due) {
-    FuseBaro(baro_obs_.Front());
-    baro_obs_.Pop();
+  while (!baro_obs_.empty() && baro_obs_.front().t_s <= t_due) {
+    FuseBaro(baro_obs_.front());
+    baro_obs_.pop_front();
   }
-  while (!mag_obs_.Empty() && mag_obs_.Front().t_s <= t_due) {
-    FuseMag(mag_obs_.Front());
-    mag_obs_.Pop();
+  while (!mag_obs_.empty() && mag_obs_.front().t_s <= t_due) {
+    FuseMag(mag_obs_.front());
+    mag_obs_.pop_front();
   }
   if (phase_ == Phase::kFine && t_horizon_s_ + 1e-9 >= t_align_end) phase_ = Phase::kNavigating;
 }
 
 void NavigationFilter::CorrectOutput() {
-  const OutputState old = outputs_.Front();
-  outputs_.Pop();
+  const OutputState old = outputs_.front();
+  outputs_.pop_front();
   // Attitude: a rate correction that closes the body-frame error between the output and the EKF
   // at the horizon over about twice the horizon delay.
   Quaterniond q_err = (old.q_NB.inverse() * q_).normalized();
@@ -742,9 +742,9 @@ void NavigationFilter::CorrectOutput() {
   pos_err_integral_ += e_p;
   const Vector3d dv = e_v * kv + vel_err_integral_ * (kv * kv * 0.1);
   const Vector3d dp = e_p * kp + pos_err_integral_ * (kp * kp * 0.1);
-  for (std::size_t i = 0; i < outputs_.Size(); ++i) {
-    outputs_.At(i).v_N += dv;
-    outputs_.At(i).p_N += dp;
+  for (OutputState& stored : outputs_) {
+    stored.v_N += dv;
+    stored.p_N += dp;
   }
   output_.v_N_mps += dv;
   output_.p_N_m += dp;

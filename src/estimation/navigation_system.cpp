@@ -143,23 +143,28 @@ void NavigationSystem::Step(const sensors::TruthSample& truth) {
   filter_.Add(readings_);
 }
 
-void NavigationSystem::AccumulateErrors(const sensors::TruthSample& truth) {
+void NavigationSystem::AccumulateErrors(const Eigen::Vector3d& p_N_m, const Eigen::Vector3d& v_N_mps,
+                                        const Eigen::Quaterniond& q_NB) {
   const NavigationOutput& o = filter_.Output();
-  const double e_p = (o.p_N_m - truth.p_N_m).norm();
-  const double e_v = (o.v_N_mps - truth.v_N_mps).norm();
-  const double e_a = AttitudeErrorAngle(truth.q_NB, o.q_NB) * kRadToDeg;
-  if (!std::isfinite(e_p) || !std::isfinite(e_v) || !std::isfinite(e_a)) return;
-  errors_.max_position_error_m = std::max(errors_.max_position_error_m, e_p);
-  errors_.max_velocity_error_mps = std::max(errors_.max_velocity_error_mps, e_v);
+  // Squared norms: the maxima's square roots are taken once, in Errors() (sqrt is monotone and
+  // correctly rounded, so sqrt(max e^2) = max e exactly). The angle reads q_NB's direction only.
+  const double e_p2 = (o.p_N_m - p_N_m).squaredNorm();
+  const double e_v2 = (o.v_N_mps - v_N_mps).squaredNorm();
+  const double e_a = AttitudeErrorAngle(q_NB, o.q_NB) * kRadToDeg;
+  if (!std::isfinite(e_p2) || !std::isfinite(e_v2) || !std::isfinite(e_a)) return;
+  max_sq_position_ = std::max(max_sq_position_, e_p2);
+  max_sq_velocity_ = std::max(max_sq_velocity_, e_v2);
   errors_.max_attitude_error_deg = std::max(errors_.max_attitude_error_deg, e_a);
-  sum_sq_position_ += e_p * e_p;
-  sum_sq_velocity_ += e_v * e_v;
+  sum_sq_position_ += e_p2;
+  sum_sq_velocity_ += e_v2;
   sum_sq_attitude_ += e_a * e_a;
   ++errors_.samples;
 }
 
 EstimationErrors NavigationSystem::Errors() const {
   EstimationErrors e = errors_;
+  e.max_position_error_m = std::sqrt(max_sq_position_);
+  e.max_velocity_error_mps = std::sqrt(max_sq_velocity_);
   if (e.samples > 0) {
     const double n = static_cast<double>(e.samples);
     e.rms_position_error_m = std::sqrt(sum_sq_position_ / n);

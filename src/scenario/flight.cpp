@@ -474,7 +474,7 @@ struct Flight {
     if (payload_on_board && t_s >= plant.payload->release_time_s) Release(t_s);
     const controllers::Measurement meas =
         nav ? Measure(t_s, nav->Output(), s) : Measure(t_s, s, last_wind_N, params, derived);
-    if (nav) nav->AccumulateErrors(TruthMotion(t_s, s));
+    if (nav) nav->AccumulateErrors(s.p_N, s.v_N, s.q_NB);
     const guidance::Reference ref = Guide(t_s, meas);
     const controllers::Command cmd = ap.Update(meas, ref);
     const double position_error = (ref.p_d_N_m - s.p_N).norm();

@@ -26,7 +26,16 @@ enum Stream : std::uint64_t {
   kGpsGm = 8,
 };
 
-double Quantise(double x, double lsb) { return lsb > 0.0 ? lsb * std::nearbyint(x / lsb) : x; }
+// x / lsb rounded to the nearest integer, ties to even (= std::nearbyint in the default rounding
+// mode, without its call): adding and subtracting 1.5 * 2^52 leaves no fraction bits for
+// |q| < 2^51. Larger (and non-finite) quotients go to std::nearbyint.
+double Quantise(double x, double lsb) {
+  if (!(lsb > 0.0)) return x;
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
+  const double q = x / lsb;
+  if (!(std::abs(q) < 2251799813685248.0)) return lsb * std::nearbyint(q);  // 2^51
+  return lsb * ((q + kRound) - kRound);  // IEEE arithmetic (no -ffast-math): not folded
+}
 
 // A sample is released on the first step whose time reaches its arrival time up to this slack.
 constexpr double kReleaseTolS = 1e-7;
@@ -70,14 +79,17 @@ Eigen::Vector3d TriadErrorModel::Measure(const Eigen::Vector3d& x) {
 }
 
 void TriadErrorModel::AdvanceBias(double dt_s) {
+  if (dt_s != bias_dt_s_) {
+    bias_dt_s_ = dt_s;
+    gm_phi_ = std::exp(-dt_s / spec_.bias_correlation_time_s);
+    gm_step_sigma_ = spec_.bias_instability_sigma * std::sqrt(1.0 - gm_phi_ * gm_phi_);
+    rw_step_sigma_ = spec_.bias_random_walk * std::sqrt(dt_s);
+  }
   if (spec_.bias_instability_sigma > 0.0) {
-    const double phi = std::exp(-dt_s / spec_.bias_correlation_time_s);
-    const double s = spec_.bias_instability_sigma * std::sqrt(1.0 - phi * phi);
-    for (int i = 0; i < 3; ++i) gm_(i) = phi * gm_(i) + s * bias_.Next();
+    for (int i = 0; i < 3; ++i) gm_(i) = gm_phi_ * gm_(i) + gm_step_sigma_ * bias_.Next();
   }
   if (spec_.bias_random_walk > 0.0) {
-    const double s = spec_.bias_random_walk * std::sqrt(dt_s);
-    for (int i = 0; i < 3; ++i) rw_(i) += s * bias_.Next();
+    for (int i = 0; i < 3; ++i) rw_(i) += rw_step_sigma_ * bias_.Next();
   }
 }
 
@@ -128,7 +140,7 @@ void SensorSuite::Step(const TruthSample& truth, SensorReadings* out) {
 
 template <class Sample>
 void SensorSuite::Release(double t_s, LatencyQueue<Sample>* queue, std::optional<Sample>* out) {
-  *out = queue->Pop(t_s, kReleaseTolS);
+  queue->Pop(t_s, kReleaseTolS, out);
   if (*out) (*out)->t_s = t_s;
 }
 

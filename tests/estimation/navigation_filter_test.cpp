@@ -521,7 +521,7 @@ TEST(NavigationSystem, AlignsBeforeTheFlightAndTracksAPlantThatStartsMoving) {
     const sensors::TruthSample truth =
         testing::TruthOf(t, x, Eigen::Vector3d::Zero(), params, derived);
     nav.Step(truth);
-    nav.AccumulateErrors(truth);
+    nav.AccumulateErrors(truth.p_N_m, truth.v_N_mps, truth.q_NB);
     x = sim::StepPlantRk4(x, t, dt, {cmd, Eigen::Vector3d::Zero()}, params, derived);
   }
   EXPECT_TRUE(nav.filter().Aligned());

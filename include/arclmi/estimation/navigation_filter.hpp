@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include <boost/circular_buffer.hpp>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -222,30 +223,10 @@ class NavigationFilter {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int n = 0;
   };
-  /// A fixed-capacity FIFO (no allocation after construction).
+  /// A fixed-capacity FIFO that drops its oldest element when full (no allocation after
+  /// construction).
   template <class T>
-  class Ring {
-   public:
-    explicit Ring(std::size_t capacity = 1) : data_(capacity) {}
-    [[nodiscard]] std::size_t Size() const { return size_; }
-    [[nodiscard]] bool Empty() const { return size_ == 0; }
-    [[nodiscard]] bool Full() const { return size_ == data_.size(); }
-    void Push(const T& v) {  // drops the oldest when full
-      if (Full()) Pop();
-      data_[(head_ + size_) % data_.size()] = v;
-      ++size_;
-    }
-    T& Front() { return data_[head_]; }
-    void Pop() {
-      head_ = (head_ + 1) % data_.size();
-      --size_;
-    }
-    T& At(std::size_t i) { return data_[(head_ + i) % data_.size()]; }
-
-   private:
-    std::vector<T> data_;
-    std::size_t head_ = 0, size_ = 0;
-  };
+  using Ring = boost::circular_buffer<T>;
 
   /// Adds a sample to `acc`; after 1 / rate_hz pushes their mean as one observation onto `out`.
   void Average(Averaging* acc, double t_s, const Eigen::Vector3d& value, double rate_hz,

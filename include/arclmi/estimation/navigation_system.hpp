@@ -91,9 +91,11 @@ class NavigationSystem {
   /// The readings of the last Step (for logs).
   [[nodiscard]] const sensors::SensorReadings& last_readings() const { return readings_; }
 
-  /// Adds the error of the current estimate against `truth` to the running errors. Reads only
-  /// its position, velocity and attitude (the caller need not compute the specific force).
-  void AccumulateErrors(const sensors::TruthSample& truth);
+  /// Adds the error of the current estimate against the true position, velocity and attitude
+  /// (q_NB need not be normalised: the error angle reads its direction only) to the running
+  /// errors.
+  void AccumulateErrors(const Eigen::Vector3d& p_N_m, const Eigen::Vector3d& v_N_mps,
+                        const Eigen::Quaterniond& q_NB);
   /// The errors so far (rms over the accumulated samples).
   [[nodiscard]] EstimationErrors Errors() const;
 
@@ -102,6 +104,7 @@ class NavigationSystem {
   NavigationFilter filter_;
   sensors::SensorReadings readings_;
   EstimationErrors errors_;
+  double max_sq_position_ = 0.0, max_sq_velocity_ = 0.0;
   double sum_sq_position_ = 0.0, sum_sq_velocity_ = 0.0, sum_sq_attitude_ = 0.0;
 };
 

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include <boost/circular_buffer.hpp>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -86,6 +87,9 @@ class TriadErrorModel {
  private:
   TriadSpec spec_;
   double white_sigma_ = 0.0;
+  // AdvanceBias's coefficients for the last dt_s (the suite advances at one fixed period).
+  double bias_dt_s_ = -1.0;
+  double gm_phi_ = 0.0, gm_step_sigma_ = 0.0, rw_step_sigma_ = 0.0;
   Eigen::Vector3d turn_on_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d gm_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d rw_ = Eigen::Vector3d::Zero();
@@ -93,35 +97,30 @@ class TriadErrorModel {
   env::FastNormalStream bias_;
 };
 
-/// Holds samples until their arrival time (sample time + latency): a FIFO on a ring that grows
-/// to the number of samples in flight (latency x rate + 1) and then allocates no more.
+/// Holds samples until their arrival time (sample time + latency): a FIFO on a
+/// boost::circular_buffer that grows to the number of samples in flight (latency x rate + 1) and
+/// then allocates no more.
 template <class Sample>
 class LatencyQueue {
  public:
   void Push(const Sample& s) {
-    if (size_ == ring_.size()) Grow();
-    ring_[(head_ + size_) % ring_.size()] = s;
-    ++size_;
+    if (ring_.full()) ring_.set_capacity(std::max<std::size_t>(4, 2 * ring_.capacity()));
+    ring_.push_back(s);
   }
-  /// The oldest sample whose arrival time t_s is <= t_s + tol, removed from the queue.
-  std::optional<Sample> Pop(double t_s, double tol_s) {
-    if (size_ == 0 || ring_[head_].t_s > t_s + tol_s) return std::nullopt;
-    const Sample s = ring_[head_];
-    head_ = (head_ + 1) % ring_.size();
-    --size_;
-    return s;
+  /// The oldest sample whose arrival time t_s is <= t_s + tol into `out`, removed from the queue;
+  /// else `out` empty.
+  void Pop(double t_s, double tol_s, std::optional<Sample>* out) {
+    if (ring_.empty() || ring_.front().t_s > t_s + tol_s) {
+      out->reset();
+      return;
+    }
+    *out = ring_.front();
+    ring_.pop_front();
   }
-  [[nodiscard]] bool Empty() const { return size_ == 0; }
+  [[nodiscard]] bool Empty() const { return ring_.empty(); }
 
  private:
-  void Grow() {  // the samples in order at the front of a ring twice the size
-    std::vector<Sample> grown(std::max<std::size_t>(4, 2 * ring_.size()));
-    for (std::size_t i = 0; i < size_; ++i) grown[i] = ring_[(head_ + i) % ring_.size()];
-    ring_ = std::move(grown);
-    head_ = 0;
-  }
-  std::vector<Sample> ring_;
-  std::size_t head_ = 0, size_ = 0;
+  boost::circular_buffer<Sample> ring_;
 };
 
 /// Decides when a sensor of rate f samples: at the first step with t >= t0 + k / f (k = 0, 1, ...),
@@ -129,19 +128,23 @@ class LatencyQueue {
 class SampleClock {
  public:
   SampleClock() = default;
-  SampleClock(double rate_hz, double t0_s) : period_s_(1.0 / rate_hz), t0_s_(t0_s) {}
+  SampleClock(double rate_hz, double t0_s)
+      : period_s_(1.0 / rate_hz), tol_s_(1e-6 * period_s_), t0_s_(t0_s), next_s_(t0_s) {}
   /// True if a sample is due at t_s; then advances to the next one.
   bool Due(double t_s) {
-    if (t_s + 1e-6 * period_s_ < t0_s_ + static_cast<double>(k_) * period_s_) return false;
+    const double t_late_s = t_s + tol_s_;
+    if (t_late_s < next_s_) return false;
     // Skip the nominal instants already passed (a step longer than the period samples once).
-    while (t0_s_ + static_cast<double>(k_) * period_s_ <= t_s + 1e-6 * period_s_) ++k_;
+    while (next_s_ <= t_late_s) next_s_ = t0_s_ + static_cast<double>(++k_) * period_s_;
     return true;
   }
   [[nodiscard]] double PeriodS() const { return period_s_; }
 
  private:
   double period_s_ = 1.0;
+  double tol_s_ = 1e-6;
   double t0_s_ = 0.0;
+  double next_s_ = 0.0;  // t0 + k period, the next nominal instant
   std::int64_t k_ = 0;
 };
 
