@@ -7,6 +7,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "arclmi/estimation/covariance_prediction.hpp"
 #include "arclmi/vehicle/quadrotor_model.hpp"
 
 namespace arclmi::estimation {
@@ -516,53 +517,7 @@ void NavigationFilter::Predict(const Frame& fr) {
 
 void NavigationFilter::PropagateCovariance(double dt, const Matrix3d& A, const Matrix3d& B,
                                            double phi) {
-  // P = F P F^T with F = I + G, G sparse (A = -[a_N]x dt, B = -R dt):
-  //   dp' = dv, dv' = -[R f]x dtheta - R db_a, dtheta' = -R db_g, db_gps' = -db_gps / T.
-  // F changes the rows (F^T the columns) of p, v, theta and b_gps (the set T) only. First
-  // X = P F^T in place, column block by column block (contiguous: vectorised), each reading only
-  // columns not yet changed (p reads v before v changes, v reads theta before theta changes,
-  // theta reads b_g, which never changes). Then F X, but only at the rows and columns in T: the
-  // rows outside T are X's, and by symmetry the columns outside T of the rows in T are their
-  // transpose. Last the block T x T's upper triangle from its lower one: P stays exactly
-  // symmetric (every fusion relies on it). No 19 x 19 temporary.
-  for (int c = 0; c < 3; ++c) {
-    P_.col(ei::kPosition + c) += dt * P_.col(ei::kVelocity + c);
-  }
-  for (int c = 0; c < 3; ++c) {  // (P A^T)(:, c) = sum_k P(:, k) A(c, k)
-    P_.col(ei::kVelocity + c) += A(c, 0) * P_.col(ei::kAttitude) +
-                                 A(c, 1) * P_.col(ei::kAttitude + 1) +
-                                 A(c, 2) * P_.col(ei::kAttitude + 2) +
-                                 B(c, 0) * P_.col(ei::kAccelBias) +
-                                 B(c, 1) * P_.col(ei::kAccelBias + 1) +
-                                 B(c, 2) * P_.col(ei::kAccelBias + 2);
-  }
-  for (int c = 0; c < 3; ++c) {
-    P_.col(ei::kAttitude + c) += B(c, 0) * P_.col(ei::kGyroBias) +
-                                 B(c, 1) * P_.col(ei::kGyroBias + 1) +
-                                 B(c, 2) * P_.col(ei::kGyroBias + 2);
-  }
-  P_.middleCols<3>(ei::kGpsBias) *= phi;
-  // F X on the columns in T: p, v, theta (0-8) and b_gps (16-18).
-  const auto rows = [&](auto cols) {
-    cols.template middleRows<3>(ei::kPosition) += dt * cols.template middleRows<3>(ei::kVelocity);
-    cols.template middleRows<3>(ei::kVelocity) +=
-        A.lazyProduct(cols.template middleRows<3>(ei::kAttitude)) +
-        B.lazyProduct(cols.template middleRows<3>(ei::kAccelBias));
-    cols.template middleRows<3>(ei::kAttitude) +=
-        B.lazyProduct(cols.template middleRows<3>(ei::kGyroBias));
-    cols.template middleRows<3>(ei::kGpsBias) *= phi;
-  };
-  rows(P_.leftCols<ei::kGyroBias>());
-  rows(P_.middleCols<3>(ei::kGpsBias));
-  constexpr int kBiases = ei::kGpsBias - ei::kGyroBias;  // b_g, b_a, b_h: 7 rows and columns
-  P_.block<ei::kGyroBias, kBiases>(0, ei::kGyroBias) =
-      P_.block<kBiases, ei::kGyroBias>(ei::kGyroBias, 0).transpose();
-  P_.block<3, kBiases>(ei::kGpsBias, ei::kGyroBias) =
-      P_.block<kBiases, 3>(ei::kGyroBias, ei::kGpsBias).transpose();
-  CopyLowerToUpper(P_.topLeftCorner<ei::kGyroBias, ei::kGyroBias>());
-  CopyLowerToUpper(P_.block<3, 3>(ei::kGpsBias, ei::kGpsBias));
-  P_.block<ei::kGyroBias, 3>(0, ei::kGpsBias) =
-      P_.block<3, ei::kGyroBias>(ei::kGpsBias, 0).transpose();
+  PropagateErrorCovariance(ErrorTransition{dt, A, B, phi}, &P_);
 }
 
 void NavigationFilter::AddProcessNoise(double dt, double phi) {
