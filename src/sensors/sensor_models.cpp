@@ -69,7 +69,9 @@ TriadErrorModel::TriadErrorModel(const TriadSpec& spec, double sample_rate_hz, s
   }
 }
 
-Eigen::Vector3d TriadErrorModel::Measure(const Eigen::Vector3d& x) {
+// Flattened, as AdvanceBias: Boost's ziggurat inlined into the loop (its call, register saves
+// and constants cost about as much as its fast path). The same numbers.
+[[gnu::flatten]] Eigen::Vector3d TriadErrorModel::Measure(const Eigen::Vector3d& x) {
   Eigen::Vector3d y;
   for (int i = 0; i < 3; ++i) {
     const double v = x(i) + turn_on_(i) + gm_(i) + rw_(i) + white_sigma_ * white_.Next();
@@ -78,7 +80,7 @@ Eigen::Vector3d TriadErrorModel::Measure(const Eigen::Vector3d& x) {
   return y;
 }
 
-void TriadErrorModel::AdvanceBias(double dt_s) {
+[[gnu::flatten]] void TriadErrorModel::AdvanceBias(double dt_s) {
   if (dt_s != bias_dt_s_) {
     bias_dt_s_ = dt_s;
     gm_phi_ = std::exp(-dt_s / spec_.bias_correlation_time_s);
