@@ -1,6 +1,7 @@
 #include "arclmi/env/dryden.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -109,38 +110,36 @@ double SignR(RateSignVariant v) { return v == RateSignVariant::kPlusQMinusR ? -1
 
 }  // namespace
 
-double RegularizedGammaP(int n, double x) {
-  if (n < 1 || n > 3 || !(x >= 0.0)) {
-    throw std::invalid_argument("RegularizedGammaP: needs n in {1, 2, 3} and x >= 0");
-  }
+std::array<double, 3> RegularizedGammaP123(double x) {
+  if (!(x >= 0.0)) throw std::invalid_argument("RegularizedGammaP: needs x >= 0");
+  const double e = std::exp(-x);
+  const double x2_2 = 0.5 * x * x;
   if (x < 1.0) {
-    // e^-x sum_{k >= n} x^k / k!: no cancellation for small x.
-    double term = 1.0;
-    for (int k = 1; k <= n; ++k) term *= x / k;
-    double sum = 0.0;
-    for (int k = n; k < n + 60 && term > 1e-18 * sum; ++k) {
-      sum += term;
+    // e^-x sum_{k >= n} x^k / k!: positive terms only, no cancellation for small x.
+    double term = x2_2 * x / 3.0;
+    double sum3 = 0.0;
+    for (int k = 3; k < 63 && term > 1e-18 * sum3; ++k) {
+      sum3 += term;
       term *= x / (k + 1);
     }
-    return std::exp(-x) * sum;
+    return {e * (sum3 + x2_2 + x), e * (sum3 + x2_2), e * sum3};
   }
-  double partial = 0.0;
-  double term = 1.0;
-  for (int k = 0; k < n; ++k) {
-    partial += term;
-    term *= x / (k + 1);
-  }
-  return 1.0 - std::exp(-x) * partial;
+  return {1.0 - e, 1.0 - e * (1.0 + x), 1.0 - e * (1.0 + x + x2_2)};
+}
+
+double RegularizedGammaP(int n, double x) {
+  if (n < 1 || n > 3) throw std::invalid_argument("RegularizedGammaP: needs n in {1, 2, 3}");
+  return RegularizedGammaP123(x)[static_cast<std::size_t>(n - 1)];
 }
 
 TransverseExactStep TransverseExactCoefficients(double r) {
   TransverseExactStep c;
   const double e = std::exp(-r);
   c.phi << e, 0.0, r * e, e;
-  const double two_r = 2.0 * r;
-  c.q(0, 0) = RegularizedGammaP(1, two_r);
-  c.q(0, 1) = c.q(1, 0) = 0.5 * RegularizedGammaP(2, two_r);
-  c.q(1, 1) = 0.5 * RegularizedGammaP(3, two_r);
+  const std::array<double, 3> p = RegularizedGammaP123(2.0 * r);
+  c.q(0, 0) = p[0];
+  c.q(0, 1) = c.q(1, 0) = 0.5 * p[1];
+  c.q(1, 1) = 0.5 * p[2];
   c.chol.setZero();
   if (c.q(0, 0) > 0.0) {
     c.chol(0, 0) = std::sqrt(c.q(0, 0));
@@ -345,8 +344,9 @@ void DrydenTurbulence::AdvanceBankZoh(Bank& bank, const DrydenScales& s, double 
            kSqrt2 * sqrt_dt_pi * OverSqrt(-std::expm1(-r_u), r_u) * held_noise_(0);
   const auto transverse = [&](Eigen::Vector2d& x, double r, double noise) {
     const double e = std::exp(-r);
-    const double e1 = RegularizedGammaP(1, r);
-    const double e2 = RegularizedGammaP(2, r);
+    const std::array<double, 3> gamma_p = RegularizedGammaP123(r);
+    const double e1 = gamma_p[0];
+    const double e2 = gamma_p[1];
     const Eigen::Vector2d next(
         e * x(0) + sqrt_dt_pi * OverSqrt(e1, r) * noise,
         e * (x(1) + (1.0 - kSqrt3) * r * x(0)) +

@@ -27,6 +27,7 @@
 /// body x axis is not its flight direction, and this keeps the statistics independent of yaw);
 /// docs/wind.md.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -93,6 +94,8 @@ struct TransverseExactStep {
 
 /// Regularised lower incomplete gamma P(n, x) for n = 1, 2, 3 and x >= 0, accurate for small x.
 [[nodiscard]] double RegularizedGammaP(int n, double x);
+/// P(1, x), P(2, x), P(3, x) together, with one exponential (x >= 0).
+[[nodiscard]] std::array<double, 3> RegularizedGammaP123(double x);
 
 /// The continuous-time turbulence of §1 advanced step by step. A value type: copy it to branch.
 class DrydenTurbulence {
