@@ -141,8 +141,10 @@ env::WindFieldOptions ParseWindSection(const YamlView& wind) {
   if (const auto c = wind.OptionalChild("constant")) o.constant = ParseConstant(*c);
   if (const auto t = wind.OptionalChild("turbulence")) {
     o.turbulence = ParseTurbulence(*t, o.constant.from_deg);
+    // zoh compares with a Simulink run: the block's output at every step by default.
+    const bool zoh = o.turbulence && o.turbulence->mode == DrydenMode::kZoh;
     o.turbulence_sample_period_s =
-        t->Double("sample_period_s", o.turbulence_sample_period_s,
+        t->Double("sample_period_s", zoh ? 0.0 : env::kTurbulenceSamplePeriodS,
                   {0.0, kMaxTurbulenceSamplePeriodS, false, false, "s"});
   }
   if (const auto gusts = wind.OptionalChild("gusts")) {

@@ -168,7 +168,8 @@ FlightConfig BuildingInspectionConfig(std::uint64_t seed) {
   // from the corner waypoint; 20 m tall, so the vehicle flies along two of its walls.
   c.buildings = {Building{-6.0, 9.0, 1.0, 16.0, 20.0}};
   // Dryden continuous turbulence, MIL-F-8785C, "light" low-altitude intensity W20 = 15 kt
-  // (7.7 m/s; the thesis does not give W20), exact discretisation at the plant step, seeded.
+  // (7.7 m/s; the thesis does not give W20), exact discretisation, seeded, sampled every 10 ms
+  // and interpolated (WindFieldOptions' default, docs/wind.md).
   // No mean wind: the thesis names only turbulence and the gust for this example. The gust is
   // 6-12 s as the caption of Figure 3.21 (the text says 5 s; errata 24).
   env::DrydenOptions dryden;

@@ -41,6 +41,7 @@ wind:
   EXPECT_EQ(o.turbulence->w20_mps, 7.7);
   EXPECT_EQ(o.turbulence->seed, 42U);
   EXPECT_EQ(o.turbulence->mode, env::DrydenMode::kExact);
+  EXPECT_EQ(o.turbulence_sample_period_s, env::kTurbulenceSamplePeriodS);  // the default
   EXPECT_EQ(o.turbulence->from_deg, 315.0);  // the low-altitude axes follow the wind direction
   ASSERT_EQ(o.time_gusts.size(), 1U);
   EXPECT_EQ(o.time_gusts[0].start_s, 6.0);
@@ -71,6 +72,7 @@ wind:
   EXPECT_EQ(o.turbulence->spec, env::DrydenSpec::kMilHdbk1797);
   EXPECT_EQ(o.turbulence->mode, env::DrydenMode::kZoh);
   EXPECT_EQ(o.turbulence->seed, 23341U);  // the block default in zoh mode
+  EXPECT_EQ(o.turbulence_sample_period_s, 0.0);  // the block's output at every step in zoh mode
   EXPECT_EQ(o.turbulence->noise_sample_time_s, 0.05);
   EXPECT_EQ(o.turbulence->poe, env::ExceedanceProbability::k1e5Severe);
   EXPECT_EQ(o.turbulence->variant, env::RateSignVariant::kMinusQPlusR);

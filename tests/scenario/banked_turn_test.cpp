@@ -21,14 +21,16 @@
 namespace arclmi::scenario {
 namespace {
 
-// /work/briefs/survey-drop.yaml of the report, with the Dryden seed as a parameter.
+// /work/briefs/survey-drop.yaml of the report, with the Dryden seed as a parameter. The turbulence
+// sampled at every step, as when these seeds crashed: sampled every 10 ms (the default) they are
+// other realizations, and seeds 3, 8 and 18 no longer reach the rotor limits.
 std::string SurveyDrop(int seed) {
   return R"(name: survey-drop
 vehicle: iris
 payload: {mass_kg: 0.3}
 wind:
   constant: {speed_mps: 2.0, from_deg: 270}
-  turbulence: {model: dryden, spec: mil-f-8785c, seed: )" +
+  turbulence: {model: dryden, spec: mil-f-8785c, sample_period_s: 0, seed: )" +
          std::to_string(seed) + R"(}
   gusts:
     - {start_s: 30, end_s: 34, peak_ned_mps: [0, 0, 4], rise_s: 1, fall_s: 1}

@@ -89,19 +89,19 @@ const std::vector<BaselineFigures>& Figures() {
       {"px4",
        {"README.md, px4: delivery 0.58 m", 0.58, 0.1},
        {"README.md, px4: Figure 3.17 gust 0.69 m", 0.69, 0.1},
-       {"README.md, px4: inspection 0.91-1.02 m", 0.91, 1.02, 0.1}},
+       {"README.md, px4: inspection 0.93-1.02 m", 0.93, 1.02, 0.1}},
       {"se3",
        {"README.md, se3: delivery 0.42 m", 0.42, 0.1},
        {"README.md, se3: Figure 3.17 gust 1.39 m", 1.39, 0.1},
-       {"README.md, se3: inspection 1.19-1.70 m", 1.19, 1.70, 0.1}},
+       {"README.md, se3: inspection 1.24-1.51 m", 1.24, 1.51, 0.1}},
       {"se3-i",
        {"README.md, se3-i: delivery 0.24 m", 0.24, 0.1},
        {"README.md, se3-i: Figure 3.17 gust 0.58 m", 0.58, 0.1},
-       {"README.md, se3-i: inspection 0.52-0.80 m", 0.52, 0.80, 0.1}},
+       {"README.md, se3-i: inspection 0.49-0.68 m", 0.49, 0.68, 0.1}},
       {"indi",
        {"README.md, indi: delivery 0.045 m", 0.045, 0.1},
        {"README.md, indi: Figure 3.17 gust 0.087 m", 0.087, 0.1},
-       {"README.md, indi: inspection 0.096-0.13 m", 0.096, 0.13, 0.1}},
+       {"README.md, indi: inspection 0.094-0.12 m", 0.094, 0.12, 0.1}},
   };
   return kFigures;
 }

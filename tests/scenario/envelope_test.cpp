@@ -43,12 +43,15 @@ std::vector<FlightResult> Fly(const std::string& yaml) {
 // The building inspection's 7 m/s downward gust: the altitude law asked for up to 1400 N (the
 // rotors give 39 N) and the pitch went from -0.3 to -88 deg in 0.6 s on Dryden seeds 75, 97,
 // 130 and 171 (of 1..200). Now the attitude holds well inside the 45 deg tilt command limit.
+// The turbulence sampled at every step, as when they flipped (10 ms, the default, gives other
+// realizations: docs/wind.md).
 TEST(Envelope, InspectionGustSeedsThatFlippedStayUp) {
   const std::string base = Scenario("building-inspection.yaml");
   for (int seed : {75, 97, 130, 171}) {
     SCOPED_TRACE("Dryden seed " + std::to_string(seed));
     const std::vector<FlightResult> r =
-        Fly(Replaced(base, "seed: 42}", "seed: " + std::to_string(seed) + "}"));
+        Fly(Replaced(base, "seed: 42}",
+                     "seed: " + std::to_string(seed) + ", sample_period_s: 0}"));
     ASSERT_EQ(r.size(), 1u);
     EXPECT_EQ(r[0].metrics.status, FlightStatus::kOk) << r[0].metrics.reason;
     EXPECT_LT(r[0].metrics.max_tilt_deg, 50.0);
@@ -142,13 +145,14 @@ TEST(Envelope, SteadyWindLeavesNoSteadyErrorAfterTheStart) {
 // The shipped delivery (1 m/s from the north-west) in light Dryden turbulence (MIL-F-8785C
 // defaults), seeds 54 and 59 (the sweeps fly 1-50): 0.114 and 0.118 m with the drag on the
 // ground velocity (23 of seeds 1-50 above 0.10 m), 0.054 and 0.038 m with the wind adapted
-// (0 of 1-50 above 0.10 m).
+// (0 of 1-50 above 0.10 m). Sampled at every step, as these figures were measured.
 TEST(Envelope, DeliveryInLightTurbulenceWithinATenthOfAMetre) {
   for (int seed : {54, 59}) {
     SCOPED_TRACE("Dryden seed " + std::to_string(seed));
     const std::vector<FlightResult> r = Fly(Replaced(
         Scenario("package-delivery.yaml"), "constant: {speed_mps: 1.0, from_deg: 315}",
-        "constant: {speed_mps: 1.0, from_deg: 315}\n  turbulence: {model: dryden, seed: " +
+        "constant: {speed_mps: 1.0, from_deg: 315}\n  turbulence: {model: dryden, "
+        "sample_period_s: 0, seed: " +
             std::to_string(seed) + "}"));
     ASSERT_EQ(r.size(), 1u);
     EXPECT_EQ(r[0].metrics.status, FlightStatus::kOk) << r[0].metrics.reason;

@@ -47,11 +47,13 @@ constexpr ReportedFigure kComparisonLate[3] = {
     {"README.md, Figure 3.17: mean |h_e| after 15 s direct adaptive 8.6e-3 m", 8.6e-3,
      kReadmeMargin},
     {"README.md, Figure 3.17: mean |h_e| after 15 s DRC 1.1e-4 m", 1.1e-4, kReadmeMargin}};
-// Each seed's maximum lies in the printed range (0.057 for seed 1 .. 0.136 for 42).
+// Each seed's maximum lies in the printed range (0.054 for seed 7 .. 0.098 for 2024; sampled
+// every step, 0.057 .. 0.136).
 constexpr ReportedRange kInspectionMaxError{
-    "README.md, building inspection: 0.06-0.14 m over Dryden seeds 1, 7, 42, 2024", 0.06, 0.14,
+    "README.md, building inspection: 0.05-0.10 m over Dryden seeds 1, 7, 42, 2024", 0.05, 0.10,
     kReadmeMargin};
-// 0.984 for seed 2024, printed 0.98; 2 % keeps it below the thesis-independent 1.0.
+// 0.964 for seed 7 (0.984 for seed 2024 sampled every step), printed 0.98; 2 % keeps it below
+// the thesis-independent 1.0.
 constexpr ReportedFigure kInspectionRotorRatio{
     "README.md, building inspection: rotor speed <= 0.98 of the limit", 0.98, 0.02, true};
 

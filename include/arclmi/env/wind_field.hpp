@@ -30,10 +30,10 @@
 
 namespace arclmi::env {
 
-/// [s] A period at which the Dryden turbulence may be sampled (not yet the default: see
-/// docs/wind.md). Its bandwidth needs far less than the plant's 1 ms: the
-/// filters' corners V / L are below 0.5 Hz for L >= 5 m and V <= 15 m/s (the rate filters', pi V /
-/// (3 b), 2.9 Hz at 10 m/s for b = 0.55 m).
+/// [s] The period at which the Dryden turbulence is sampled by default (docs/wind.md says why).
+/// Its bandwidth needs far less than the plant's 1 ms: the filters' corners V / L are below
+/// 0.5 Hz for L >= 5 m and V <= 15 m/s (the rate filters', pi V / (3 b), 2.9 Hz at 10 m/s for
+/// b = 0.55 m); the Simulink block the thesis used holds its noise over 0.1 s, ten times longer.
 inline constexpr double kTurbulenceSamplePeriodS = 0.01;
 
 /// Everything that defines the air. Value type, built from a scenario's `wind:` section.
@@ -46,7 +46,8 @@ struct WindFieldOptions {
   double airspeed_floor_mps = 1.0;
   /// [s] the turbulence is sampled every this long (or every step, if the step is longer) and
   /// linearly interpolated in between; 0: every step. >= 0. See WindField for the error bound.
-  double turbulence_sample_period_s = 0.0;
+  /// The wind section's default is 0 in the zoh mode (the block's own output at every step).
+  double turbulence_sample_period_s = kTurbulenceSamplePeriodS;
 };
 
 /// One step's air, with its parts (all in N).
